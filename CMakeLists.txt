@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.20)
+project(nsforce VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Force and impedance control of redundant robots in unstructured environments")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+if(SKBUILD)
+  set(NSFORCE_IN_PIP ON)
+else()
+  set(NSFORCE_IN_PIP OFF)
+endif()
+option(NSFORCE_BUILD_PYTHON "Build the pybind11 extension nsforce._core" ${NSFORCE_IN_PIP})
+option(NSFORCE_BUILD_TESTS "Build the C++ check suite under tests/cpp" OFF)
+option(NSFORCE_BUILD_BENCHMARKS "Build the C++ benchmarks under bench/" OFF)
+option(NSFORCE_NATIVE "Compile our targets with -march=native (not portable; off for wheels)" OFF)
+
+# --- Eigen 3.4: a user's own installation first, else the cmeel-eigen wheel (design section 7). ----
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+if(NOT Eigen3_FOUND)
+  if(NOT Python_EXECUTABLE)
+    find_package(Python COMPONENTS Interpreter QUIET)
+  endif()
+  if(Python_EXECUTABLE)
+    # Every importable location that holds a cmeel.prefix (pip's isolated build env included).
+    execute_process(
+      COMMAND "${Python_EXECUTABLE}" -c
+              "import os, sys; print(';'.join(os.path.join(p, 'cmeel.prefix') for p in sys.path if os.path.isdir(os.path.join(p, 'cmeel.prefix'))))"
+      OUTPUT_VARIABLE NSFORCE_CMEEL_PREFIXES
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND CMAKE_PREFIX_PATH ${NSFORCE_CMEEL_PREFIXES})
+  endif()
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+endif()
+message(STATUS "nsforce: Eigen ${Eigen3_VERSION} from ${Eigen3_DIR}")
+
+# --- The header-only library. -------------------------------------------------------------------
+add_library(nsforce INTERFACE)
+add_library(nsforce::nsforce ALIAS nsforce)
+target_include_directories(nsforce INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(nsforce INTERFACE Eigen3::Eigen)
+target_compile_features(nsforce INTERFACE cxx_std_17)
+
+# Warnings and optional native code generation for the targets we build ourselves.
+function(nsforce_strict_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  if(NSFORCE_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+endfunction()
+
+# --- Python extension (built by scikit-build-core). -----------------------------------------------
+if(NSFORCE_BUILD_PYTHON)
+  find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB NSFORCE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
+  pybind11_add_module(_core ${NSFORCE_BINDING_SOURCES})
+  target_link_libraries(_core PRIVATE nsforce::nsforce)
+  target_compile_definitions(_core PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
+  nsforce_strict_warnings(_core)
+  install(TARGETS _core LIBRARY DESTINATION nsforce)
+endif()
+
+# --- C++ checks and benchmarks. -------------------------------------------------------------------
+if(NSFORCE_BUILD_TESTS)
+  add_subdirectory(tests/cpp)
+endif()
+if(NSFORCE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# --- Install and export for C++ users: find_package(nsforce) + nsforce::nsforce. ------------------
+if(NOT NSFORCE_IN_PIP)
+  install(TARGETS nsforce EXPORT nsforceTargets)
+  install(DIRECTORY cpp/include/nsforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set(NSFORCE_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/nsforce/cmake)
+  install(EXPORT nsforceTargets NAMESPACE nsforce:: DESTINATION ${NSFORCE_CMAKE_DIR})
+  configure_package_config_file(cmake/nsforceConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/nsforceConfig.cmake INSTALL_DESTINATION ${NSFORCE_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nsforceConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nsforceConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/nsforceConfigVersion.cmake
+          DESTINATION ${NSFORCE_CMAKE_DIR})
+endif()

@@ -1,0 +1,43 @@
+// nsforce bindings: one source per C++ area, joined in module.cpp into nsforce._core.
+#pragma once
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "nsforce/nsforce.hpp"
+
+namespace nsforce::bindings {
+
+namespace py = pybind11;
+
+/// The joint counts the Python package instantiates; Python picks one from the number of links.
+inline constexpr int kMinJoints = 3;
+inline constexpr int kMaxJoints = 7;
+
+/// Calls `function(std::integral_constant<int, N>{})` for N = kMinJoints..kMaxJoints.
+template <typename Function, int... Offsets>
+void for_each_joint_count_impl(Function& function, std::integer_sequence<int, Offsets...> /*unused*/) {
+  (function(std::integral_constant<int, kMinJoints + Offsets>{}), ...);
+}
+template <typename Function>
+void for_each_joint_count(Function&& function) {
+  for_each_joint_count_impl(function, std::make_integer_sequence<int, kMaxJoints - kMinJoints + 1>{});
+}
+
+inline std::string suffixed(const char* name, int joints) {
+  return std::string(name) + std::to_string(joints);
+}
+
+inline std::uint32_t to_int(Status status) { return static_cast<std::uint32_t>(status); }
+
+void bind_robot(py::module_& module);
+void bind_decomposition(py::module_& module);
+
+}  // namespace nsforce::bindings

@@ -1,0 +1,195 @@
+// nsforce: the task / null-space decomposition of paper sections III-IV (eq. 7, 8, 10).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "nsforce/planar_robot.hpp"
+#include "nsforce/types.hpp"
+
+namespace nsforce {
+
+namespace detail {
+
+/// Inverse of a symmetric 2 x 2 matrix; false when its determinant is not positive and finite.
+inline bool invert_symmetric_2x2(const Matrix2& matrix, Matrix2& inverse) noexcept {
+  const double det = matrix(0, 0) * matrix(1, 1) - matrix(0, 1) * matrix(1, 0);
+  if (!(det > 0.0) || !std::isfinite(det)) return false;
+  const double off = 0.5 * (matrix(0, 1) + matrix(1, 0));
+  inverse(0, 0) = matrix(1, 1) / det;
+  inverse(1, 1) = matrix(0, 0) / det;
+  inverse(0, 1) = -off / det;
+  inverse(1, 0) = -off / det;
+  return true;
+}
+
+/// Ratio of the smallest to the largest eigenvalue of a symmetric positive semi-definite 2 x 2
+/// matrix (its singular values): 1 for isotropic, 0 at a singularity. Scale-free.
+inline double conditioning_2x2(const Matrix2& matrix) noexcept {
+  const double half_trace = 0.5 * (matrix(0, 0) + matrix(1, 1));
+  const double off = 0.5 * (matrix(0, 1) + matrix(1, 0));
+  const double half_gap = 0.5 * (matrix(0, 0) - matrix(1, 1));
+  const double radius = std::sqrt(half_gap * half_gap + off * off);
+  const double largest = half_trace + radius;
+  if (!(largest > 0.0)) return 0.0;
+  // smallest = det / largest avoids the cancellation of half_trace - radius.
+  const double det = matrix(0, 0) * matrix(1, 1) - off * off;
+  return std::max(0.0, det / largest) / largest;
+}
+
+}  // namespace detail
+
+/// Decomposition of the motion into task and null space at one state (design section 2).
+///
+/// For the dynamically consistent inverse (paper eq. 8)
+/// \f$ M = (J H^{-1} J^T)^{-1},\ \bar J = H^{-1} J^T M,\ \bar N = I - \bar J J,
+///     H_n = \bar N^T H \bar N = H - J^T M J,\ H_n^+ = \bar N H^{-1} \bar N^T = \bar N H^{-1} \f$
+/// and the exact time derivatives of \f$\bar J\f$ and \f$\bar N\f$ (with \f$\dot H = C + C^T\f$).
+/// For the Moore-Penrose inverse `jbar` is \f$J^+ = J^T (J J^T)^{-1}\f$, `nbar` is \f$I - J^+ J\f$,
+/// the task inertia is still `M`, and the null-space inertias are \f$N^T H N\f$ and \f$N H^{-1} N^T\f$.
+///
+/// compute() is exact (never regularised), noexcept and allocation-free: one Cholesky factorisation of
+/// H per state. It reports `factorization_failed` when H is not positive definite or a result is not
+/// finite, and exposes `task_conditioning()` (smallest / largest singular value of `J H^-1 J^T`).
+template <int N>
+class Decomposition {
+ public:
+  using Vector = VectorN<N>;
+  using Matrix = MatrixNN<N>;
+
+  Decomposition() = default;
+
+  /// Computes every quantity from a workspace filled by PlanarRobot::compute().
+  Status compute(const RobotData<N>& data,
+                 InverseType inverse = InverseType::dynamically_consistent) noexcept {
+    inverse_ = inverse;
+    const Matrix& mass = data.mass_matrix;
+    const Matrix2N<N>& jac = data.jacobian;
+    const Matrix2N<N>& jac_dot = data.jacobian_dot;
+
+    mass_factor_.compute(mass);
+    if (mass_factor_.info() != Eigen::Success || !mass_factor_.matrixLLT().allFinite()) {
+      return fail();
+    }
+    mass_inverse_.setIdentity();
+    mass_factor_.solveInPlace(mass_inverse_);
+    mass_inverse_jacobian_t_.noalias() = mass_inverse_ * jac.transpose();  // H^-1 J^T
+    task_inertia_inverse_.noalias() = jac * mass_inverse_jacobian_t_;     // J H^-1 J^T
+    task_conditioning_ = detail::conditioning_2x2(task_inertia_inverse_);
+    if (!detail::invert_symmetric_2x2(task_inertia_inverse_, task_inertia_)) return fail();
+
+    mass_dot_ = data.coriolis_matrix + data.coriolis_matrix.transpose();  // Hdot = C + C^T
+
+    // B = W^-1 J^T, A = J B, Jsharp = B A^-1 and their time derivatives.
+    Matrix2 weighted_inverse;  // A^-1
+    if (inverse == InverseType::dynamically_consistent) {
+      weighted_right_ = mass_inverse_jacobian_t_;
+      weighted_inverse = task_inertia_;
+      // Bdot = -H^-1 Hdot H^-1 J^T + H^-1 Jdot^T = H^-1 (Jdot^T - Hdot B)
+      work_n2_ = jac_dot.transpose();
+      work_n2_.noalias() -= mass_dot_ * weighted_right_;
+      weighted_right_dot_.noalias() = mass_inverse_ * work_n2_;
+    } else {
+      weighted_right_ = jac.transpose();
+      Matrix2 gram;
+      gram.noalias() = jac * jac.transpose();
+      if (!detail::invert_symmetric_2x2(gram, weighted_inverse)) return fail();
+      weighted_right_dot_ = jac_dot.transpose();
+    }
+    jbar_.noalias() = weighted_right_ * weighted_inverse;
+    Matrix2 weighted_gram_dot;  // Adot = Jdot B + J Bdot
+    weighted_gram_dot.noalias() = jac_dot * weighted_right_;
+    weighted_gram_dot.noalias() += jac * weighted_right_dot_;
+    work_n2_ = weighted_right_dot_;
+    work_n2_.noalias() -= jbar_ * weighted_gram_dot;
+    jbar_dot_.noalias() = work_n2_ * weighted_inverse;
+
+    nbar_.setIdentity();
+    nbar_.noalias() -= jbar_ * jac;
+    nbar_dot_.noalias() = -jbar_dot_ * jac;
+    nbar_dot_.noalias() -= jbar_ * jac_dot;
+
+    if (inverse == InverseType::dynamically_consistent) {
+      // H_n = H - J^T M J ;  H_n^+ = H^-1 - Jbar (H^-1 J^T)^T = Nbar H^-1
+      work_n2_.noalias() = jac.transpose() * task_inertia_;
+      null_space_inertia_ = mass;
+      null_space_inertia_.noalias() -= work_n2_ * jac;
+      null_space_inertia_inverse_ = mass_inverse_;
+      null_space_inertia_inverse_.noalias() -= jbar_ * mass_inverse_jacobian_t_.transpose();
+    } else {
+      Matrix product;
+      product.noalias() = mass * nbar_;
+      null_space_inertia_.noalias() = nbar_.transpose() * product;
+      product.noalias() = mass_inverse_ * nbar_.transpose();
+      null_space_inertia_inverse_.noalias() = nbar_ * product;
+    }
+    if (!all_finite()) return fail();
+    valid_ = true;
+    return Status::ok;
+  }
+
+  /// True after a successful compute().
+  bool valid() const noexcept { return valid_; }
+  InverseType inverse() const noexcept { return inverse_; }
+
+  /// Generalized inverse of J (N x 2): Jbar (eq. 8) or J+.
+  const MatrixN2<N>& jbar() const noexcept { return jbar_; }
+  /// Null-space projector I - Jbar J (N x N), idempotent.
+  const Matrix& nbar() const noexcept { return nbar_; }
+  /// Task-space inertia M = (J H^-1 J^T)^-1 (2 x 2, kg), for both inverses.
+  const Matrix2& task_inertia() const noexcept { return task_inertia_; }
+  /// J H^-1 J^T (2 x 2, 1/kg).
+  const Matrix2& task_inertia_inverse() const noexcept { return task_inertia_inverse_; }
+  /// Null-space effective inertia H_n (N x N, rank N - 2).
+  const Matrix& null_space_inertia() const noexcept { return null_space_inertia_; }
+  /// Reflexive generalized inverse H_n^+ of H_n (N x N); not the Moore-Penrose pinv(H_n).
+  const Matrix& null_space_inertia_inverse() const noexcept { return null_space_inertia_inverse_; }
+  /// d(Jbar)/dt (N x 2), exact.
+  const MatrixN2<N>& jbar_dot() const noexcept { return jbar_dot_; }
+  /// d(Nbar)/dt (N x N), exact.
+  const Matrix& nbar_dot() const noexcept { return nbar_dot_; }
+  /// H^-1 (N x N) and H^-1 J^T (N x 2), from the one Cholesky factor.
+  const Matrix& mass_inverse() const noexcept { return mass_inverse_; }
+  const MatrixN2<N>& mass_inverse_jacobian_t() const noexcept { return mass_inverse_jacobian_t_; }
+  /// Hdot = C + C^T (N x N).
+  const Matrix& mass_dot() const noexcept { return mass_dot_; }
+  /// The Cholesky factor of H, for solves that must reuse it.
+  const Eigen::LLT<Matrix>& mass_factor() const noexcept { return mass_factor_; }
+  /// Smallest over largest singular value of J H^-1 J^T (0 at a singularity, 1 when isotropic).
+  double task_conditioning() const noexcept { return task_conditioning_; }
+
+ private:
+  Status fail() noexcept {
+    valid_ = false;
+    return Status::factorization_failed;
+  }
+
+  bool all_finite() const noexcept {
+    return jbar_.allFinite() && nbar_.allFinite() && jbar_dot_.allFinite() &&
+           nbar_dot_.allFinite() && null_space_inertia_.allFinite() &&
+           null_space_inertia_inverse_.allFinite() && task_inertia_.allFinite();
+  }
+
+  Eigen::LLT<Matrix> mass_factor_{};
+  Matrix mass_inverse_ = Matrix::Identity();
+  Matrix mass_dot_ = Matrix::Zero();
+  MatrixN2<N> mass_inverse_jacobian_t_ = MatrixN2<N>::Zero();
+  MatrixN2<N> weighted_right_ = MatrixN2<N>::Zero();
+  MatrixN2<N> weighted_right_dot_ = MatrixN2<N>::Zero();
+  MatrixN2<N> work_n2_ = MatrixN2<N>::Zero();
+  Matrix2 task_inertia_inverse_ = Matrix2::Identity();
+  Matrix2 task_inertia_ = Matrix2::Identity();
+  MatrixN2<N> jbar_ = MatrixN2<N>::Zero();
+  MatrixN2<N> jbar_dot_ = MatrixN2<N>::Zero();
+  Matrix nbar_ = Matrix::Identity();
+  Matrix nbar_dot_ = Matrix::Zero();
+  Matrix null_space_inertia_ = Matrix::Zero();
+  Matrix null_space_inertia_inverse_ = Matrix::Zero();
+  double task_conditioning_ = 0.0;
+  InverseType inverse_ = InverseType::dynamically_consistent;
+  bool valid_ = false;
+};
+
+}  // namespace nsforce

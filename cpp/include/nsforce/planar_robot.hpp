@@ -1,0 +1,409 @@
+// nsforce: the planar serial arm with N revolute joints about z (model and closed-form dynamics).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "nsforce/types.hpp"
+
+namespace nsforce {
+
+namespace detail {
+
+/// Builds the message "<field>[<index>] must be <what>, got <value>" (construction only, never per step).
+inline std::string field_message(const std::string& field, int index, const std::string& what,
+                                 double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << field;
+  if (index >= 0) text << '[' << index << ']';
+  text << " must be " << what << ", got " << value;
+  return text.str();
+}
+
+inline void require(bool condition, const std::string& field, int index, const std::string& what,
+                    double value) {
+  if (!condition) throw std::invalid_argument(field_message(field, index, what, value));
+}
+
+}  // namespace detail
+
+/// Per-state workspace of a PlanarRobot: every kinematic and dynamic quantity at one (q, qd).
+/// Filled by PlanarRobot::compute(); reused every step, never reallocated.
+template <int N>
+struct RobotData {
+  VectorN<N> joint_angles = VectorN<N>::Zero();       ///< q (rad)
+  VectorN<N> joint_velocities = VectorN<N>::Zero();   ///< qd (rad/s)
+  VectorN<N> absolute_angles = VectorN<N>::Zero();    ///< th_i = q_1 + ... + q_i (rad)
+  VectorN<N> absolute_rates = VectorN<N>::Zero();     ///< thd_i (rad/s)
+  VectorN<N> cos_absolute = VectorN<N>::Ones();       ///< cos th_i
+  VectorN<N> sin_absolute = VectorN<N>::Zero();       ///< sin th_i
+  MatrixNN<N> cos_relative = MatrixNN<N>::Ones();     ///< cos(th_a - th_b)
+  MatrixNN<N> sin_relative = MatrixNN<N>::Zero();     ///< sin(th_a - th_b)
+  Vector2 tcp_position = Vector2::Zero();             ///< x (m)
+  Matrix2N<N> jacobian = Matrix2N<N>::Zero();         ///< J = dx/dq (m/rad)
+  Matrix2N<N> jacobian_dot = Matrix2N<N>::Zero();     ///< dJ/dt (m/(rad s))
+  MatrixNN<N> mass_matrix = MatrixNN<N>::Identity();  ///< H(q) (kg m^2)
+  MatrixNN<N> coriolis_matrix = MatrixNN<N>::Zero();  ///< Christoffel C(q, qd) (kg m^2/s)
+  VectorN<N> gravity_torque = VectorN<N>::Zero();     ///< g(q) (N m)
+};
+
+/// Planar serial arm: N revolute joints about z moving in the x-y plane (design section 1).
+///
+/// `q_i` are relative angles, `th_i = q_1 + ... + q_i`, the base is at the origin and `q = 0` is the arm
+/// stretched along +x. Link i has length `l_i > 0` (m), mass `m_i > 0` (kg), centre of mass at signed
+/// distance `lc_i` along the link (m) and rotational inertia `I_i > 0` about it (kg m^2). Gravity is an
+/// in-plane acceleration vector (m/s^2), `g(q) = -sum_i m_i Jc_i^T g_vec`.
+///
+/// The model is constant after construction (validated once, throws std::invalid_argument naming the
+/// field). Every per-state function is allocation-free and noexcept.
+///
+/// Closed forms: with `E_ab(th) = P_ab cos(th_a - th_b) + delta_ab I_a` (the mass matrix in absolute
+/// angles) and `S` the upper-triangular matrix of ones (`qd -> thd` is `S^T`), `H = S E S^T` and the
+/// Christoffel matrix is `C = S F S^T` with `F_ab = P_ab sin(th_a - th_b) thd_b`.
+template <int N>
+class PlanarRobot {
+  static_assert(N >= 2 && N <= 16, "PlanarRobot<N>: N must be between 2 and 16");
+
+ public:
+  using Vector = VectorN<N>;
+  using Matrix = MatrixNN<N>;
+  using Jacobian = Matrix2N<N>;
+  using JointPositions = Eigen::Matrix<double, N + 1, 2>;
+  static constexpr int dof = N;
+
+  /// Validates and stores the parameters. Throws std::invalid_argument naming the field and the value.
+  PlanarRobot(const Vector& lengths, const Vector& masses, const Vector& com_distances,
+              const Vector& inertias, const Vector2& gravity = Vector2::Zero())
+      : lengths_(lengths),
+        masses_(masses),
+        com_distances_(com_distances),
+        inertias_(inertias),
+        gravity_(gravity) {
+    for (int i = 0; i < N; ++i) {
+      detail::require(std::isfinite(lengths(i)) && lengths(i) > 0.0, "lengths", i,
+                      "positive and finite", lengths(i));
+      detail::require(std::isfinite(masses(i)) && masses(i) > 0.0, "masses", i,
+                      "positive and finite", masses(i));
+      detail::require(std::isfinite(com_distances(i)), "com_distances", i, "finite",
+                      com_distances(i));
+      detail::require(std::isfinite(inertias(i)) && inertias(i) > 0.0, "inertias", i,
+                      "positive and finite", inertias(i));
+    }
+    for (int k = 0; k < 2; ++k) {
+      detail::require(std::isfinite(gravity(k)), "gravity", k, "finite", gravity(k));
+    }
+    precompute();
+  }
+
+  /// Defaults of the design: `lc = l / 2`, `I = m l^2 / 12`.
+  static PlanarRobot uniform_rods(const Vector& lengths, const Vector& masses,
+                                  const Vector2& gravity = Vector2::Zero()) {
+    return PlanarRobot(lengths, masses, 0.5 * lengths,
+                       (masses.array() * lengths.array().square() / 12.0).matrix(), gravity);
+  }
+
+  /// The paper's robot (design section 4): 4 links of 0.25 m, masses (1.0, 0.8, 0.6, 0.5) kg,
+  /// uniform rods, no gravity (the arm moves in a horizontal plane).
+  static PlanarRobot paper() {
+    static_assert(N == 4, "PlanarRobot<N>::paper() exists for N = 4 only");
+    Vector lengths = Vector::Constant(0.25);
+    Vector masses;
+    masses << 1.0, 0.8, 0.6, 0.5;
+    return uniform_rods(lengths, masses);
+  }
+
+  const Vector& lengths() const noexcept { return lengths_; }
+  const Vector& masses() const noexcept { return masses_; }
+  const Vector& com_distances() const noexcept { return com_distances_; }
+  const Vector& inertias() const noexcept { return inertias_; }
+  const Vector2& gravity() const noexcept { return gravity_; }
+
+  /// Fills every quantity of `data` at (q, qd): kinematics, J, Jdot, H, C, g. One sin/cos per joint.
+  const RobotData<N>& compute(const Vector& q, const Vector& qd, RobotData<N>& data) const noexcept {
+    compute_kinematics(q, qd, data);
+    compute_dynamics(data);
+    return data;
+  }
+
+  /// Fills the kinematic part of `data` (angles, trigonometry, TCP, J, Jdot).
+  void compute_kinematics(const Vector& q, const Vector& qd, RobotData<N>& data) const noexcept {
+    data.joint_angles = q;
+    data.joint_velocities = qd;
+    double angle = 0.0;
+    double rate = 0.0;
+    for (int a = 0; a < N; ++a) {
+      angle += q(a);
+      rate += qd(a);
+      data.absolute_angles(a) = angle;
+      data.absolute_rates(a) = rate;
+      data.cos_absolute(a) = std::cos(angle);
+      data.sin_absolute(a) = std::sin(angle);
+    }
+    for (int a = 0; a < N; ++a) {
+      for (int b = 0; b < N; ++b) {
+        data.cos_relative(a, b) = data.cos_absolute(a) * data.cos_absolute(b) +
+                                  data.sin_absolute(a) * data.sin_absolute(b);
+        data.sin_relative(a, b) = data.sin_absolute(a) * data.cos_absolute(b) -
+                                  data.cos_absolute(a) * data.sin_absolute(b);
+      }
+    }
+    // J[:, j] = sum_{a>=j} l_a u_perp_a;  Jdot[:, j] = -sum_{a>=j} l_a u_a thd_a (suffix sums).
+    Vector2 column = Vector2::Zero();
+    Vector2 column_dot = Vector2::Zero();
+    for (int j = N - 1; j >= 0; --j) {
+      const double c = data.cos_absolute(j);
+      const double s = data.sin_absolute(j);
+      column(0) -= lengths_(j) * s;
+      column(1) += lengths_(j) * c;
+      column_dot(0) -= lengths_(j) * c * data.absolute_rates(j);
+      column_dot(1) -= lengths_(j) * s * data.absolute_rates(j);
+      data.jacobian.col(j) = column;
+      data.jacobian_dot.col(j) = column_dot;
+    }
+    data.tcp_position(0) = lengths_.dot(data.cos_absolute);
+    data.tcp_position(1) = lengths_.dot(data.sin_absolute);
+  }
+
+  /// Fills H, C and g of `data` from its kinematic part (call compute_kinematics first).
+  void compute_dynamics(RobotData<N>& data) const noexcept {
+    // E (absolute-angle mass matrix) and F (absolute-angle Christoffel matrix), then the suffix sums
+    // H = S E S^T, C = S F S^T.
+    Matrix absolute_mass;
+    Matrix absolute_coriolis;
+    for (int b = 0; b < N; ++b) {
+      for (int a = 0; a < N; ++a) {
+        absolute_mass(a, b) = coupling_(a, b) * data.cos_relative(a, b);
+        absolute_coriolis(a, b) = coupling_(a, b) * data.sin_relative(a, b) * data.absolute_rates(b);
+      }
+      absolute_mass(b, b) += inertias_(b);
+    }
+    suffix_sandwich(absolute_mass, data.mass_matrix);
+    suffix_sandwich(absolute_coriolis, data.coriolis_matrix);
+    // g_j = -sum_{a>=j} G_a (u_perp_a . g_vec)
+    double accumulated = 0.0;
+    for (int j = N - 1; j >= 0; --j) {
+      const double perp_dot_gravity =
+          -data.sin_absolute(j) * gravity_(0) + data.cos_absolute(j) * gravity_(1);
+      accumulated -= first_moment_(j) * perp_dot_gravity;
+      data.gravity_torque(j) = accumulated;
+    }
+  }
+
+  // ---- Convenience functions (each computes what it needs; fixed size, no allocation). ----
+
+  /// TCP position x(q) (m), shape (2,).
+  Vector2 tcp_position(const Vector& q) const noexcept {
+    Vector2 position = Vector2::Zero();
+    double angle = 0.0;
+    for (int a = 0; a < N; ++a) {
+      angle += q(a);
+      position(0) += lengths_(a) * std::cos(angle);
+      position(1) += lengths_(a) * std::sin(angle);
+    }
+    return position;
+  }
+
+  /// Base, joints and TCP positions (m), shape (N + 1, 2); row 0 is the base at the origin.
+  JointPositions joint_positions(const Vector& q) const noexcept {
+    JointPositions positions;
+    positions.row(0).setZero();
+    double angle = 0.0;
+    for (int a = 0; a < N; ++a) {
+      angle += q(a);
+      positions(a + 1, 0) = positions(a, 0) + lengths_(a) * std::cos(angle);
+      positions(a + 1, 1) = positions(a, 1) + lengths_(a) * std::sin(angle);
+    }
+    return positions;
+  }
+
+  /// Jacobian (2 x N, m/rad) of the material point at signed distance `distance` (m) along link
+  /// `link` (0-based). Columns beyond `link` are zero. `link` outside [0, N) gives a zero matrix.
+  Jacobian point_jacobian(const Vector& q, int link, double distance) const noexcept {
+    Jacobian jac = Jacobian::Zero();
+    if (link < 0 || link >= N) return jac;
+    VectorN<N> cos_abs;
+    VectorN<N> sin_abs;
+    absolute_trig(q, cos_abs, sin_abs);
+    Vector2 column = Vector2::Zero();
+    for (int j = link; j >= 0; --j) {
+      const double effective = (j == link) ? distance : lengths_(j);
+      column(0) -= effective * sin_abs(j);
+      column(1) += effective * cos_abs(j);
+      jac.col(j) = column;
+    }
+    return jac;
+  }
+
+  /// TCP Jacobian J(q) (2 x N, m/rad), paper eq. (1).
+  Jacobian jacobian(const Vector& q) const noexcept {
+    RobotData<N> data;
+    compute_kinematics(q, Vector::Zero(), data);
+    return data.jacobian;
+  }
+
+  /// Time derivative of the TCP Jacobian along qd (2 x N).
+  Jacobian jacobian_dot(const Vector& q, const Vector& qd) const noexcept {
+    RobotData<N> data;
+    compute_kinematics(q, qd, data);
+    return data.jacobian_dot;
+  }
+
+  /// Partial derivative dJ/dq_k (2 x N): `dJ/dq_k[:, j] = -sum_{a >= max(j, k)} l_a u_a`.
+  Jacobian jacobian_derivative(const Vector& q, int k) const noexcept {
+    VectorN<N> cos_abs;
+    VectorN<N> sin_abs;
+    absolute_trig(q, cos_abs, sin_abs);
+    return jacobian_derivative_from_trig(cos_abs, sin_abs, k);
+  }
+
+  /// All partial derivatives dJ/dq_k, k = 0..N-1.
+  std::array<Jacobian, N> jacobian_derivatives(const Vector& q) const noexcept {
+    VectorN<N> cos_abs;
+    VectorN<N> sin_abs;
+    absolute_trig(q, cos_abs, sin_abs);
+    std::array<Jacobian, N> derivatives;
+    for (int k = 0; k < N; ++k) {
+      derivatives[static_cast<std::size_t>(k)] = jacobian_derivative_from_trig(cos_abs, sin_abs, k);
+    }
+    return derivatives;
+  }
+
+  /// dJ/dq_k from precomputed cos/sin of the absolute angles.
+  Jacobian jacobian_derivative_from_trig(const Vector& cos_abs, const Vector& sin_abs,
+                                         int k) const noexcept {
+    Jacobian derivative = Jacobian::Zero();
+    Vector2 tail = Vector2::Zero();
+    for (int j = N - 1; j >= 0; --j) {
+      if (j >= k) {
+        tail(0) -= lengths_(j) * cos_abs(j);
+        tail(1) -= lengths_(j) * sin_abs(j);
+      }
+      derivative.col(j) = tail;
+    }
+    return derivative;
+  }
+
+  /// Joint-space inertia H(q) (N x N, kg m^2), symmetric positive definite.
+  Matrix mass_matrix(const Vector& q) const noexcept {
+    RobotData<N> data;
+    compute(q, Vector::Zero(), data);
+    return data.mass_matrix;
+  }
+
+  /// Christoffel Coriolis/centrifugal matrix C(q, qd) (N x N): `Hdot = C + C^T`.
+  Matrix coriolis_matrix(const Vector& q, const Vector& qd) const noexcept {
+    RobotData<N> data;
+    compute(q, qd, data);
+    return data.coriolis_matrix;
+  }
+
+  /// Gravity torque g(q) (N m), `g = -sum_i m_i Jc_i^T g_vec`.
+  Vector gravity_torque(const Vector& q) const noexcept {
+    RobotData<N> data;
+    compute(q, Vector::Zero(), data);
+    return data.gravity_torque;
+  }
+
+  /// Forward dynamics `qdd = H^-1 (tau - C qd - g)` (paper eq. 9 without contacts), rad/s^2.
+  Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const noexcept {
+    RobotData<N> data;
+    compute(q, qd, data);
+    return forward_dynamics(data, tau);
+  }
+
+  /// Forward dynamics from a filled workspace.
+  Vector forward_dynamics(const RobotData<N>& data, const Vector& tau) const noexcept {
+    const Eigen::LLT<Matrix> factor(data.mass_matrix);
+    Vector rhs = tau;
+    rhs.noalias() -= data.coriolis_matrix * data.joint_velocities;
+    rhs -= data.gravity_torque;
+    return factor.solve(rhs);
+  }
+
+  /// Kinetic energy `1/2 qd^T H qd` (J).
+  double kinetic_energy(const Vector& q, const Vector& qd) const noexcept {
+    return 0.5 * qd.dot(mass_matrix(q) * qd);
+  }
+
+  /// Potential energy `-sum_i m_i g_vec . p_ci` (J), zero without gravity.
+  double potential_energy(const Vector& q) const noexcept {
+    double energy = 0.0;
+    double angle = 0.0;
+    Vector2 joint = Vector2::Zero();
+    for (int i = 0; i < N; ++i) {
+      angle += q(i);
+      const Vector2 direction(std::cos(angle), std::sin(angle));
+      const Vector2 centre = joint + com_distances_(i) * direction;
+      energy -= masses_(i) * gravity_.dot(centre);
+      joint += lengths_(i) * direction;
+    }
+    return energy;
+  }
+
+ private:
+  void absolute_trig(const Vector& q, Vector& cos_abs, Vector& sin_abs) const noexcept {
+    double angle = 0.0;
+    for (int a = 0; a < N; ++a) {
+      angle += q(a);
+      cos_abs(a) = std::cos(angle);
+      sin_abs(a) = std::sin(angle);
+    }
+  }
+
+  /// out = S in S^T with S upper-triangular ones: out_jk = sum_{a>=j, b>=k} in_ab.
+  static void suffix_sandwich(const Matrix& in, Matrix& out) noexcept {
+    Matrix rows;
+    for (int b = 0; b < N; ++b) {
+      double sum = 0.0;
+      for (int a = N - 1; a >= 0; --a) {
+        sum += in(a, b);
+        rows(a, b) = sum;
+      }
+    }
+    for (int j = 0; j < N; ++j) {
+      double sum = 0.0;
+      for (int k = N - 1; k >= 0; --k) {
+        sum += rows(j, k);
+        out(j, k) = sum;
+      }
+    }
+  }
+
+  void precompute() noexcept {
+    // Effective length of joint-axis-to-point segment a for the centre of mass of link i.
+    auto effective = [this](int i, int a) {
+      if (a < i) return lengths_(a);
+      if (a == i) return com_distances_(i);
+      return 0.0;
+    };
+    for (int a = 0; a < N; ++a) {
+      double moment = 0.0;
+      for (int i = a; i < N; ++i) moment += masses_(i) * effective(i, a);
+      first_moment_(a) = moment;
+      for (int b = 0; b < N; ++b) {
+        double coupling = 0.0;
+        for (int i = std::max(a, b); i < N; ++i) {
+          coupling += masses_(i) * effective(i, a) * effective(i, b);
+        }
+        coupling_(a, b) = coupling;
+      }
+    }
+  }
+
+  Vector lengths_;
+  Vector masses_;
+  Vector com_distances_;
+  Vector inertias_;
+  Vector2 gravity_;
+  Matrix coupling_;      ///< P_ab = sum_{i >= max(a,b)} m_i L^i_a L^i_b (kg m^2)
+  Vector first_moment_;  ///< G_a = sum_{i >= a} m_i L^i_a (kg m)
+};
+
+}  // namespace nsforce

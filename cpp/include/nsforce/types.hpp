@@ -1,0 +1,53 @@
+// nsforce: fixed-size Eigen aliases and the status bit set shared by every header.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace nsforce {
+
+/// Dimension of the task space: the planar TCP position (x, y).
+inline constexpr int kTaskDim = 2;
+
+template <int N>
+using VectorN = Eigen::Matrix<double, N, 1>;
+template <int N>
+using MatrixNN = Eigen::Matrix<double, N, N>;
+/// 2 x N: a task-space Jacobian.
+template <int N>
+using Matrix2N = Eigen::Matrix<double, kTaskDim, N>;
+/// N x 2: a generalized inverse of a task Jacobian.
+template <int N>
+using MatrixN2 = Eigen::Matrix<double, N, kTaskDim>;
+using Vector2 = Eigen::Vector2d;
+using Matrix2 = Eigen::Matrix2d;
+
+/// Bit set reported by every real-time call. Values are part of the public API
+/// (Python: `nsforce.Status`, an `enum.IntFlag` with the same values).
+enum class Status : std::uint32_t {
+  ok = 0,
+  invalid_input = 1,         ///< non-finite or out-of-limit input; a safe torque was returned
+  near_singular = 2,         ///< J H^-1 J^T is ill-conditioned (warning threshold reached)
+  saturated = 4,             ///< a torque or torque-rate limit was active
+  factorization_failed = 8,  ///< a Cholesky factorisation failed or gave non-finite values
+};
+
+constexpr Status operator|(Status a, Status b) noexcept {
+  return static_cast<Status>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b));
+}
+constexpr Status operator&(Status a, Status b) noexcept {
+  return static_cast<Status>(static_cast<std::uint32_t>(a) & static_cast<std::uint32_t>(b));
+}
+constexpr Status& operator|=(Status& a, Status b) noexcept { return a = a | b; }
+/// True when any bit of `flag` is set in `status`.
+constexpr bool has(Status status, Status flag) noexcept {
+  return (static_cast<std::uint32_t>(status) & static_cast<std::uint32_t>(flag)) != 0U;
+}
+
+/// Choice of generalized inverse used for the task / null-space split.
+enum class InverseType : std::uint8_t {
+  dynamically_consistent = 0,  ///< Jbar = H^-1 J^T (J H^-1 J^T)^-1 (paper eq. 8)
+  moore_penrose = 1,           ///< J+ = J^T (J J^T)^-1
+};
+
+}  // namespace nsforce

@@ -1,0 +1,291 @@
+"""The planar redundant arm model (``nsforce.PlanarRobot``) and the decomposition (``decompose``)."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from nsforce import _core
+from nsforce._validation import FloatArray, as_array, vector_length
+from nsforce.status import Status
+
+InverseName = Literal["dynamically_consistent", "moore_penrose"]
+INVERSES: tuple[str, ...] = ("dynamically_consistent", "moore_penrose")
+
+
+class PlanarRobot:
+    """Planar serial arm with ``n`` revolute joints about z (``n`` = 3..7).
+
+    Joint angles are relative; ``q = 0`` is the arm stretched along +x; the base is at the origin.
+    All quantities are SI: m, kg, kg m^2, rad, s, N, N m.
+
+    Parameters
+    ----------
+    lengths : array_like, shape (n,)
+        Link lengths ``l_i > 0`` (m).
+    masses : array_like, shape (n,)
+        Link masses ``m_i > 0`` (kg).
+    com_distances : array_like, shape (n,), optional
+        Signed distance ``lc_i`` of each centre of mass along its link (m); default ``l / 2``.
+    inertias : array_like, shape (n,), optional
+        Rotational inertia ``I_i > 0`` of each link about its centre of mass (kg m^2); default
+        ``m l^2 / 12`` (uniform rods).
+    gravity : array_like, shape (2,)
+        In-plane gravitational acceleration (m/s^2), e.g. ``(0, -9.81)``; default zero.
+
+    Raises
+    ------
+    ValueError
+        A wrong length or a non-finite, non-positive length, mass or inertia; the message names the
+        parameter and the value.
+    """
+
+    def __init__(
+        self,
+        lengths: ArrayLike,
+        masses: ArrayLike,
+        com_distances: ArrayLike | None = None,
+        inertias: ArrayLike | None = None,
+        gravity: ArrayLike = (0.0, 0.0),
+    ) -> None:
+        n = vector_length("lengths", lengths)
+        if not _core.MIN_JOINTS <= n <= _core.MAX_JOINTS:
+            raise ValueError(
+                f"lengths must have {_core.MIN_JOINTS} to {_core.MAX_JOINTS} entries (one per "
+                f"joint), got {n}"
+            )
+        lengths_array = as_array("lengths", lengths, (n,))
+        masses_array = as_array("masses", masses, (n,))
+        com_array = (
+            0.5 * lengths_array
+            if com_distances is None
+            else as_array("com_distances", com_distances, (n,))
+        )
+        inertia_array = (
+            masses_array * lengths_array**2 / 12.0
+            if inertias is None
+            else as_array("inertias", inertias, (n,))
+        )
+        gravity_array = as_array("gravity", gravity, (2,))
+        core_class = getattr(_core, f"PlanarRobot{n}")
+        try:
+            self._core = core_class(
+                lengths_array, masses_array, com_array, inertia_array, gravity_array
+            )
+        except ValueError:
+            raise
+        self._n = n
+
+    @classmethod
+    def paper(cls) -> PlanarRobot:
+        """The paper's 4-link robot with the design's parameters (section 4).
+
+        Links of 0.25 m, masses (1.0, 0.8, 0.6, 0.5) kg, uniform rods, no gravity.
+        """
+        return cls([0.25] * 4, [1.0, 0.8, 0.6, 0.5])
+
+    @classmethod
+    def _from_core(cls, core: Any) -> PlanarRobot:
+        robot = cls.__new__(cls)
+        robot._core = core
+        robot._n = int(core.dof)
+        return robot
+
+    # ---- parameters ----
+    @property
+    def dof(self) -> int:
+        """Number of joints ``n``."""
+        return self._n
+
+    @property
+    def lengths(self) -> FloatArray:
+        """Link lengths (m), shape (n,)."""
+        return np.array(self._core.lengths)
+
+    @property
+    def masses(self) -> FloatArray:
+        """Link masses (kg), shape (n,)."""
+        return np.array(self._core.masses)
+
+    @property
+    def com_distances(self) -> FloatArray:
+        """Centre-of-mass distances along each link (m), shape (n,)."""
+        return np.array(self._core.com_distances)
+
+    @property
+    def inertias(self) -> FloatArray:
+        """Rotational inertias about each centre of mass (kg m^2), shape (n,)."""
+        return np.array(self._core.inertias)
+
+    @property
+    def gravity(self) -> FloatArray:
+        """In-plane gravity vector (m/s^2), shape (2,)."""
+        return np.array(self._core.gravity)
+
+    def __repr__(self) -> str:
+        return (
+            f"PlanarRobot(lengths={self.lengths.tolist()}, masses={self.masses.tolist()}, "
+            f"com_distances={self.com_distances.tolist()}, inertias={self.inertias.tolist()}, "
+            f"gravity={self.gravity.tolist()})"
+        )
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, PlanarRobot):
+            return NotImplemented
+        return self._n == other._n and all(
+            np.array_equal(getattr(self, name), getattr(other, name))
+            for name in ("lengths", "masses", "com_distances", "inertias", "gravity")
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+    # ---- argument checks ----
+    def _q(self, q: ArrayLike, name: str = "q") -> FloatArray:
+        return as_array(name, q, (self._n,))
+
+    # ---- kinematics ----
+    def tcp_position(self, q: ArrayLike) -> FloatArray:
+        """TCP position ``x(q)`` (m), shape (2,)."""
+        return self._core.tcp_position(self._q(q))
+
+    def joint_positions(self, q: ArrayLike) -> FloatArray:
+        """Positions of the base, every joint and the TCP (m), shape (n + 1, 2)."""
+        return self._core.joint_positions(self._q(q))
+
+    def point_jacobian(self, q: ArrayLike, link: int, distance: float) -> FloatArray:
+        """Jacobian (2, n) of the point at signed ``distance`` (m) along ``link`` (0-based)."""
+        if isinstance(link, bool) or not isinstance(link, (int, np.integer)):
+            raise TypeError(f"link must be an integer, got {link!r}")
+        if not 0 <= int(link) < self._n:
+            raise ValueError(f"link must be in [0, {self._n}), got {link}")
+        distance_value = float(distance)
+        if not np.isfinite(distance_value):
+            raise ValueError(f"distance must be finite, got {distance!r}")
+        return self._core.point_jacobian(self._q(q), int(link), distance_value)
+
+    def jacobian(self, q: ArrayLike) -> FloatArray:
+        """TCP Jacobian ``J(q)`` (m/rad), shape (2, n) (paper eq. 1)."""
+        return self._core.jacobian(self._q(q))
+
+    def jacobian_dot(self, q: ArrayLike, dq: ArrayLike) -> FloatArray:
+        """Time derivative of the TCP Jacobian along ``dq``, shape (2, n)."""
+        return self._core.jacobian_dot(self._q(q), self._q(dq, "dq"))
+
+    def jacobian_derivatives(self, q: ArrayLike) -> FloatArray:
+        """Partial derivatives ``dJ/dq_k``, shape (n, 2, n): entry ``[k]`` is ``dJ/dq_k``."""
+        return self._core.jacobian_derivatives(self._q(q))
+
+    # ---- dynamics ----
+    def mass_matrix(self, q: ArrayLike) -> FloatArray:
+        """Joint-space inertia ``H(q)`` (kg m^2), shape (n, n), symmetric positive definite."""
+        return self._core.mass_matrix(self._q(q))
+
+    def coriolis_matrix(self, q: ArrayLike, dq: ArrayLike) -> FloatArray:
+        """Christoffel Coriolis matrix ``C(q, dq)``, shape (n, n), with ``Hdot = C + C^T``."""
+        return self._core.coriolis_matrix(self._q(q), self._q(dq, "dq"))
+
+    def gravity_torque(self, q: ArrayLike) -> FloatArray:
+        """Gravity torque ``g(q)`` (N m), shape (n,)."""
+        return self._core.gravity_torque(self._q(q))
+
+    def forward_dynamics(self, q: ArrayLike, dq: ArrayLike, tau: ArrayLike) -> FloatArray:
+        """Joint accelerations ``H^-1 (tau - C dq - g)`` (rad/s^2), shape (n,)."""
+        return self._core.forward_dynamics(self._q(q), self._q(dq, "dq"), self._q(tau, "tau"))
+
+    def kinetic_energy(self, q: ArrayLike, dq: ArrayLike) -> float:
+        """Kinetic energy ``dq^T H dq / 2`` (J)."""
+        return float(self._core.kinetic_energy(self._q(q), self._q(dq, "dq")))
+
+    def potential_energy(self, q: ArrayLike) -> float:
+        """Gravitational potential energy (J); zero without gravity."""
+        return float(self._core.potential_energy(self._q(q)))
+
+
+class Decomposition:
+    """Task / null-space decomposition at one state; returned by :func:`decompose`.
+
+    Attributes (numpy arrays, n joints): ``jbar`` (n, 2), ``nbar`` (n, n), ``task_inertia`` (2, 2),
+    ``null_space_inertia`` (n, n), ``null_space_inertia_inverse`` (n, n), ``jbar_dot`` (n, 2),
+    ``nbar_dot`` (n, n), ``mass_inverse`` (n, n), ``task_conditioning`` (float) and ``inverse``.
+    """
+
+    __slots__ = (
+        "inverse",
+        "jbar",
+        "jbar_dot",
+        "mass_inverse",
+        "nbar",
+        "nbar_dot",
+        "null_space_inertia",
+        "null_space_inertia_inverse",
+        "task_conditioning",
+        "task_inertia",
+    )
+
+    def __init__(self, core: Any) -> None:
+        self.jbar: FloatArray = core.jbar
+        self.nbar: FloatArray = core.nbar
+        self.task_inertia: FloatArray = core.task_inertia
+        self.null_space_inertia: FloatArray = core.null_space_inertia
+        self.null_space_inertia_inverse: FloatArray = core.null_space_inertia_inverse
+        self.jbar_dot: FloatArray = core.jbar_dot
+        self.nbar_dot: FloatArray = core.nbar_dot
+        self.mass_inverse: FloatArray = core.mass_inverse
+        self.task_conditioning: float = float(core.task_conditioning)
+        self.inverse: str = str(core.inverse)
+
+    def __repr__(self) -> str:
+        return (
+            f"Decomposition(inverse={self.inverse!r}, n={self.nbar.shape[0]}, "
+            f"task_conditioning={self.task_conditioning:.3g})"
+        )
+
+
+def check_inverse(inverse: str) -> str:
+    """Validate an inverse name (``"dynamically_consistent"`` or ``"moore_penrose"``)."""
+    if not isinstance(inverse, str) or inverse not in INVERSES:
+        raise ValueError(f"inverse must be one of {INVERSES}, got {inverse!r}")
+    return inverse
+
+
+def decompose(
+    robot: PlanarRobot,
+    q: ArrayLike,
+    dq: ArrayLike,
+    inverse: InverseName = "dynamically_consistent",
+) -> Decomposition:
+    """Decompose the motion at ``(q, dq)`` into task and null space (paper eq. 7, 8, 10).
+
+    Exact, never regularised; ``task_conditioning`` reports the ratio of the smallest to the largest
+    singular value of ``J H^-1 J^T``.
+
+    Parameters
+    ----------
+    robot : PlanarRobot
+    q, dq : array_like, shape (n,)
+        Joint angles (rad) and velocities (rad/s).
+    inverse : {"dynamically_consistent", "moore_penrose"}
+        ``Jbar = H^-1 J^T M`` or ``J+ = J^T (J J^T)^-1``.
+
+    Raises
+    ------
+    ValueError
+        Bad shapes or values, an unknown ``inverse``, or a singular Jacobian (``J H^-1 J^T`` not
+        invertible), where the decomposition does not exist.
+    """
+    if not isinstance(robot, PlanarRobot):
+        raise TypeError(f"robot must be a nsforce.PlanarRobot, got {type(robot).__name__}")
+    check_inverse(inverse)
+    q_array = robot._q(q)
+    dq_array = robot._q(dq, "dq")
+    core, status = _core.decompose(
+        robot._core, q_array, dq_array, inverse == "dynamically_consistent"
+    )
+    if Status(status) & Status.FACTORIZATION_FAILED:
+        raise ValueError(
+            f"decompose: the Jacobian is singular at q={q_array.tolist()} (J H^-1 J^T is not "
+            "invertible); the decomposition does not exist there"
+        )
+    return Decomposition(core)
