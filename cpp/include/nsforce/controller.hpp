@@ -1,0 +1,298 @@
+// nsforce: the paper's force / impedance controller with null-space dynamics (eq. 11, 16, 17).
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <type_traits>
+
+#include "nsforce/decomposition.hpp"
+#include "nsforce/objectives.hpp"
+#include "nsforce/planar_robot.hpp"
+#include "nsforce/types.hpp"
+
+namespace nsforce {
+
+/// Task-space gains of eq. (16) (2 x 2 each, not n x n: design slip 2) and the null-space damping kn
+/// of eq. (17). `Kp`, `Kf` symmetric positive semi-definite, `Kv` symmetric positive definite,
+/// `kn >= 0`. Units: Kp 1/s^2, Kv 1/s, Kf m/(N s^2), kn 1/s.
+struct ControllerGains {
+  Matrix2 kp = (Matrix2() << 2500.0, 0.0, 0.0, 0.0).finished();
+  Matrix2 kv = (Matrix2() << 100.0, 0.0, 0.0, 120.0).finished();
+  Matrix2 kf = (Matrix2() << 0.0, 0.0, 0.0, 1.0).finished();
+  double kn = 5.0;
+};
+
+namespace detail {
+
+inline bool symmetric_2x2(const Matrix2& m) noexcept {
+  return std::abs(m(0, 1) - m(1, 0)) <= 1e-12 * (1.0 + m.cwiseAbs().maxCoeff());
+}
+inline bool positive_semidefinite_2x2(const Matrix2& m) noexcept {
+  const double tolerance = 1e-12 * (1.0 + m.cwiseAbs().maxCoeff());
+  return m(0, 0) >= 0.0 && m(1, 1) >= 0.0 &&
+         m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0) >= -tolerance * tolerance;
+}
+inline bool positive_definite_2x2(const Matrix2& m) noexcept {
+  return m(0, 0) > 0.0 && m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0) > 0.0;
+}
+
+/// Why gains are refused, or nullptr when they are valid (no allocation: static strings).
+inline const char* gains_problem(const ControllerGains& gains) noexcept {
+  if (!gains.kp.allFinite()) return "gains.kp must be finite";
+  if (!gains.kv.allFinite()) return "gains.kv must be finite";
+  if (!gains.kf.allFinite()) return "gains.kf must be finite";
+  if (!symmetric_2x2(gains.kp) || !positive_semidefinite_2x2(gains.kp))
+    return "gains.kp must be symmetric positive semi-definite";
+  if (!symmetric_2x2(gains.kv) || !positive_definite_2x2(gains.kv))
+    return "gains.kv must be symmetric positive definite";
+  if (!symmetric_2x2(gains.kf) || !positive_semidefinite_2x2(gains.kf))
+    return "gains.kf must be symmetric positive semi-definite";
+  if (!std::isfinite(gains.kn) || gains.kn < 0.0) return "gains.kn must be finite and >= 0";
+  return nullptr;
+}
+
+}  // namespace detail
+
+/// The task reference at one instant: desired TCP position (m), velocity (m/s), acceleration
+/// (m/s^2) and the desired force F_d (N) the TCP exerts on the environment.
+struct TaskReference {
+  Vector2 position = Vector2::Zero();
+  Vector2 velocity = Vector2::Zero();
+  Vector2 acceleration = Vector2::Zero();
+  Vector2 force = Vector2::Zero();
+};
+
+/// Null-space law (design section 4): the paper's velocity controller (eq. 17), a joint-posture PD
+/// projected with Nbar^T (what most peer libraries do), or none (phi = 0).
+enum class NullSpaceLaw : std::uint8_t { velocity = 0, posture = 1, none = 2 };
+
+/// Configuration that is not a gain: variants, rate, posture law, singularity handling.
+template <int N>
+struct ControllerOptions {
+  InverseType inverse = InverseType::dynamically_consistent;
+  NullSpaceLaw null_space_law = NullSpaceLaw::velocity;
+  double control_period = 1e-3;  ///< s
+  /// Posture law: tau_0 = posture_stiffness (posture - q) - posture_damping qd, projected by Nbar^T.
+  VectorN<N> posture = VectorN<N>::Zero();
+  double posture_stiffness = 20.0;  ///< N m / rad
+  double posture_damping = 2.0;     ///< N m s / rad
+  /// Near-singular warning threshold on sigma_min / sigma_max of J H^-1 J^T.
+  double singularity_warning = 1e-3;
+
+  void validate() const {
+    detail::require(std::isfinite(control_period) && control_period > 0.0, "control_period", -1,
+                    "positive and finite", control_period);
+    for (int i = 0; i < N; ++i) {
+      detail::require(std::isfinite(posture(i)), "posture", i, "finite", posture(i));
+    }
+    detail::require(std::isfinite(posture_stiffness) && posture_stiffness >= 0.0,
+                    "posture_stiffness", -1, "finite and non-negative", posture_stiffness);
+    detail::require(std::isfinite(posture_damping) && posture_damping >= 0.0, "posture_damping", -1,
+                    "finite and non-negative", posture_damping);
+    detail::require(std::isfinite(singularity_warning) && singularity_warning >= 0.0 &&
+                        singularity_warning < 1.0,
+                    "singularity_warning", -1, "in [0, 1)", singularity_warning);
+  }
+};
+
+/// What one controller step produced: the joint torque and diagnostics (all at the step's state).
+template <int N>
+struct ControlCommand {
+  VectorN<N> torque = VectorN<N>::Zero();               ///< tau (N m)
+  Status status = Status::ok;                           ///< what happened in this step
+  Vector2 task_acceleration = Vector2::Zero();          ///< xdd_c (m/s^2), eq. (16)
+  VectorN<N> null_space_velocity = VectorN<N>::Zero();  ///< phid (rad/s), eq. (27)
+  VectorN<N> null_space_acceleration = VectorN<N>::Zero();  ///< phidd (rad/s^2)
+  VectorN<N> null_space_error = VectorN<N>::Zero();     ///< en_dot = Nbar (phid - qd) (rad/s)
+  double task_conditioning = 0.0;                       ///< sigma_min/sigma_max of J H^-1 J^T
+  double manipulability = 0.0;                          ///< w at the step's state (m^2)
+};
+
+/// The paper's controller (eq. 11 with 16 and 17, corrected in design section 2):
+/// \code
+///   xdd_c  = xdd_d + Kv (xd_d - J qd) + Kp (x_d - x) + Kf (F_d - F_E)
+///   en_dot = Nbar (phid - qd)
+///   phi    = Nbar phidd + Nbar_dot phid + kn en_dot + H^-1 C en_dot
+///   tau    = J^T M (xdd_c - Jdot qd) + Nbar^T H (phi + Jbar_dot J qd) + C qd + g + J^T F_E
+/// \endcode
+/// with `phid = k_o Nbar H^-1 psi` (eq. 27) and `phidd` its exact rate along qd. The Moore-Penrose
+/// variant uses J+ for Nbar, Nbar_dot, Jbar_dot and en_dot only; phid and phidd stay dynamically
+/// consistent, so a comparison isolates the projection.
+///
+/// Construction validates and throws std::invalid_argument; step() is noexcept and allocation-free.
+template <int N>
+class Controller {
+ public:
+  using Vector = VectorN<N>;
+  using Matrix = MatrixNN<N>;
+
+  Controller(const PlanarRobot<N>& robot, const ControllerGains& gains,
+             const SecondaryTask& secondary, const ControllerOptions<N>& options = {})
+      : robot_(robot), gains_(gains), secondary_(secondary), options_(options) {
+    if (const char* problem = detail::gains_problem(gains)) throw std::invalid_argument(problem);
+    secondary.validate();
+    options.validate();
+  }
+
+  const PlanarRobot<N>& robot() const noexcept { return robot_; }
+  const ControllerGains& gains() const noexcept { return gains_; }
+  const SecondaryTask& secondary() const noexcept { return secondary_; }
+  const ControllerOptions<N>& options() const noexcept { return options_; }
+  const ControlCommand<N>& command() const noexcept { return command_; }
+
+  /// Replaces the gains if they are valid (returns Status::ok); otherwise keeps the old gains and
+  /// returns Status::invalid_input. noexcept, no allocation.
+  Status set_gains(const ControllerGains& gains) noexcept {
+    if (detail::gains_problem(gains) != nullptr) return Status::invalid_input;
+    gains_ = gains;
+    return Status::ok;
+  }
+
+  /// Forgets the history of previous steps.
+  void reset() noexcept { command_ = ControlCommand<N>{}; }
+
+  /// One control step at the measured state (q, qd) with the measured TCP force F_E (the force the
+  /// robot exerts on the environment, N). Writes and returns the command. Non-finite input gives a
+  /// zero torque with Status::invalid_input; a failed factorisation gives a zero torque with
+  /// Status::factorization_failed.
+  const ControlCommand<N>& step(const Vector& q, const Vector& qd, const TaskReference& reference,
+                                const Vector2& measured_force) noexcept {
+    ControlCommand<N>& out = command_;
+    out.status = Status::ok;
+    if (!(q.allFinite() && qd.allFinite() && reference.position.allFinite() &&
+          reference.velocity.allFinite() && reference.acceleration.allFinite() &&
+          reference.force.allFinite() && measured_force.allFinite())) {
+      out.torque.setZero();
+      out.status = Status::invalid_input;
+      return out;
+    }
+    robot_.compute(q, qd, data_);
+    Status status = consistent_.compute(data_, InverseType::dynamically_consistent);
+    const bool moore_penrose = options_.inverse == InverseType::moore_penrose;
+    if (moore_penrose && status == Status::ok) {
+      status |= projection_.compute(data_, InverseType::moore_penrose);
+    }
+    if (status != Status::ok) {
+      out.torque.setZero();
+      out.status = status;
+      return out;
+    }
+    const Decomposition<N>& proj = moore_penrose ? projection_ : consistent_;
+    out.task_conditioning = consistent_.task_conditioning();
+    if (out.task_conditioning < options_.singularity_warning) out.status |= Status::near_singular;
+
+    // Task space, eq. (16).
+    const Vector2 velocity = data_.jacobian * qd;
+    out.task_acceleration = reference.acceleration;
+    out.task_acceleration.noalias() += gains_.kv * (reference.velocity - velocity);
+    out.task_acceleration.noalias() += gains_.kp * (reference.position - data_.tcp_position);
+    out.task_acceleration.noalias() += gains_.kf * (reference.force - measured_force);
+    Vector2 task_term = out.task_acceleration;
+    task_term.noalias() -= data_.jacobian_dot * qd;
+    const Vector2 task_force = consistent_.task_inertia() * task_term;
+
+    Vector& tau = out.torque;
+    tau.noalias() = data_.jacobian.transpose() * (task_force + measured_force);
+    tau.noalias() += data_.coriolis_matrix * qd;
+    tau += data_.gravity_torque;
+
+    // Null space.
+    Vector null_acceleration;  // phi + Jbar_dot J qd
+    null_acceleration.noalias() = proj.jbar_dot() * velocity;
+    switch (options_.null_space_law) {
+      case NullSpaceLaw::velocity: {
+        null_space_references(out);
+        out.null_space_error.noalias() = proj.nbar() * (out.null_space_velocity - qd);
+        null_acceleration.noalias() += proj.nbar() * out.null_space_acceleration;
+        null_acceleration.noalias() += proj.nbar_dot() * out.null_space_velocity;
+        null_acceleration += gains_.kn * out.null_space_error;
+        const Vector coriolis_error = data_.coriolis_matrix * out.null_space_error;
+        null_acceleration.noalias() += consistent_.mass_inverse() * coriolis_error;
+        const Vector null_force = data_.mass_matrix * null_acceleration;
+        tau.noalias() += proj.nbar().transpose() * null_force;
+        break;
+      }
+      case NullSpaceLaw::posture: {
+        out.null_space_velocity.setZero();
+        out.null_space_acceleration.setZero();
+        out.null_space_error.noalias() = -(proj.nbar() * qd);
+        Vector posture_torque = options_.posture_stiffness * (options_.posture - q);
+        posture_torque -= options_.posture_damping * qd;
+        tau.noalias() += proj.nbar().transpose() * posture_torque;
+        break;
+      }
+      case NullSpaceLaw::none: {
+        out.null_space_velocity.setZero();
+        out.null_space_acceleration.setZero();
+        out.null_space_error.noalias() = -(proj.nbar() * qd);
+        const Vector null_force = data_.mass_matrix * null_acceleration;
+        tau.noalias() += proj.nbar().transpose() * null_force;
+        break;
+      }
+    }
+    if (!tau.allFinite()) {
+      tau.setZero();
+      out.status |= Status::factorization_failed;
+    }
+    return out;
+  }
+
+  /// phid(q) = k_o Nbar H^-1 psi(q) (eq. 27 without its Jbar xdot term), dynamically consistent.
+  /// Returns zeros where the decomposition does not exist.
+  Vector desired_null_space_velocity(const Vector& q) noexcept {
+    robot_.compute(q, Vector::Zero(), data_);
+    if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
+    ControlCommand<N> scratch;
+    null_space_references(scratch, false);
+    return scratch.null_space_velocity;
+  }
+
+  /// phidd = d/dt phid(q(t)) = (d phid / dq) qd, exact.
+  Vector desired_null_space_acceleration(const Vector& q, const Vector& qd) noexcept {
+    robot_.compute(q, qd, data_);
+    if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
+    ControlCommand<N> scratch;
+    null_space_references(scratch, true);
+    return scratch.null_space_acceleration;
+  }
+
+ private:
+  /// Fills phid and (optionally) phidd of `out` from data_ and consistent_.
+  /// phidd = k_o [ Nbar_dot y - H_n^+ (Hdot y) + H_n^+ psi_dot ],  y = H^-1 psi.
+  void null_space_references(ControlCommand<N>& out, bool with_rate = true) noexcept {
+    const bool active = secondary_.step != 0.0 &&
+                        (secondary_.torque_weight != 0.0 || secondary_.manipulability_weight != 0.0);
+    if (!active || !secondary_task_terms(data_, secondary_.force, secondary_, with_rate, terms_)) {
+      out.null_space_velocity.setZero();
+      out.null_space_acceleration.setZero();
+      out.manipulability = terms_.manipulability;
+      return;
+    }
+    out.manipulability = terms_.manipulability;
+    const Matrix& projected_inverse = consistent_.null_space_inertia_inverse();  // Nbar H^-1
+    out.null_space_velocity.noalias() = secondary_.step * (projected_inverse * terms_.gradient);
+    if (!with_rate) return;
+    const Vector weighted = consistent_.mass_inverse() * terms_.gradient;  // y = H^-1 psi
+    Vector rate = terms_.gradient_rate;
+    rate.noalias() -= consistent_.mass_dot() * weighted;
+    Vector acceleration;
+    acceleration.noalias() = consistent_.nbar_dot() * weighted;
+    acceleration.noalias() += projected_inverse * rate;
+    out.null_space_acceleration = secondary_.step * acceleration;
+  }
+
+ private:
+  PlanarRobot<N> robot_;
+  ControllerGains gains_;
+  SecondaryTask secondary_;
+  ControllerOptions<N> options_;
+  RobotData<N> data_{};
+  Decomposition<N> consistent_{};
+  Decomposition<N> projection_{};
+  SecondaryTaskTerms<N> terms_{};
+  ControlCommand<N> command_{};
+};
+
+}  // namespace nsforce

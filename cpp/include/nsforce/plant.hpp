@@ -1,0 +1,85 @@
+// nsforce: the simulated robot: eq. (9) with the environment's contacts, classic RK4 at a fixed step.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <cmath>
+#include <stdexcept>
+
+#include "nsforce/environment.hpp"
+#include "nsforce/planar_robot.hpp"
+#include "nsforce/types.hpp"
+
+namespace nsforce {
+
+/// `H(q) qdd + C(q, qd) qd + g(q) = tau + tau_E(q, qd)`, integrated by classic fourth-order
+/// Runge-Kutta at a fixed step `dt` (s) with `tau` held over the step and the contacts evaluated in
+/// every stage. The plant owns copies of its robot and environment (the controller may use another
+/// model). step() is noexcept and allocation-free.
+template <int N>
+class Plant {
+ public:
+  using Vector = VectorN<N>;
+
+  Plant(const PlanarRobot<N>& robot, const Environment& environment, double dt)
+      : robot_(robot),
+        environment_(environment),
+        dt_(dt),
+        forces_(environment.template make_forces<N>()) {
+    detail::require(std::isfinite(dt) && dt > 0.0, "dt", -1, "positive and finite", dt);
+  }
+
+  const PlanarRobot<N>& robot() const noexcept { return robot_; }
+  const Environment& environment() const noexcept { return environment_; }
+  double dt() const noexcept { return dt_; }
+
+  /// qdd = H^-1 (tau - C qd - g + tau_E) at (q, qd). False if H cannot be factorised.
+  bool acceleration(const Vector& q, const Vector& qd, const Vector& tau, Vector& qdd) noexcept {
+    robot_.compute(q, qd, data_);
+    environment_.evaluate(robot_, data_, forces_);
+    factor_.compute(data_.mass_matrix);
+    if (factor_.info() != Eigen::Success) return false;
+    qdd = tau + forces_.joint_torque - data_.gravity_torque;
+    qdd.noalias() -= data_.coriolis_matrix * qd;
+    factor_.solveInPlace(qdd);
+    return qdd.allFinite();
+  }
+
+  /// One RK4 step in place. Returns Status::ok, or Status::factorization_failed (state left as the
+  /// non-finite result, for the caller to detect divergence) when a stage fails.
+  Status step(Vector& q, Vector& qd, const Vector& tau) noexcept {
+    const double h = dt_;
+    Vector k1q = qd;
+    Vector k1v;
+    bool ok = acceleration(q, qd, tau, k1v);
+    Vector k2q = qd + 0.5 * h * k1v;
+    Vector k2v;
+    ok = acceleration(q + 0.5 * h * k1q, k2q, tau, k2v) && ok;
+    Vector k3q = qd + 0.5 * h * k2v;
+    Vector k3v;
+    ok = acceleration(q + 0.5 * h * k2q, k3q, tau, k3v) && ok;
+    Vector k4q = qd + h * k3v;
+    Vector k4v;
+    ok = acceleration(q + h * k3q, k4q, tau, k4v) && ok;
+    q += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
+    qd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    return ok && q.allFinite() && qd.allFinite() ? Status::ok : Status::factorization_failed;
+  }
+
+  /// The contact forces at (q, qd) (what a sensor would read at that state).
+  const ContactForces<N>& contacts(const Vector& q, const Vector& qd) noexcept {
+    robot_.compute_kinematics(q, qd, data_);
+    environment_.evaluate(robot_, data_, forces_);
+    return forces_;
+  }
+
+ private:
+  PlanarRobot<N> robot_;
+  Environment environment_;
+  double dt_;
+  RobotData<N> data_{};
+  ContactForces<N> forces_;
+  Eigen::LLT<MatrixNN<N>> factor_{};
+};
+
+}  // namespace nsforce
