@@ -61,7 +61,8 @@ if(NSFORCE_BUILD_PYTHON)
   find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
   find_package(pybind11 CONFIG REQUIRED)
   file(GLOB NSFORCE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
-  pybind11_add_module(_core ${NSFORCE_BINDING_SOURCES})
+  # NO_EXTRAS: no LTO (it doubles the build time of these template-heavy sources for no gain).
+  pybind11_add_module(_core NO_EXTRAS ${NSFORCE_BINDING_SOURCES})
   target_link_libraries(_core PRIVATE nsforce::nsforce)
   target_compile_definitions(_core PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
   nsforce_strict_warnings(_core)
@@ -70,6 +71,7 @@ endif()
 
 # --- C++ checks and benchmarks. -------------------------------------------------------------------
 if(NSFORCE_BUILD_TESTS)
+  enable_testing()
   add_subdirectory(tests/cpp)
 endif()
 if(NSFORCE_BUILD_BENCHMARKS)

@@ -39,5 +39,8 @@ inline std::uint32_t to_int(Status status) { return static_cast<std::uint32_t>(s
 
 void bind_robot(py::module_& module);
 void bind_decomposition(py::module_& module);
+void bind_controller(py::module_& module);
+void bind_environment(py::module_& module);
+void bind_simulation(py::module_& module);
 
 }  // namespace nsforce::bindings

@@ -10,4 +10,7 @@ PYBIND11_MODULE(_core, module) {
   module.attr("MAX_JOINTS") = nsforce::bindings::kMaxJoints;
   nsforce::bindings::bind_robot(module);
   nsforce::bindings::bind_decomposition(module);
+  nsforce::bindings::bind_controller(module);
+  nsforce::bindings::bind_environment(module);
+  nsforce::bindings::bind_simulation(module);
 }

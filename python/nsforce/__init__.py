@@ -8,13 +8,57 @@ its own dynamics. The numeric core is header-only C++17 (Eigen), bound as ``nsfo
 from __future__ import annotations
 
 from nsforce._core import __version__
+from nsforce.control import (
+    ControlCommand,
+    Controller,
+    ControllerGains,
+    SecondaryTask,
+    TaskReference,
+    manipulability,
+    manipulability_gradient,
+    torque_cost_gradient,
+)
+from nsforce.environment import Contacts, Environment, Obstacle, Plant, Wall
 from nsforce.robot import Decomposition, PlanarRobot, decompose
+from nsforce.scenarios import (
+    InitialPoseError,
+    InitialPoseSettings,
+    Path,
+    Scenario,
+    StiffContactWarning,
+    load_scenario,
+    paper_scenario,
+)
+from nsforce.simulate import SimulationResult, load_result, simulate
 from nsforce.status import Status
 
 __all__ = [
+    "Contacts",
+    "ControlCommand",
+    "Controller",
+    "ControllerGains",
     "Decomposition",
+    "Environment",
+    "InitialPoseError",
+    "InitialPoseSettings",
+    "Obstacle",
+    "Path",
     "PlanarRobot",
+    "Plant",
+    "Scenario",
+    "SecondaryTask",
+    "SimulationResult",
     "Status",
+    "StiffContactWarning",
+    "TaskReference",
+    "Wall",
     "__version__",
     "decompose",
+    "load_result",
+    "load_scenario",
+    "manipulability",
+    "manipulability_gradient",
+    "paper_scenario",
+    "simulate",
+    "torque_cost_gradient",
 ]

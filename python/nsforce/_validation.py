@@ -13,7 +13,11 @@ FloatArray = NDArray[np.float64]
 
 
 def _describe(value: Any) -> str:
-    text = np.array2string(np.asarray(value), precision=6, threshold=20) if _is_array(value) else repr(value)
+    text = (
+        np.array2string(np.asarray(value), precision=6, threshold=20)
+        if _is_array(value)
+        else repr(value)
+    )
     return text if len(text) < 200 else text[:197] + "..."
 
 
@@ -45,11 +49,11 @@ def as_array(
         raise TypeError(
             f"{name} must be a real numeric array of shape {tuple(shape)}, got dtype {raw.dtype}"
         )
-    array = np.ascontiguousarray(raw, dtype=np.float64)
-    if array.shape != tuple(shape):
+    if raw.shape != tuple(shape):
         raise ValueError(
-            f"{name} must have shape {tuple(shape)}, got shape {array.shape}: {_describe(value)}"
+            f"{name} must have shape {tuple(shape)}, got shape {raw.shape}: {_describe(value)}"
         )
+    array = np.ascontiguousarray(raw, dtype=np.float64)
     if finite and not np.all(np.isfinite(array)):
         bad = np.flatnonzero(~np.isfinite(array))
         raise ValueError(

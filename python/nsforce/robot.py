@@ -1,4 +1,4 @@
-"""The planar redundant arm model (``nsforce.PlanarRobot``) and the decomposition (``decompose``)."""
+"""The planar redundant arm (``nsforce.PlanarRobot``) and its decomposition (``decompose``)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nsforce import _core
-from nsforce._validation import FloatArray, as_array, vector_length
+from nsforce._validation import FloatArray, as_array, as_float, vector_length
 from nsforce.status import Status
 
 InverseName = Literal["dynamically_consistent", "moore_penrose"]
@@ -160,9 +160,7 @@ class PlanarRobot:
             raise TypeError(f"link must be an integer, got {link!r}")
         if not 0 <= int(link) < self._n:
             raise ValueError(f"link must be in [0, {self._n}), got {link}")
-        distance_value = float(distance)
-        if not np.isfinite(distance_value):
-            raise ValueError(f"distance must be finite, got {distance!r}")
+        distance_value = as_float("distance", distance)
         return self._core.point_jacobian(self._q(q), int(link), distance_value)
 
     def jacobian(self, q: ArrayLike) -> FloatArray:

@@ -8,7 +8,8 @@ import enum
 class Status(enum.IntFlag):
     """Bit set of what happened in a real-time call.
 
-    ``OK`` (0) means nothing to report. The bits combine: ``Status.NEAR_SINGULAR | Status.SATURATED``.
+    ``OK`` (0) means nothing to report. The bits combine:
+    ``Status.NEAR_SINGULAR | Status.SATURATED``.
     """
 
     OK = 0

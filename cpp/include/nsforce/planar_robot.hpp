@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "nsforce/types.hpp"
 
@@ -111,8 +112,8 @@ class PlanarRobot {
 
   /// The paper's robot (design section 4): 4 links of 0.25 m, masses (1.0, 0.8, 0.6, 0.5) kg,
   /// uniform rods, no gravity (the arm moves in a horizontal plane).
+  template <int Joints = N, typename = std::enable_if_t<Joints == 4>>
   static PlanarRobot paper() {
-    static_assert(N == 4, "PlanarRobot<N>::paper() exists for N = 4 only");
     Vector lengths = Vector::Constant(0.25);
     Vector masses;
     masses << 1.0, 0.8, 0.6, 0.5;

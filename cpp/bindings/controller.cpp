@@ -1,0 +1,133 @@
+// Bindings of the controller (controller.hpp) and the secondary task (objectives.hpp).
+#include "bindings.hpp"
+
+namespace nsforce::bindings {
+
+namespace {
+
+template <int N>
+void bind_controller_n(py::module_& module) {
+  using Ctrl = Controller<N>;
+  using Command = ControlCommand<N>;
+  using Vector = VectorN<N>;
+  py::class_<Command>(module, suffixed("ControlCommand", N).c_str(),
+                      "Result of one controller step: torque (n,) N m and status bits.")
+      .def_readonly("torque", &Command::torque)
+      .def_property_readonly("status",
+                             [](const Command& c) { return static_cast<std::uint32_t>(c.status); })
+      .def_readonly("task_acceleration", &Command::task_acceleration)
+      .def_readonly("null_space_velocity", &Command::null_space_velocity)
+      .def_readonly("null_space_acceleration", &Command::null_space_acceleration)
+      .def_readonly("null_space_error", &Command::null_space_error)
+      .def_readonly("task_conditioning", &Command::task_conditioning)
+      .def_readonly("manipulability", &Command::manipulability);
+
+  py::class_<Ctrl>(module, suffixed("Controller", N).c_str(),
+                   "The paper's controller (compiled). Use nsforce.Controller.")
+      .def(py::init([](const PlanarRobot<N>& robot, const ControllerGains& gains,
+                       const SecondaryTask& secondary, InverseType inverse, NullSpaceLaw law,
+                       double control_period, const Vector& posture, double posture_stiffness,
+                       double posture_damping, double singularity_warning) {
+             ControllerOptions<N> options;
+             options.inverse = inverse;
+             options.null_space_law = law;
+             options.control_period = control_period;
+             options.posture = posture;
+             options.posture_stiffness = posture_stiffness;
+             options.posture_damping = posture_damping;
+             options.singularity_warning = singularity_warning;
+             return Ctrl(robot, gains, secondary, options);
+           }),
+           py::arg("robot"), py::arg("gains"), py::arg("secondary"), py::arg("inverse"),
+           py::arg("null_space_law"), py::arg("control_period"), py::arg("posture"),
+           py::arg("posture_stiffness"), py::arg("posture_damping"),
+           py::arg("singularity_warning"))
+      .def("step", &Ctrl::step, py::arg("q"), py::arg("dq"), py::arg("reference"),
+           py::arg("measured_force"), py::return_value_policy::copy)
+      .def("step_torque",
+           [](Ctrl& c, const Vector& q, const Vector& dq, const TaskReference& reference,
+              const Vector2& force) {
+             const Command& command = c.step(q, dq, reference, force);
+             return py::make_tuple(command.torque, static_cast<std::uint32_t>(command.status));
+           },
+           py::arg("q"), py::arg("dq"), py::arg("reference"), py::arg("measured_force"))
+      .def("set_gains",
+           [](Ctrl& c, const ControllerGains& gains) {
+             return static_cast<std::uint32_t>(c.set_gains(gains));
+           },
+           py::arg("gains"))
+      .def("reset", &Ctrl::reset)
+      .def_property_readonly("gains", &Ctrl::gains)
+      .def_property_readonly("secondary", &Ctrl::secondary)
+      .def_property_readonly("robot", &Ctrl::robot)
+      .def("desired_null_space_velocity", &Ctrl::desired_null_space_velocity, py::arg("q"))
+      .def("desired_null_space_acceleration", &Ctrl::desired_null_space_acceleration, py::arg("q"),
+           py::arg("dq"));
+
+  module.def("torque_cost_gradient", &torque_cost_gradient<N>, py::arg("robot"), py::arg("q"),
+             py::arg("force"));
+  module.def("torque_cost", &torque_cost<N>, py::arg("robot"), py::arg("q"), py::arg("force"));
+  module.def("manipulability", &manipulability<N>, py::arg("robot"), py::arg("q"));
+  module.def("manipulability_gradient", &manipulability_gradient<N>, py::arg("robot"),
+             py::arg("q"));
+}
+
+}  // namespace
+
+void bind_controller(py::module_& module) {
+  py::enum_<InverseType>(module, "InverseType")
+      .value("dynamically_consistent", InverseType::dynamically_consistent)
+      .value("moore_penrose", InverseType::moore_penrose);
+  py::enum_<NullSpaceLaw>(module, "NullSpaceLaw")
+      .value("velocity", NullSpaceLaw::velocity)
+      .value("posture", NullSpaceLaw::posture)
+      .value("none", NullSpaceLaw::none);
+  py::class_<ControllerGains>(module, "ControllerGains", "Task gains (2x2) and kn (compiled).")
+      .def(py::init([](const Matrix2& kp, const Matrix2& kv, const Matrix2& kf, double kn) {
+             ControllerGains gains;
+             gains.kp = kp;
+             gains.kv = kv;
+             gains.kf = kf;
+             gains.kn = kn;
+             return gains;
+           }),
+           py::arg("kp"), py::arg("kv"), py::arg("kf"), py::arg("kn"))
+      .def_readonly("kp", &ControllerGains::kp)
+      .def_readonly("kv", &ControllerGains::kv)
+      .def_readonly("kf", &ControllerGains::kf)
+      .def_readonly("kn", &ControllerGains::kn);
+  module.def("gains_problem", [](const ControllerGains& gains) -> py::object {
+    const char* problem = detail::gains_problem(gains);
+    if (problem == nullptr) return py::none();
+    return py::str(problem);
+  });
+  py::class_<SecondaryTask>(module, "SecondaryTask", "Secondary-task weights (compiled).")
+      .def(py::init([](double w_tau, double w_man, double k_o, const Vector2& force) {
+             SecondaryTask task;
+             task.torque_weight = w_tau;
+             task.manipulability_weight = w_man;
+             task.step = k_o;
+             task.force = force;
+             task.validate();
+             return task;
+           }),
+           py::arg("w_tau"), py::arg("w_man"), py::arg("k_o"), py::arg("force"))
+      .def_readonly("w_tau", &SecondaryTask::torque_weight)
+      .def_readonly("w_man", &SecondaryTask::manipulability_weight)
+      .def_readonly("k_o", &SecondaryTask::step)
+      .def_readonly("force", &SecondaryTask::force);
+  py::class_<TaskReference>(module, "TaskReference", "Task reference at one instant (compiled).")
+      .def(py::init([](const Vector2& position, const Vector2& velocity,
+                       const Vector2& acceleration, const Vector2& force) {
+             return TaskReference{position, velocity, acceleration, force};
+           }),
+           py::arg("position"), py::arg("velocity"), py::arg("acceleration"), py::arg("force"))
+      .def_readwrite("position", &TaskReference::position)
+      .def_readwrite("velocity", &TaskReference::velocity)
+      .def_readwrite("acceleration", &TaskReference::acceleration)
+      .def_readwrite("force", &TaskReference::force);
+  for_each_joint_count(
+      [&module](auto joints) { bind_controller_n<decltype(joints)::value>(module); });
+}
+
+}  // namespace nsforce::bindings

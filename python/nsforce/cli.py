@@ -1,0 +1,377 @@
+"""The ``nsforce`` command line: run the paper's experiment, compare variants.
+
+::
+
+    nsforce run paper [--out DIR] [--no-animation]     the paper's experiment (Figs. 2-5)
+    nsforce run FILE.toml [--out DIR] [--no-animation] a scenario file
+    nsforce compare [--out DIR]                        the variants side by side
+    nsforce sweep ... / nsforce bench ...              not implemented yet
+
+Exit codes: 0 success; 1 the run (``nsforce run``) diverged (its outputs are still written); 2 a
+usage error, an unreadable or invalid scenario, a command not implemented yet.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path as FilePath
+from typing import TYPE_CHECKING, Any, TextIO
+
+if TYPE_CHECKING:
+    from nsforce.scenarios import Scenario
+    from nsforce.simulate import SimulationResult
+
+PROG = "nsforce"
+DEFAULT_RUN_OUT = "./nsforce-paper"
+DEFAULT_COMPARE_OUT = "./nsforce-compare"
+EXIT_OK = 0
+EXIT_DIVERGED = 1
+EXIT_USAGE = 2
+
+
+class CliError(Exception):
+    """A user error: printed as ``nsforce: error: <message>``, exit code 2."""
+
+
+# ---- the variants of ``nsforce compare`` ----
+@dataclass(frozen=True)
+class Variant:
+    """One variant of the paper's experiment: a name and the keywords of ``paper_scenario``."""
+
+    name: str
+    label: str
+    options: dict[str, Any] = field(default_factory=dict)
+
+    def key(self) -> tuple[tuple[str, Any], ...]:
+        """The options as a hashable key (variants with equal options share one simulation)."""
+        return tuple(sorted(self.options.items()))
+
+
+VARIANTS: tuple[Variant, ...] = (
+    Variant("paper", "dynamically consistent, obstacle (paper)"),
+    Variant("no_obstacle", "dynamically consistent, no obstacle", {"obstacle": False}),
+    Variant("moore_penrose", "Moore-Penrose, obstacle", {"inverse": "moore_penrose"}),
+    Variant(
+        "moore_penrose_no_obstacle",
+        "Moore-Penrose, no obstacle",
+        {"inverse": "moore_penrose", "obstacle": False},
+    ),
+    Variant("kn_1", "$k_n$ = 1 /s", {"kn": 1.0}),
+    Variant("kn_5", "$k_n$ = 5 /s", {"kn": 5.0}),
+    Variant("kn_20", "$k_n$ = 20 /s", {"kn": 20.0}),
+    Variant("law_posture", "posture law", {"null_space_law": "posture"}),
+    Variant("law_none", "no null-space law", {"null_space_law": "none"}),
+)
+"""Variants of ``nsforce compare`` (design section 4), all with the paper's defaults otherwise."""
+
+COMPARISON_FIGURES: dict[str, tuple[str, tuple[str, ...]]] = {
+    "compare_inverse.png": (
+        "Dynamically consistent vs Moore-Penrose projection",
+        ("paper", "moore_penrose", "no_obstacle", "moore_penrose_no_obstacle"),
+    ),
+    "compare_kn.png": ("Null-space damping $k_n$ (with obstacle)", ("kn_1", "kn_5", "kn_20")),
+    "compare_obstacle.png": ("With and without the obstacle", ("paper", "no_obstacle")),
+    "compare_null_space_law.png": (
+        "Null-space law (with obstacle)",
+        ("paper", "law_posture", "law_none"),
+    ),
+}
+"""Comparison figures: file name -> (title, variant names overlaid)."""
+
+_LABEL_OVERRIDES: dict[str, dict[str, str]] = {
+    "compare_inverse.png": {
+        "paper": "dynamically consistent",
+        "moore_penrose": "Moore-Penrose",
+        "no_obstacle": "dynamically consistent, no obstacle",
+        "moore_penrose_no_obstacle": "Moore-Penrose, no obstacle",
+    },
+    "compare_obstacle.png": {"paper": "with obstacle", "no_obstacle": "without obstacle"},
+    "compare_null_space_law.png": {"paper": "velocity law (eq. 17)"},
+}
+_DASHED = {"linestyle": "--"}
+_STYLE_OVERRIDES: dict[str, dict[str, dict[str, Any]]] = {
+    "compare_inverse.png": {
+        "paper": {"color": "tab:blue"},
+        "moore_penrose": {"color": "tab:red"},
+        "no_obstacle": {"color": "tab:blue", **_DASHED},
+        "moore_penrose_no_obstacle": {"color": "tab:red", **_DASHED},
+    },
+}
+
+
+# ---- output helpers ----
+def _format_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "nan"
+        return f"{value:.4g}"
+    return str(value)
+
+
+def metrics_table(metrics: dict[str, Any]) -> str:
+    """A two-column plain-text table of one run's metrics."""
+    width = max(len(name) for name in metrics)
+    lines = [f"{'metric':<{width}}  value", f"{'-' * width}  -----"]
+    lines += [f"{name:<{width}}  {_format_value(value)}" for name, value in metrics.items()]
+    return "\n".join(lines)
+
+
+def markdown_table(rows: Sequence[dict[str, Any]], columns: Sequence[str]) -> str:
+    """A markdown table of ``rows`` (numbers to 4 significant digits), padded to align."""
+    cells = [[_format_value(row[column]) for column in columns] for row in rows]
+    widths = [
+        max(len(column), *(len(line[i]) for line in cells)) for i, column in enumerate(columns)
+    ]
+
+    def render(values: Sequence[str]) -> str:
+        return "| " + " | ".join(f"{v:<{w}}" for v, w in zip(values, widths, strict=True)) + " |"
+
+    separator = "|" + "|".join("-" * (w + 2) for w in widths) + "|"
+    return "\n".join([render(columns), separator, *(render(line) for line in cells)])
+
+
+def _json_ready(value: Any) -> Any:
+    """Metrics as strict JSON values (a non-finite float becomes ``null``)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _write_metrics_json(metrics: dict[str, Any], path: FilePath) -> None:
+    data = {name: _json_ready(value) for name, value in metrics.items()}
+    path.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+
+
+def _progress(items: Sequence[Variant], stream: TextIO) -> Iterator[Variant]:
+    """Iterate with a tqdm progress bar on ``stream`` (off when it is not a terminal)."""
+    try:
+        from tqdm import tqdm
+    except ImportError:  # pragma: no cover - tqdm is a dependency
+        yield from items
+        return
+    with tqdm(items, desc="variants", unit="run", file=stream, disable=None) as bar:
+        for item in bar:
+            bar.set_postfix_str(item.name)
+            yield item
+
+
+# ---- scenario loading ----
+def _load(spec: str) -> Scenario:
+    """The scenario ``paper`` or a TOML file; user errors become :class:`CliError`."""
+    import nsforce as nf
+
+    if spec == "paper":
+        return nf.paper_scenario()
+    path = FilePath(spec)
+    if not path.is_file():
+        what = "is a directory" if path.is_dir() else "does not exist"
+        raise CliError(f"scenario file '{spec}' {what} (give 'paper' or a TOML file)")
+    try:
+        return nf.load_scenario(path)
+    except (TypeError, ValueError) as error:
+        raise CliError(f"{spec}: {error}") from error
+
+
+def _simulate(scenario: Scenario) -> SimulationResult:
+    import nsforce as nf
+
+    return nf.simulate(scenario)
+
+
+# ---- commands ----
+def _run(args: argparse.Namespace) -> int:
+    from nsforce import plotting
+
+    scenario = _load(args.scenario)
+    out = FilePath(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    result = _simulate(scenario)
+    metrics = result.metrics()
+    written = plotting.save_paper_figures(result, scenario, out)
+    result.save(out / "log.npz")
+    _write_metrics_json(metrics, out / "metrics.json")
+    scenario.to_toml(out / "scenario.toml")
+    written += [out / "log.npz", out / "metrics.json", out / "scenario.toml"]
+    if not args.no_animation:
+        written.append(plotting.animate(result, scenario, out / "animation.gif"))
+    print(f"nsforce run {args.scenario}: status {result.status}, {len(result.t)} samples")
+    print(metrics_table(metrics))
+    print(f"wrote {len(written)} files to {out}")
+    if result.status != "ok":
+        end = float(result.t[-1]) if len(result.t) else 0.0
+        print(f"{PROG}: warning: the run diverged at t = {end:.4g} s", file=sys.stderr)
+        return EXIT_DIVERGED
+    return EXIT_OK
+
+
+def run_variants(
+    variants: Iterable[Variant] = VARIANTS,
+    *,
+    progress: Callable[[Sequence[Variant]], Iterable[Variant]] | None = None,
+) -> dict[str, SimulationResult]:
+    """Simulate each variant (variants with equal options share one run), by name."""
+    import nsforce as nf
+
+    variants = tuple(variants)
+    iterate = progress(variants) if progress is not None else variants
+    cache: dict[tuple[tuple[str, Any], ...], SimulationResult] = {}
+    results: dict[str, SimulationResult] = {}
+    for variant in iterate:
+        key = variant.key()
+        if key not in cache:
+            cache[key] = nf.simulate(nf.paper_scenario(**variant.options))
+        results[variant.name] = cache[key]
+    return results
+
+
+def _compare(args: argparse.Namespace) -> int:
+    from nsforce import plotting
+    from nsforce.simulate import METRIC_NAMES
+
+    out = FilePath(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    results = run_variants(progress=lambda items: _progress(items, sys.stderr))
+    columns = ("variant", *METRIC_NAMES)
+    rows = [{"variant": name, **result.metrics()} for name, result in results.items()]
+    with (out / "metrics.csv").open("w", newline="", encoding="utf-8") as stream:
+        writer = csv.DictWriter(stream, fieldnames=columns, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+    table = markdown_table(rows, columns)
+    (out / "metrics.md").write_text(table + "\n", encoding="utf-8")
+    labels = {variant.name: variant.label for variant in VARIANTS}
+    for file_name, (title, names) in COMPARISON_FIGURES.items():
+        overrides = _LABEL_OVERRIDES.get(file_name, {})
+        styles = _STYLE_OVERRIDES.get(file_name, {})
+        selected = {overrides.get(name, labels[name]): results[name] for name in names}
+        figure = plotting.plot_comparison(
+            selected,
+            title=title,
+            styles={overrides.get(name, labels[name]): styles.get(name, {}) for name in names},
+        )
+        plotting.save_figure(figure, out / file_name)
+    print(table)
+    diverged = [name for name, result in results.items() if result.status != "ok"]
+    if diverged:
+        print(f"{PROG}: warning: diverged: {', '.join(diverged)}", file=sys.stderr)
+    print(f"wrote {3 + len(COMPARISON_FIGURES)} files to {out}")
+    return EXIT_OK
+
+
+def _not_implemented(args: argparse.Namespace) -> int:
+    print(
+        f"{PROG}: error: '{PROG} {args.command}' is not implemented yet",
+        file=sys.stderr,
+    )
+    return EXIT_USAGE
+
+
+_STUBS = ("sweep", "bench")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``nsforce`` command."""
+    import nsforce as nf
+
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description=(
+            "Force control of a redundant planar arm along a wall, with an unknown obstacle "
+            "(Nemec and Zlajpah): run the paper's experiment and compare variants."
+        ),
+        epilog=(
+            "exit codes: 0 success, 1 the run diverged (outputs still written), "
+            "2 usage or scenario error"
+        ),
+    )
+    parser.add_argument("--version", action="version", version=f"{PROG} {nf.__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    run = commands.add_parser(
+        "run",
+        help="run the paper's experiment or a scenario file",
+        description=(
+            "Simulate one scenario and write fig2_tcp_error.png, fig3_tcp_force.png, "
+            "fig4_obstacle_force.png, fig5_poses.png, log.npz, metrics.json, scenario.toml "
+            "and animation.gif; print the metrics."
+        ),
+    )
+    run.add_argument("scenario", metavar="SCENARIO", help="'paper' or a scenario TOML file")
+    run.add_argument(
+        "--out",
+        default=DEFAULT_RUN_OUT,
+        metavar="DIR",
+        help=f"output directory ({DEFAULT_RUN_OUT})",
+    )
+    run.add_argument(
+        "--no-animation", action="store_true", help="do not write animation.gif (faster)"
+    )
+    run.set_defaults(handler=_run)
+
+    compare = commands.add_parser(
+        "compare",
+        help="run the variants side by side",
+        description=(
+            "Simulate the variants ("
+            + ", ".join(variant.name for variant in VARIANTS)
+            + ") and write metrics.csv, metrics.md and the figures "
+            + ", ".join(COMPARISON_FIGURES)
+            + "; print the table."
+        ),
+    )
+    compare.add_argument(
+        "--out",
+        default=DEFAULT_COMPARE_OUT,
+        metavar="DIR",
+        help=f"output directory ({DEFAULT_COMPARE_OUT})",
+    )
+    compare.set_defaults(handler=_compare)
+
+    for name, text in (
+        ("sweep", "run a parameter sweep (not implemented yet)"),
+        ("bench", "run the benchmarks (not implemented yet)"),
+    ):
+        stub = commands.add_parser(name, help=text, description=text, add_help=True)
+        stub.set_defaults(handler=_not_implemented)
+    return parser
+
+
+def _exit_code(error: SystemExit) -> int:
+    code = error.code
+    if code is None:
+        return EXIT_OK
+    return code if isinstance(code, int) else EXIT_USAGE
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``nsforce`` command with ``argv`` (default ``sys.argv[1:]``); return the exit code.
+
+    Never raises for user errors: they are printed as ``nsforce: error: <message>`` on stderr
+    with exit code 2 (``--help`` and ``--version`` return 0).
+    """
+    parser = build_parser()
+    try:
+        args, extra = parser.parse_known_args(argv)
+        if extra and args.command not in _STUBS:
+            parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    except SystemExit as error:
+        return _exit_code(error)
+    try:
+        return int(args.handler(args))
+    except CliError as error:
+        message = str(error)
+    except (ValueError, OSError) as error:
+        message = str(error) or type(error).__name__
+    print(f"{PROG}: error: {message}", file=sys.stderr)
+    return EXIT_USAGE
+
+
+__all__ = ["COMPARISON_FIGURES", "VARIANTS", "CliError", "Variant", "main", "run_variants"]

@@ -1,0 +1,400 @@
+"""The paper's controller from Python: gains, secondary task, references and ``Controller``."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from nsforce import _core
+from nsforce._validation import FloatArray, as_array, as_float
+from nsforce.robot import INVERSES, PlanarRobot, check_inverse
+from nsforce.status import Status
+
+NullSpaceLawName = Literal["velocity", "posture", "none"]
+NULL_SPACE_LAWS: tuple[str, ...] = ("velocity", "posture", "none")
+
+
+def _gain_matrix(name: str, value: ArrayLike) -> FloatArray:
+    """A 2x2 gain from a 2x2 array, a diagonal of length 2, or a scalar (isotropic)."""
+    raw = np.asarray(value)
+    if raw.ndim == 0:
+        return as_float(name, value) * np.eye(2)
+    if raw.shape == (2,):
+        return np.diag(as_array(name, value, (2,)))
+    return as_array(name, value, (2, 2))
+
+
+def _check_gain(name: str, matrix: FloatArray, *, definite: bool) -> None:
+    if not np.allclose(matrix, matrix.T, rtol=0.0, atol=1e-12 * (1.0 + np.abs(matrix).max())):
+        raise ValueError(f"gains.{name} must be symmetric, got {matrix.tolist()}")
+    eigenvalues = np.linalg.eigvalsh(matrix)
+    if definite and not eigenvalues.min() > 0.0:
+        raise ValueError(
+            f"gains.{name} must be positive definite, got {matrix.tolist()} "
+            f"(eigenvalues {eigenvalues.tolist()})"
+        )
+    if not definite and eigenvalues.min() < -1e-12 * (1.0 + np.abs(matrix).max()):
+        raise ValueError(
+            f"gains.{name} must be positive semi-definite, got {matrix.tolist()} "
+            f"(eigenvalues {eigenvalues.tolist()})"
+        )
+
+
+@dataclass(frozen=True)
+class ControllerGains:
+    """Task-space gains of eq. (16) and the null-space damping of eq. (17).
+
+    Parameters
+    ----------
+    kp : array_like, (2, 2) or (2,) or scalar
+        Position gain ``Kp`` (1/s^2), symmetric positive semi-definite. Default ``diag(2500, 0)``:
+        position control along the wall only.
+    kv : array_like
+        Velocity gain ``Kv`` (1/s), symmetric positive definite. Default ``diag(100, 120)``.
+    kf : array_like
+        Force gain ``Kf`` (m / (N s^2)), symmetric positive semi-definite. Default ``diag(0, 1)``:
+        force control normal to the wall.
+    kn : float
+        Null-space damping ``kn >= 0`` (1/s). Low values make the arm yield to obstacles.
+    """
+
+    kp: Any = field(default_factory=lambda: np.diag([2500.0, 0.0]))
+    kv: Any = field(default_factory=lambda: np.diag([100.0, 120.0]))
+    kf: Any = field(default_factory=lambda: np.diag([0.0, 1.0]))
+    kn: float = 5.0
+
+    def __post_init__(self) -> None:
+        kp = _gain_matrix("gains.kp", self.kp)
+        kv = _gain_matrix("gains.kv", self.kv)
+        kf = _gain_matrix("gains.kf", self.kf)
+        _check_gain("kp", kp, definite=False)
+        _check_gain("kv", kv, definite=True)
+        _check_gain("kf", kf, definite=False)
+        kn = as_float("gains.kn", self.kn, minimum=0.0)
+        for name, matrix in (("kp", kp), ("kv", kv), ("kf", kf)):
+            matrix.setflags(write=False)
+            object.__setattr__(self, name, matrix)
+        object.__setattr__(self, "kn", kn)
+
+    def _to_core(self) -> Any:
+        return _core.ControllerGains(self.kp, self.kv, self.kf, self.kn)
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, ControllerGains):
+            return NotImplemented
+        return (
+            all(np.array_equal(getattr(self, n), getattr(other, n)) for n in ("kp", "kv", "kf"))
+            and self.kn == other.kn
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+@dataclass(frozen=True)
+class SecondaryTask:
+    """Secondary task of paper section VI: ``psi = -w_tau grad p + w_man grad w``.
+
+    Parameters
+    ----------
+    w_tau : float
+        Weight of the joint-torque cost ``p = |J^T F_d|^2``.
+    w_man : float
+        Weight of the manipulability ``w = sqrt(det(J J^T))``.
+    k_o : float
+        Optimisation step of ``phid = k_o Nbar H^-1 psi`` (eq. 27).
+    force : array_like, shape (2,)
+        The TCP force of the torque cost (N); the scenario sets it to ``F_d``.
+    """
+
+    w_tau: float = 1.0
+    w_man: float = 1000.0
+    k_o: float = 0.002
+    force: Any = (0.0, 10.0)
+
+    def __post_init__(self) -> None:
+        for name in ("w_tau", "w_man", "k_o"):
+            object.__setattr__(
+                self, name, as_float(f"secondary.{name}", getattr(self, name), minimum=0.0)
+            )
+        force = as_array("secondary.force", self.force, (2,))
+        force.setflags(write=False)
+        object.__setattr__(self, "force", force)
+
+    def _to_core(self) -> Any:
+        return _core.SecondaryTask(self.w_tau, self.w_man, self.k_o, self.force)
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, SecondaryTask):
+            return NotImplemented
+        return (self.w_tau, self.w_man, self.k_o) == (
+            other.w_tau,
+            other.w_man,
+            other.k_o,
+        ) and np.array_equal(self.force, other.force)
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+class TaskReference:
+    """Desired TCP position (m), velocity (m/s), acceleration (m/s^2) and force ``F_d`` (N).
+
+    Non-finite values are accepted here on purpose: the controller flags them as
+    ``Status.INVALID_INPUT`` and returns its safe torque.
+    """
+
+    __slots__ = ("_core",)
+
+    def __init__(
+        self,
+        position: ArrayLike,
+        velocity: ArrayLike = (0.0, 0.0),
+        acceleration: ArrayLike = (0.0, 0.0),
+        force: ArrayLike = (0.0, 0.0),
+    ) -> None:
+        self._core = _core.TaskReference(
+            as_array("position", position, (2,), finite=False),
+            as_array("velocity", velocity, (2,), finite=False),
+            as_array("acceleration", acceleration, (2,), finite=False),
+            as_array("force", force, (2,), finite=False),
+        )
+
+    @property
+    def position(self) -> FloatArray:
+        """Desired TCP position (m), shape (2,)."""
+        return np.array(self._core.position)
+
+    @property
+    def velocity(self) -> FloatArray:
+        """Desired TCP velocity (m/s), shape (2,)."""
+        return np.array(self._core.velocity)
+
+    @property
+    def acceleration(self) -> FloatArray:
+        """Desired TCP acceleration (m/s^2), shape (2,)."""
+        return np.array(self._core.acceleration)
+
+    @property
+    def force(self) -> FloatArray:
+        """Desired TCP force on the environment (N), shape (2,)."""
+        return np.array(self._core.force)
+
+    def __repr__(self) -> str:
+        return (
+            f"TaskReference(position={self.position.tolist()}, velocity={self.velocity.tolist()}, "
+            f"acceleration={self.acceleration.tolist()}, force={self.force.tolist()})"
+        )
+
+
+class ControlCommand:
+    """What one controller step produced.
+
+    Attributes
+    ----------
+    torque : ndarray, shape (n,)
+        Joint torque (N m).
+    status : Status
+        What happened (``Status.OK`` when nothing is to report).
+    task_acceleration : ndarray, shape (2,)
+        ``xdd_c`` of eq. (16) (m/s^2).
+    null_space_velocity, null_space_acceleration, null_space_error : ndarray, shape (n,)
+        ``phid``, ``phidd`` and ``en_dot = Nbar (phid - qd)``.
+    task_conditioning : float
+        sigma_min / sigma_max of ``J H^-1 J^T``.
+    manipulability : float
+        ``w`` at the step's state (m^2).
+    """
+
+    __slots__ = (
+        "manipulability",
+        "null_space_acceleration",
+        "null_space_error",
+        "null_space_velocity",
+        "status",
+        "task_acceleration",
+        "task_conditioning",
+        "torque",
+    )
+
+    def __init__(self, core: Any) -> None:
+        self.torque: FloatArray = core.torque
+        self.status: Status = Status(core.status)
+        self.task_acceleration: FloatArray = core.task_acceleration
+        self.null_space_velocity: FloatArray = core.null_space_velocity
+        self.null_space_acceleration: FloatArray = core.null_space_acceleration
+        self.null_space_error: FloatArray = core.null_space_error
+        self.task_conditioning: float = float(core.task_conditioning)
+        self.manipulability: float = float(core.manipulability)
+
+    def __repr__(self) -> str:
+        return f"ControlCommand(torque={self.torque.tolist()}, status={self.status!r})"
+
+
+def _state(name: str, value: ArrayLike, n: int) -> FloatArray:
+    # Non-finite values reach the C++ step, which flags them (Status.INVALID_INPUT).
+    return as_array(name, value, (n,), finite=False)
+
+
+class Controller:
+    """The paper's force / impedance controller (eq. 11, 16, 17; design section 2).
+
+    Parameters
+    ----------
+    robot : PlanarRobot
+        The controller's model of the robot.
+    gains : ControllerGains
+    secondary : SecondaryTask
+    inverse : {"dynamically_consistent", "moore_penrose"}
+        The projection of the null-space part (the Moore-Penrose variant keeps the dynamically
+        consistent ``phid`` and ``phidd``).
+    null_space_law : {"velocity", "posture", "none"}
+        The paper's velocity controller (eq. 17), a joint-posture PD projected with ``Nbar^T``, or
+        nothing.
+    control_period : float
+        Sampling period (s).
+    posture : array_like, shape (n,), optional
+        Target of the posture law (rad); default zeros.
+    posture_stiffness, posture_damping : float
+        Gains of the posture law (N m/rad, N m s/rad).
+    singularity_warning : float
+        ``Status.NEAR_SINGULAR`` is raised when sigma_min / sigma_max of ``J H^-1 J^T`` falls
+        below it.
+    """
+
+    def __init__(
+        self,
+        robot: PlanarRobot,
+        gains: ControllerGains | None = None,
+        secondary: SecondaryTask | None = None,
+        inverse: str = "dynamically_consistent",
+        null_space_law: NullSpaceLawName = "velocity",
+        control_period: float = 1e-3,
+        *,
+        posture: ArrayLike | None = None,
+        posture_stiffness: float = 20.0,
+        posture_damping: float = 2.0,
+        singularity_warning: float = 1e-3,
+    ) -> None:
+        if not isinstance(robot, PlanarRobot):
+            raise TypeError(f"robot must be a nsforce.PlanarRobot, got {type(robot).__name__}")
+        gains = ControllerGains() if gains is None else gains
+        secondary = SecondaryTask() if secondary is None else secondary
+        if not isinstance(gains, ControllerGains):
+            raise TypeError(f"gains must be a ControllerGains, got {type(gains).__name__}")
+        if not isinstance(secondary, SecondaryTask):
+            raise TypeError(f"secondary must be a SecondaryTask, got {type(secondary).__name__}")
+        check_inverse(inverse)
+        if null_space_law not in NULL_SPACE_LAWS:
+            raise ValueError(
+                f"null_space_law must be one of {NULL_SPACE_LAWS}, got {null_space_law!r}"
+            )
+        n = robot.dof
+        posture_array = np.zeros(n) if posture is None else as_array("posture", posture, (n,))
+        self.robot = robot
+        self.gains = gains
+        self.secondary = secondary
+        self.inverse = inverse
+        self.null_space_law = null_space_law
+        self.control_period = as_float("control_period", control_period, minimum=0.0, strict=True)
+        self._n = n
+        self._core = getattr(_core, f"Controller{n}")(
+            robot._core,
+            gains._to_core(),
+            secondary._to_core(),
+            _core.InverseType.__members__[inverse],
+            _core.NullSpaceLaw.__members__[null_space_law],
+            self.control_period,
+            posture_array,
+            as_float("posture_stiffness", posture_stiffness, minimum=0.0),
+            as_float("posture_damping", posture_damping, minimum=0.0),
+            as_float("singularity_warning", singularity_warning, minimum=0.0),
+        )
+
+    def step(
+        self,
+        q: ArrayLike,
+        dq: ArrayLike,
+        reference: TaskReference,
+        measured_force: ArrayLike,
+    ) -> ControlCommand:
+        """One control step at the measured state.
+
+        Parameters
+        ----------
+        q, dq : array_like, shape (n,)
+            Joint angles (rad) and velocities (rad/s).
+        reference : TaskReference
+        measured_force : array_like, shape (2,)
+            ``F_E``, the force the TCP exerts on the environment (N).
+
+        Returns
+        -------
+        ControlCommand
+            ``.torque`` (n,) and ``.status``. Non-finite input gives the safe torque (zero) and
+            ``Status.INVALID_INPUT``.
+        """
+        if not isinstance(reference, TaskReference):
+            raise TypeError(
+                f"reference must be a nsforce.TaskReference, got {type(reference).__name__}"
+            )
+        command = self._core.step(
+            _state("q", q, self._n),
+            _state("dq", dq, self._n),
+            reference._core,
+            as_array("measured_force", measured_force, (2,), finite=False),
+        )
+        return ControlCommand(command)
+
+    def set_gains(self, gains: ControllerGains) -> Status:
+        """Replace the gains; invalid gains are refused (old ones kept) with INVALID_INPUT."""
+        if not isinstance(gains, ControllerGains):
+            raise TypeError(f"gains must be a ControllerGains, got {type(gains).__name__}")
+        status = Status(self._core.set_gains(gains._to_core()))
+        if status == Status.OK:
+            self.gains = gains
+        return status
+
+    def reset(self) -> None:
+        """Forget the history of previous steps."""
+        self._core.reset()
+
+    def desired_null_space_velocity(self, q: ArrayLike) -> FloatArray:
+        """``phid(q) = k_o Nbar H^-1 psi(q)`` (rad/s), shape (n,)."""
+        return self._core.desired_null_space_velocity(as_array("q", q, (self._n,)))
+
+    def desired_null_space_acceleration(self, q: ArrayLike, dq: ArrayLike) -> FloatArray:
+        """``phidd = (d phid / dq) dq`` (rad/s^2), shape (n,), exact."""
+        return self._core.desired_null_space_acceleration(
+            as_array("q", q, (self._n,)), as_array("dq", dq, (self._n,))
+        )
+
+
+def torque_cost_gradient(robot: PlanarRobot, q: ArrayLike, force: ArrayLike) -> FloatArray:
+    """Gradient of ``p = |J^T F|^2``: ``dp/dq_k = 2 (J^T F)^T (dJ/dq_k)^T F`` (eq. 25-26)."""
+    return _core.torque_cost_gradient(robot._core, robot._q(q), as_array("force", force, (2,)))
+
+
+def manipulability(robot: PlanarRobot, q: ArrayLike) -> float:
+    """Yoshikawa manipulability ``w = sqrt(det(J J^T))`` (m^2)."""
+    return float(_core.manipulability(robot._core, robot._q(q)))
+
+
+def manipulability_gradient(robot: PlanarRobot, q: ArrayLike) -> FloatArray:
+    """Gradient ``dw/dq_k = w tr(J+ dJ/dq_k)``; zero at a singularity."""
+    return _core.manipulability_gradient(robot._core, robot._q(q))
+
+
+__all__ = [
+    "INVERSES",
+    "NULL_SPACE_LAWS",
+    "ControlCommand",
+    "Controller",
+    "ControllerGains",
+    "SecondaryTask",
+    "TaskReference",
+    "manipulability",
+    "manipulability_gradient",
+    "torque_cost_gradient",
+]

@@ -1,0 +1,599 @@
+"""Figures of the paper (Figs. 2-5), comparisons of variants, and an animation of the arm.
+
+Every function draws with matplotlib's object-oriented API: figures are created as
+:class:`matplotlib.figure.Figure` with an Agg canvas, so no pyplot state is touched and no display
+is needed. matplotlib is imported inside the functions, so ``import nsforce`` stays fast.
+
+The single-plot functions take an optional ``ax`` and return the axes they drew on (a new figure
+when ``ax`` is ``None``; reach it through ``ax.figure``). Times are in s, the tangential error in
+mm, forces in N and positions in m.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path as FilePath
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from nsforce._validation import FloatArray
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Circle
+
+    from nsforce.scenarios import Scenario
+    from nsforce.simulate import SimulationResult
+
+DPI = 150
+"""Resolution of the saved figures (dots per inch)."""
+
+PAPER_FIGURES: tuple[str, ...] = (
+    "fig2_tcp_error.png",
+    "fig3_tcp_force.png",
+    "fig4_obstacle_force.png",
+    "fig5_poses.png",
+)
+"""File names written by :func:`save_paper_figures`, in the order of the paper's Figs. 2-5."""
+
+TITLES: dict[str, str] = {
+    "tracking_error": "Fig. 2 — TCP tangential tracking error",
+    "tcp_force": "Fig. 3 — TCP normal force",
+    "obstacle_force": "Fig. 4 — Obstacle contact force",
+    "poses": "Fig. 5 — Poses of the robot",
+}
+"""Titles of the paper's figures, by plot."""
+
+_TIME_LABEL = "time $t$ (s)"
+_ERROR_LABEL = r"tangential error $e_x = x_d - x$ (mm)"
+_FORCE_LABEL = r"normal force $F_{E,y}$ (N)"
+_OBSTACLE_LABEL = r"obstacle force $|f_{obs}|$ (N)"
+_CONTACT_COLOR = "tab:orange"
+_WALL_THICKNESS = 0.06  # m of wall band drawn above the surface
+
+
+# ---- data: what each figure plots (also used by the tests) ----
+def tracking_error_mm(result: SimulationResult) -> FloatArray:
+    """Tangential tracking error ``e_x = x_d - x`` (mm), shape (K,)."""
+    return 1000.0 * (np.asarray(result.x_desired)[:, 0] - np.asarray(result.x)[:, 0])
+
+
+def normal_force(result: SimulationResult) -> FloatArray:
+    """Normal TCP force ``F_E,y`` (N), shape (K,)."""
+    return np.asarray(result.force)[:, 1].astype(float)
+
+
+def obstacle_force_magnitude(result: SimulationResult) -> FloatArray:
+    """Magnitude of the summed obstacle force ``|f_obs|`` (N), shape (K,)."""
+    return np.linalg.norm(np.asarray(result.obstacle_force), axis=1)
+
+
+def desired_normal_force(result: SimulationResult) -> float | None:
+    """The desired normal force ``F_d,y`` (N) recorded in the result's scenario, if any."""
+    try:
+        return float(result.scenario["path"]["force"][1])
+    except (KeyError, IndexError, TypeError, ValueError):
+        return None
+
+
+def pose_indices(t: FloatArray, interval: float = 0.1) -> np.ndarray:
+    """Indices of the samples nearest to ``t[0], t[0] + interval, ...`` up to ``t[-1]``.
+
+    Parameters
+    ----------
+    t : ndarray (K,)
+        Sample times (s), increasing.
+    interval : float
+        Time between drawn poses (s), > 0.
+
+    Returns
+    -------
+    ndarray of int
+        Unique, increasing sample indices.
+    """
+    if not interval > 0.0:
+        raise ValueError(f"interval must be > 0 s, got {interval!r}")
+    t = np.asarray(t, dtype=float)
+    if t.size == 0:
+        return np.zeros(0, dtype=int)
+    count = int(np.floor((t[-1] - t[0]) / interval + 1e-9)) + 1
+    targets = t[0] + interval * np.arange(count)
+    after = np.clip(np.searchsorted(t, targets), 0, t.size - 1)
+    before = np.clip(after - 1, 0, t.size - 1)
+    nearest = np.where(np.abs(t[before] - targets) <= np.abs(t[after] - targets), before, after)
+    return np.unique(nearest)
+
+
+# ---- figure helpers ----
+def _new_figure(figsize: tuple[float, float]) -> Figure:
+    """A stand-alone figure with an Agg canvas and tight layout (no pyplot state)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    figure = Figure(figsize=figsize, dpi=DPI, layout="tight")
+    FigureCanvasAgg(figure)
+    return figure
+
+
+def _axes(ax: Axes | None, figsize: tuple[float, float] = (6.4, 3.6)) -> Axes:
+    return _new_figure(figsize).add_subplot() if ax is None else ax
+
+
+def _contact_intervals(result: SimulationResult) -> list[tuple[float, float]]:
+    """Time intervals (s) in which a bar touches the arm."""
+    t = np.asarray(result.t, dtype=float)
+    touching = obstacle_force_magnitude(result) > 0.0
+    if t.size == 0 or not touching.any():
+        return []
+    padded = np.concatenate([[0], touching.astype(np.int8), [0]])
+    changes = np.flatnonzero(np.diff(padded))
+    starts, stops = changes[::2], changes[1::2] - 1
+    return [(float(t[a]), float(t[b])) for a, b in zip(starts, stops, strict=True)]
+
+
+def _shade_contact(ax: Axes, result: SimulationResult) -> None:
+    for index, (start, stop) in enumerate(_contact_intervals(result)):
+        ax.axvspan(
+            start,
+            stop,
+            color=_CONTACT_COLOR,
+            alpha=0.12,
+            linewidth=0,
+            label="bar contact" if index == 0 else None,
+        )
+
+
+def _finish(ax: Axes, title: str | None, ylabel: str) -> None:
+    ax.set_xlabel(_TIME_LABEL)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    ax.grid(True, alpha=0.4)
+
+
+# ---- Figs. 2-4: time series ----
+def plot_tracking_error(
+    result: SimulationResult,
+    ax: Axes | None = None,
+    *,
+    shade_contact: bool = True,
+    **line_kwargs: Any,
+) -> Axes:
+    """Fig. 2: TCP tangential tracking error ``e_x = x_d - x`` (mm) over time (s).
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run (``t``, ``x``, ``x_desired``).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure when omitted.
+    shade_contact : bool
+        Shade the intervals in which the bar touches the arm.
+    **line_kwargs
+        Passed to :meth:`~matplotlib.axes.Axes.plot` (``label``, ``color``, ...).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    ax = _axes(ax)
+    line_kwargs.setdefault("label", "$e_x$")
+    line_kwargs.setdefault("linewidth", 1.2)
+    ax.plot(result.t, tracking_error_mm(result), **line_kwargs)
+    if shade_contact:
+        _shade_contact(ax, result)
+    _finish(ax, TITLES["tracking_error"], _ERROR_LABEL)
+    ax.legend(loc="best", fontsize="small")
+    return ax
+
+
+def plot_tcp_force(
+    result: SimulationResult,
+    ax: Axes | None = None,
+    *,
+    desired_force: float | None = None,
+    shade_contact: bool = True,
+    **line_kwargs: Any,
+) -> Axes:
+    """Fig. 3: normal TCP force ``F_E,y`` (N) over time (s), with the desired ``F_d`` dashed.
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run (``t``, ``force``).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure when omitted.
+    desired_force : float, optional
+        ``F_d,y`` (N); by default the one recorded in ``result.scenario`` (no line if none).
+    shade_contact : bool
+        Shade the intervals in which the bar touches the arm.
+    **line_kwargs
+        Passed to :meth:`~matplotlib.axes.Axes.plot`.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    ax = _axes(ax)
+    line_kwargs.setdefault("label", "$F_{E,y}$")
+    line_kwargs.setdefault("linewidth", 1.2)
+    ax.plot(result.t, normal_force(result), **line_kwargs)
+    desired = desired_normal_force(result) if desired_force is None else float(desired_force)
+    if desired is not None:
+        ax.axhline(desired, color="black", linestyle="--", linewidth=1.0, label="$F_d$")
+    if shade_contact:
+        _shade_contact(ax, result)
+    _finish(ax, TITLES["tcp_force"], _FORCE_LABEL)
+    ax.legend(loc="best", fontsize="small")
+    return ax
+
+
+def plot_obstacle_force(
+    result: SimulationResult,
+    ax: Axes | None = None,
+    **line_kwargs: Any,
+) -> Axes:
+    """Fig. 4: magnitude of the obstacle contact force ``|f_obs|`` (N) over time (s).
+
+    The force is the bars' force on the arm summed over the links (the controller never sees it).
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run (``t``, ``obstacle_force``).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure when omitted.
+    **line_kwargs
+        Passed to :meth:`~matplotlib.axes.Axes.plot`.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    ax = _axes(ax)
+    line_kwargs.setdefault("label", "$|f_{obs}|$")
+    line_kwargs.setdefault("linewidth", 1.2)
+    line_kwargs.setdefault("color", "tab:red")
+    ax.plot(result.t, obstacle_force_magnitude(result), **line_kwargs)
+    _finish(ax, TITLES["obstacle_force"], _OBSTACLE_LABEL)
+    ax.set_ylim(bottom=0.0)
+    ax.legend(loc="best", fontsize="small")
+    return ax
+
+
+# ---- Fig. 5: poses ----
+def _scene_limits(points: FloatArray, scenario: Scenario) -> tuple[tuple[float, float], ...]:
+    """Axis limits (m) holding the drawn points, the bars and a band of the wall."""
+    xs = [points[:, 0]]
+    ys = [points[:, 1]]
+    for bar in scenario.obstacles:
+        xs.append(np.array([bar.center[0] - bar.radius, bar.center[0] + bar.radius]))
+        ys.append(np.array([bar.center[1] - bar.radius, bar.center[1] + bar.radius]))
+    x = np.concatenate(xs)
+    y = np.concatenate(ys)
+    margin = 0.05 * max(float(np.ptp(x)), float(np.ptp(y)), 0.1)
+    top = float(y.max()) + margin
+    if scenario.wall is not None:
+        top = max(top, scenario.wall.y + _WALL_THICKNESS)
+    return (float(x.min()) - margin, float(x.max()) + margin), (float(y.min()) - margin, top)
+
+
+def _draw_scene(ax: Axes, scenario: Scenario, top: float) -> list[Circle]:
+    """Draw the wall (a hatched band ``y > y_w``), each bar (a circle) and the robot's base.
+
+    Returns the bars' circles.
+    """
+    from matplotlib.patches import Circle
+
+    circles = []
+
+    if scenario.wall is not None:
+        y_w = scenario.wall.y
+        ax.axhspan(
+            y_w,
+            max(top, y_w) + 1.0,
+            facecolor="0.88",
+            edgecolor="0.45",
+            hatch="///",
+            linewidth=0.0,
+            zorder=0,
+            label="wall",
+        )
+        ax.axhline(y_w, color="0.25", linewidth=1.5, zorder=1)
+    for index, bar in enumerate(scenario.obstacles):
+        circle = ax.add_patch(
+            Circle(
+                tuple(bar.center),
+                bar.radius,
+                facecolor="tab:red",
+                edgecolor="black",
+                linewidth=0.8,
+                alpha=0.85,
+                zorder=3,
+                label="obstacle bar" if index == 0 else None,
+            )
+        )
+        circles.append(circle)
+    ax.plot([0.0], [0.0], marker="s", color="black", markersize=7, linestyle="none", zorder=4)
+    return circles
+
+
+def plot_poses(
+    result: SimulationResult,
+    scenario: Scenario,
+    ax: Axes | None = None,
+    interval: float = 0.1,
+    *,
+    cmap: str = "viridis",
+) -> Axes:
+    """Fig. 5: the arm drawn every ``interval`` s, coloured by time, with the wall and the bars.
+
+    Links are lines and joints dots (the base is a black square); a colorbar gives the time. The
+    wall is the hatched band ``y > y_w``; each bar is a circle. The TCP's path is a thin grey line.
+    The aspect ratio is equal.
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run (``t``, ``q``, ``x``).
+    scenario : Scenario
+        The scenario that produced it (robot, wall, obstacles).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure when omitted.
+    interval : float
+        Time between drawn poses (s).
+    cmap : str
+        Colormap of the time.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes; each pose is a line with ``gid == "pose"``.
+    """
+    from matplotlib import colormaps
+    from matplotlib.cm import ScalarMappable
+    from matplotlib.colors import Normalize
+
+    ax = _axes(ax, figsize=(6.4, 5.4))
+    t = np.asarray(result.t, dtype=float)
+    indices = pose_indices(t, interval)
+    robot = scenario.robot
+    poses = [np.asarray(robot.joint_positions(result.q[i])) for i in indices]
+    points = np.vstack([*poses, np.asarray(result.x), np.zeros((1, 2))])
+    (x_lo, x_hi), (y_lo, y_hi) = _scene_limits(points, scenario)
+    _draw_scene(ax, scenario, y_hi)
+    colormap = colormaps[cmap]
+    norm = Normalize(vmin=float(t[0]) if t.size else 0.0, vmax=float(t[-1]) if t.size else 1.0)
+    ax.plot(result.x[:, 0], result.x[:, 1], color="0.4", linewidth=0.8, label="TCP path", zorder=2)
+    for i, pose in zip(indices, poses, strict=True):
+        ax.plot(
+            pose[:, 0],
+            pose[:, 1],
+            color=colormap(norm(t[i])),
+            linewidth=1.4,
+            marker="o",
+            markersize=3.0,
+            alpha=0.9,
+            zorder=2,
+            gid="pose",
+        )
+    ax.set_xlim(x_lo, x_hi)
+    ax.set_ylim(y_lo, y_hi)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("$x$ (m)")
+    ax.set_ylabel("$y$ (m)")
+    ax.set_title(f"{TITLES['poses']} (every {interval:g} s)")
+    ax.grid(True, alpha=0.4)
+    ax.figure.colorbar(
+        ScalarMappable(norm=norm, cmap=colormap), ax=ax, label=_TIME_LABEL, shrink=0.85
+    )
+    ax.legend(loc="lower left", fontsize="small")
+    return ax
+
+
+# ---- comparisons ----
+def plot_comparison(
+    results: Mapping[str, SimulationResult],
+    *,
+    title: str | None = None,
+    styles: Mapping[str, Mapping[str, Any]] | None = None,
+    desired_force: float | None = None,
+) -> Figure:
+    """Overlay several runs: tracking error, TCP force and obstacle force in 3 stacked axes.
+
+    Parameters
+    ----------
+    results : mapping of str to SimulationResult
+        The runs, by legend label (in drawing order).
+    title : str, optional
+        Title of the figure.
+    styles : mapping of str to dict, optional
+        Extra line keywords per label (``linestyle``, ``color``, ...).
+    desired_force : float, optional
+        ``F_d,y`` (N) drawn dashed on the force axes; by default that of the first run.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure; its axes are ``figure.axes[0:3]`` (error, force, obstacle force).
+    """
+    if not results:
+        raise ValueError("plot_comparison needs at least one result")
+    styles = styles or {}
+    figure = _new_figure((7.0, 8.2))
+    error_ax, force_ax, obstacle_ax = figure.subplots(3, 1, sharex=True)
+    for label, result in results.items():
+        style = {"linewidth": 1.1, **styles.get(label, {}), "label": label}
+        error_ax.plot(result.t, tracking_error_mm(result), **style)
+        force_ax.plot(result.t, normal_force(result), **style)
+        obstacle_ax.plot(result.t, obstacle_force_magnitude(result), **style)
+    first = next(iter(results.values()))
+    desired = desired_normal_force(first) if desired_force is None else float(desired_force)
+    if desired is not None:
+        force_ax.axhline(desired, color="black", linestyle="--", linewidth=1.0, label="$F_d$")
+    for ax, name, ylabel in (
+        (error_ax, "tracking_error", _ERROR_LABEL),
+        (force_ax, "tcp_force", _FORCE_LABEL),
+        (obstacle_ax, "obstacle_force", _OBSTACLE_LABEL),
+    ):
+        _finish(ax, TITLES[name].split(" — ", 1)[-1], ylabel)
+        ax.label_outer()
+    obstacle_ax.set_ylim(bottom=0.0)
+    error_ax.legend(loc="best", fontsize="small")
+    force_ax.legend(loc="best", fontsize="small")
+    if title:
+        figure.suptitle(title)
+    return figure
+
+
+# ---- files ----
+def save_paper_figures(
+    result: SimulationResult,
+    scenario: Scenario,
+    out_dir: str | FilePath,
+) -> list[FilePath]:
+    """Write Figs. 2-5 as PNG files (``dpi`` :data:`DPI`) into ``out_dir`` (created if needed).
+
+    Returns
+    -------
+    list of pathlib.Path
+        ``fig2_tcp_error.png``, ``fig3_tcp_force.png``, ``fig4_obstacle_force.png`` and
+        ``fig5_poses.png`` in ``out_dir``.
+    """
+    out = FilePath(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    axes = (
+        plot_tracking_error(result),
+        plot_tcp_force(result),
+        plot_obstacle_force(result),
+        plot_poses(result, scenario),
+    )
+    paths = []
+    for ax, name in zip(axes, PAPER_FIGURES, strict=True):
+        path = out / name
+        ax.figure.savefig(path, dpi=DPI)
+        paths.append(path)
+    return paths
+
+
+def save_figure(figure: Figure, path: str | FilePath) -> FilePath:
+    """Save ``figure`` at :data:`DPI` and return the path."""
+    path = FilePath(path)
+    figure.savefig(path, dpi=DPI)
+    return path
+
+
+def frame_indices(t: Sequence[float] | FloatArray, fps: float) -> np.ndarray:
+    """Sample indices for an animation at ``fps`` frames per second of simulated time.
+
+    Always includes the first and the last sample.
+    """
+    if not fps > 0.0:
+        raise ValueError(f"fps must be > 0, got {fps!r}")
+    t = np.asarray(t, dtype=float)
+    if t.size == 0:
+        return np.zeros(0, dtype=int)
+    indices = pose_indices(t, 1.0 / fps)
+    if indices[-1] != t.size - 1:
+        indices = np.append(indices, t.size - 1)
+    return indices
+
+
+def animate(
+    result: SimulationResult,
+    scenario: Scenario,
+    path: str | FilePath,
+    fps: int = 30,
+    *,
+    dpi: int = 100,
+) -> FilePath:
+    """Write a GIF of the moving arm, in real time, with the wall, the bars and a time label.
+
+    The log is subsampled to ``fps`` frames per simulated second (matplotlib's
+    :class:`~matplotlib.animation.FuncAnimation` with :class:`~matplotlib.animation.PillowWriter`).
+    The TCP's path so far is drawn as a grey line; the bar turns orange while it touches the arm.
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run (``t``, ``q``, ``x``, ``obstacle_force``).
+    scenario : Scenario
+        The scenario that produced it.
+    path : str or pathlib.Path
+        Output file (``.gif``).
+    fps : int
+        Frames per second.
+    dpi : int
+        Resolution of the frames.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
+    """
+    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.artist import Artist
+
+    t = np.asarray(result.t, dtype=float)
+    if t.size == 0:
+        raise ValueError("cannot animate an empty result")
+    frames = frame_indices(t, fps)
+    robot = scenario.robot
+    poses = np.stack([np.asarray(robot.joint_positions(result.q[i])) for i in frames])
+    points = np.vstack([poses.reshape(-1, 2), np.asarray(result.x), np.zeros((1, 2))])
+    (x_lo, x_hi), (y_lo, y_hi) = _scene_limits(points, scenario)
+
+    figure = _new_figure((6.0, 5.0))
+    figure.set_dpi(dpi)
+    ax = figure.add_subplot()
+    bars = _draw_scene(ax, scenario, y_hi)
+    touching = obstacle_force_magnitude(result) > 0.0
+    (trace,) = ax.plot([], [], color="0.4", linewidth=0.8, zorder=2)
+    (arm,) = ax.plot([], [], color="tab:blue", linewidth=2.5, marker="o", markersize=5.0, zorder=5)
+    label = ax.text(0.02, 0.96, "", transform=ax.transAxes, va="top", fontsize="medium")
+    ax.set_xlim(x_lo, x_hi)
+    ax.set_ylim(y_lo, y_hi)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("$x$ (m)")
+    ax.set_ylabel("$y$ (m)")
+    ax.set_title("nsforce — force control along the wall")
+    ax.grid(True, alpha=0.4)
+    figure.set_layout_engine("none")
+    figure.tight_layout()
+
+    def update(frame: int) -> list[Artist]:
+        index = int(frames[frame])
+        arm.set_data(poses[frame][:, 0], poses[frame][:, 1])
+        trace.set_data(result.x[: index + 1, 0], result.x[: index + 1, 1])
+        label.set_text(f"t = {t[index]:.2f} s")
+        for bar in bars:
+            bar.set_facecolor(_CONTACT_COLOR if touching[index] else "tab:red")
+        return [arm, trace, label, *bars]
+
+    animation = FuncAnimation(figure, update, frames=len(frames), blit=False, repeat=False)
+    out = FilePath(path)
+    animation.save(out, writer=PillowWriter(fps=fps), dpi=dpi)
+    return out
+
+
+__all__ = [
+    "DPI",
+    "PAPER_FIGURES",
+    "TITLES",
+    "animate",
+    "desired_normal_force",
+    "frame_indices",
+    "normal_force",
+    "obstacle_force_magnitude",
+    "plot_comparison",
+    "plot_obstacle_force",
+    "plot_poses",
+    "plot_tcp_force",
+    "plot_tracking_error",
+    "pose_indices",
+    "save_figure",
+    "save_paper_figures",
+    "tracking_error_mm",
+]

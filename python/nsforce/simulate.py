@@ -1,0 +1,171 @@
+"""Closed-loop simulation of a scenario (one call into C++) and its result."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path as FilePath
+from typing import Any
+
+import numpy as np
+
+from nsforce import _core
+from nsforce._validation import FloatArray
+from nsforce.scenarios import Scenario
+
+METRIC_NAMES: tuple[str, ...] = (
+    "tangential_error_rms_mm",
+    "tangential_error_max_mm",
+    "force_error_rms_n",
+    "force_error_max_n",
+    "obstacle_force_peak_n",
+    "obstacle_force_mean_contact_n",
+    "contact_time_s",
+    "wall_contact_lost_s",
+    "null_space_error_rms",
+    "min_manipulability",
+    "stable",
+)
+METRICS_START_S = 0.2
+_ARRAYS = (
+    "t",
+    "q",
+    "dq",
+    "torque",
+    "x",
+    "x_desired",
+    "force",
+    "obstacle_force",
+    "null_space_error",
+    "manipulability",
+    "controller_status",
+)
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """The log of one closed-loop run, at the controller rate (K samples).
+
+    Attributes
+    ----------
+    status : str
+        ``"ok"``, or ``"diverged"`` (the log then stops where the run did).
+    t : ndarray (K,)
+        Time (s).
+    q, dq, torque : ndarray (K, n)
+        Joint angles (rad), velocities (rad/s), commanded torques (N m).
+    x, x_desired : ndarray (K, 2)
+        TCP position and its reference (m).
+    force : ndarray (K, 2)
+        ``F_E`` sampled at the controller instants (N).
+    obstacle_force : ndarray (K, 2)
+        Force of the bars on the robot, summed (N).
+    null_space_error : ndarray (K,)
+        ``|en_dot|`` (rad/s).
+    manipulability : ndarray (K,)
+        ``w`` (m^2).
+    controller_status : ndarray (K,) of uint32
+        The controller's status bits at each sample.
+    scenario : dict
+        The scenario (TOML schema) that produced the run.
+    """
+
+    status: str
+    t: FloatArray
+    q: FloatArray
+    dq: FloatArray
+    torque: FloatArray
+    x: FloatArray
+    x_desired: FloatArray
+    force: FloatArray
+    obstacle_force: FloatArray
+    null_space_error: FloatArray
+    manipulability: FloatArray
+    controller_status: np.ndarray
+    scenario: dict[str, Any] = field(repr=False)
+    _metrics: dict[str, Any] = field(repr=False)
+    plant_steps: int = 0
+
+    def metrics(self) -> dict[str, Any]:
+        """Metrics of design section 4 over ``t >= 0.2`` s (errors max unless named RMS).
+
+        Keys: ``tangential_error_rms_mm, tangential_error_max_mm, force_error_rms_n,
+        force_error_max_n, obstacle_force_peak_n, obstacle_force_mean_contact_n, contact_time_s,
+        wall_contact_lost_s, null_space_error_rms, min_manipulability, stable``.
+        """
+        return dict(self._metrics)
+
+    def save(self, path: str | FilePath) -> None:
+        """Save as a compressed ``.npz`` (arrays, status, metrics and scenario as JSON)."""
+        arrays = {name: getattr(self, name) for name in _ARRAYS}
+        np.savez_compressed(
+            FilePath(path),
+            **arrays,
+            status=np.array(self.status),
+            plant_steps=np.array(self.plant_steps),
+            metrics_json=np.array(json.dumps(self._metrics)),
+            scenario_json=np.array(json.dumps(self.scenario)),
+        )
+
+
+def load_result(path: str | FilePath) -> SimulationResult:
+    """Read a result written by :meth:`SimulationResult.save`."""
+    with np.load(FilePath(path), allow_pickle=False) as data:
+        missing = [name for name in (*_ARRAYS, "status", "metrics_json") if name not in data]
+        if missing:
+            raise ValueError(f"{path} is not an nsforce result (missing {missing})")
+        arrays = {name: np.array(data[name]) for name in _ARRAYS}
+        return SimulationResult(
+            status=str(data["status"]),
+            scenario=json.loads(str(data["scenario_json"])) if "scenario_json" in data else {},
+            _metrics=json.loads(str(data["metrics_json"])),
+            plant_steps=int(data["plant_steps"]) if "plant_steps" in data else 0,
+            **arrays,
+        )
+
+
+def simulate(scenario: Scenario) -> SimulationResult:
+    """Run the scenario's closed loop in C++ (one call; the GIL is released).
+
+    The controller runs every ``control_decimation`` plant steps with its torque held in between;
+    ``F_E`` is sampled at the controller instants. A run whose state stops being finite or whose
+    joint speed reaches ``scenario.max_joint_speed`` ends with ``status == "diverged"`` and the
+    log up to that point.
+    """
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"scenario must be a nsforce.Scenario, got {type(scenario).__name__}")
+    n = scenario.dof
+    controller = scenario.controller()
+    plant = scenario.plant()
+    path = scenario.path._to_core()
+    log = _core.simulate(
+        controller._core,
+        plant._core,
+        path,
+        scenario.initial_q,
+        np.zeros(n),
+        scenario.duration,
+        scenario.control_decimation,
+        scenario.max_joint_speed,
+    )
+    metrics = _core.compute_metrics(log, path, scenario.control_period, METRICS_START_S)
+    return SimulationResult(
+        status="diverged" if log.diverged else "ok",
+        t=np.array(log.time),
+        q=np.array(log.q),
+        dq=np.array(log.dq),
+        torque=np.array(log.torque),
+        x=np.array(log.x),
+        x_desired=np.array(log.x_desired),
+        force=np.array(log.force),
+        obstacle_force=np.array(log.obstacle_force),
+        null_space_error=np.array(log.null_space_error),
+        manipulability=np.array(log.manipulability),
+        controller_status=np.array(log.status, dtype=np.uint32),
+        scenario=scenario.to_dict(),
+        _metrics=dict(metrics),
+        plant_steps=int(log.plant_steps),
+    )
+
+
+__all__ = ["METRIC_NAMES", "SimulationResult", "load_result", "simulate"]
