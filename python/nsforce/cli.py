@@ -177,7 +177,8 @@ def _load(spec: str) -> Scenario:
     try:
         return nf.load_scenario(path)
     except (TypeError, ValueError) as error:
-        raise CliError(f"{spec}: {error}") from error
+        message = str(error)
+        raise CliError(message if spec in message else f"{spec}: {message}") from error
 
 
 def _simulate(scenario: Scenario) -> SimulationResult:

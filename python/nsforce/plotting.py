@@ -107,12 +107,12 @@ def pose_indices(t: FloatArray, interval: float = 0.1) -> np.ndarray:
 
 
 # ---- figure helpers ----
-def _new_figure(figsize: tuple[float, float]) -> Figure:
-    """A stand-alone figure with an Agg canvas and tight layout (no pyplot state)."""
+def _new_figure(figsize: tuple[float, float], layout: str = "tight") -> Figure:
+    """A stand-alone figure with an Agg canvas and a layout engine (no pyplot state)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    figure = Figure(figsize=figsize, dpi=DPI, layout="tight")
+    figure = Figure(figsize=figsize, dpi=DPI, layout=layout)
     FigureCanvasAgg(figure)
     return figure
 
@@ -389,7 +389,7 @@ def plot_poses(
     ax.figure.colorbar(
         ScalarMappable(norm=norm, cmap=colormap), ax=ax, label=_TIME_LABEL, shrink=0.85
     )
-    ax.legend(loc="lower left", fontsize="small")
+    ax.legend(loc="lower right", fontsize="small")
     return ax
 
 
@@ -417,12 +417,14 @@ def plot_comparison(
     Returns
     -------
     matplotlib.figure.Figure
-        The figure; its axes are ``figure.axes[0:3]`` (error, force, obstacle force).
+        The figure; its axes are ``figure.axes[0:3]`` (error, force, obstacle force) and its
+        one legend (``figure.legends[0]``) lists the runs and ``F_d``.
     """
     if not results:
         raise ValueError("plot_comparison needs at least one result")
     styles = styles or {}
-    figure = _new_figure((7.0, 8.2))
+    # Constrained layout: the tight layout's successor, it can place the legend outside the axes.
+    figure = _new_figure((7.0, 8.6), layout="constrained")
     error_ax, force_ax, obstacle_ax = figure.subplots(3, 1, sharex=True)
     for label, result in results.items():
         style = {"linewidth": 1.1, **styles.get(label, {}), "label": label}
@@ -441,8 +443,17 @@ def plot_comparison(
         _finish(ax, TITLES[name].split(" — ", 1)[-1], ylabel)
         ax.label_outer()
     obstacle_ax.set_ylim(bottom=0.0)
-    error_ax.legend(loc="best", fontsize="small")
-    force_ax.legend(loc="best", fontsize="small")
+    handles, labels = error_ax.get_legend_handles_labels()
+    force_handles, force_labels = force_ax.get_legend_handles_labels()
+    handles += force_handles[len(handles) :]
+    labels += force_labels[len(labels) :]
+    figure.legend(
+        handles,
+        labels,
+        loc="outside lower center",
+        ncols=2 if len(labels) > 3 else len(labels),
+        fontsize="small",
+    )
     if title:
         figure.suptitle(title)
     return figure
@@ -501,6 +512,46 @@ def frame_indices(t: Sequence[float] | FloatArray, fps: float) -> np.ndarray:
     return indices
 
 
+def _gif_writer(fps: float) -> Any:
+    """A :class:`~matplotlib.animation.PillowWriter` that grabs the canvas as it is.
+
+    matplotlib's writer re-renders the whole figure for every frame (``savefig``), which costs
+    ~0.1 s a frame, mostly tick labels. This one takes the canvas's pixels after the caller
+    has blitted the moving artists onto a cached background, and quantises each frame itself.
+    """
+    from matplotlib.animation import PillowWriter
+    from PIL import Image
+
+    class _CanvasPillowWriter(PillowWriter):
+        def setup(self, fig: Figure, outfile: str | FilePath, dpi: float | None = None) -> None:
+            super().setup(fig, outfile, dpi=dpi)
+            self._images: list[Any] = []
+
+        def grab_frame(self, **savefig_kwargs: Any) -> None:
+            canvas = self.fig.canvas
+            image = Image.frombuffer(
+                "RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1
+            )
+            # Fast octree quantisation without dithering: clean line art, ~5x faster than the
+            # default median cut.
+            self._images.append(
+                image.convert("RGB").quantize(
+                    256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE
+                )
+            )
+
+        def finish(self) -> None:
+            self._images[0].save(
+                self.outfile,
+                save_all=True,
+                append_images=self._images[1:],
+                duration=round(1000 / self.fps),
+                loop=0,
+            )
+
+    return _CanvasPillowWriter(fps=fps)
+
+
 def animate(
     result: SimulationResult,
     scenario: Scenario,
@@ -511,9 +562,10 @@ def animate(
 ) -> FilePath:
     """Write a GIF of the moving arm, in real time, with the wall, the bars and a time label.
 
-    The log is subsampled to ``fps`` frames per simulated second (matplotlib's
-    :class:`~matplotlib.animation.FuncAnimation` with :class:`~matplotlib.animation.PillowWriter`).
-    The TCP's path so far is drawn as a grey line; the bar turns orange while it touches the arm.
+    The log is subsampled to ``fps`` frames per simulated second (the first and last samples
+    always included). The TCP's path so far is a grey line; a bar turns orange while it touches
+    the arm. Frames are blitted onto a cached background and written by a
+    :class:`~matplotlib.animation.PillowWriter`.
 
     Parameters
     ----------
@@ -524,18 +576,15 @@ def animate(
     path : str or pathlib.Path
         Output file (``.gif``).
     fps : int
-        Frames per second.
+        Frames per second (of simulated time: the GIF plays in real time).
     dpi : int
-        Resolution of the frames.
+        Resolution of the frames (a 6 x 5 inch figure).
 
     Returns
     -------
     pathlib.Path
         ``path``.
     """
-    from matplotlib.animation import FuncAnimation, PillowWriter
-    from matplotlib.artist import Artist
-
     t = np.asarray(result.t, dtype=float)
     if t.size == 0:
         raise ValueError("cannot animate an empty result")
@@ -552,29 +601,35 @@ def animate(
     touching = obstacle_force_magnitude(result) > 0.0
     (trace,) = ax.plot([], [], color="0.4", linewidth=0.8, zorder=2)
     (arm,) = ax.plot([], [], color="tab:blue", linewidth=2.5, marker="o", markersize=5.0, zorder=5)
-    label = ax.text(0.02, 0.96, "", transform=ax.transAxes, va="top", fontsize="medium")
+    label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", zorder=6)
     ax.set_xlim(x_lo, x_hi)
     ax.set_ylim(y_lo, y_hi)
     ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel("$x$ (m)")
     ax.set_ylabel("$y$ (m)")
-    ax.set_title("nsforce — force control along the wall")
+    ax.set_title("nsforce — TCP pressing on the wall, unknown bar")
     ax.grid(True, alpha=0.4)
+    moving = [*bars, trace, arm, label]
+    for artist in moving:
+        artist.set_animated(True)
+    canvas = figure.canvas
+    canvas.draw()  # the background, laid out once, without the moving artists
     figure.set_layout_engine("none")
-    figure.tight_layout()
+    background = canvas.copy_from_bbox(figure.bbox)  # type: ignore[attr-defined]
 
-    def update(frame: int) -> list[Artist]:
-        index = int(frames[frame])
-        arm.set_data(poses[frame][:, 0], poses[frame][:, 1])
-        trace.set_data(result.x[: index + 1, 0], result.x[: index + 1, 1])
-        label.set_text(f"t = {t[index]:.2f} s")
-        for bar in bars:
-            bar.set_facecolor(_CONTACT_COLOR if touching[index] else "tab:red")
-        return [arm, trace, label, *bars]
-
-    animation = FuncAnimation(figure, update, frames=len(frames), blit=False, repeat=False)
     out = FilePath(path)
-    animation.save(out, writer=PillowWriter(fps=fps), dpi=dpi)
+    writer = _gif_writer(fps)
+    with writer.saving(figure, out, dpi):
+        for frame, index in enumerate(frames):
+            arm.set_data(poses[frame][:, 0], poses[frame][:, 1])
+            trace.set_data(result.x[: index + 1, 0], result.x[: index + 1, 1])
+            label.set_text(f"t = {t[index]:.2f} s")
+            for bar in bars:
+                bar.set_facecolor(_CONTACT_COLOR if touching[index] else "tab:red")
+            canvas.restore_region(background)  # type: ignore[attr-defined]
+            for artist in moving:
+                ax.draw_artist(artist)
+            writer.grab_frame()
     return out
 
 
