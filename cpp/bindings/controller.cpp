@@ -22,26 +22,30 @@ void bind_controller_n(py::module_& module) {
       .def_readonly("task_conditioning", &Command::task_conditioning)
       .def_readonly("manipulability", &Command::manipulability);
 
+  using Options = ControllerOptions<N>;
+  py::class_<Options>(module, suffixed("ControllerOptions", N).c_str(),
+                      "Controller options (compiled); validated by the controller.")
+      .def(py::init<>())
+      .def_readwrite("inverse", &Options::inverse)
+      .def_readwrite("null_space_law", &Options::null_space_law)
+      .def_readwrite("control_period", &Options::control_period)
+      .def_readwrite("posture", &Options::posture)
+      .def_readwrite("posture_stiffness", &Options::posture_stiffness)
+      .def_readwrite("posture_damping", &Options::posture_damping)
+      .def_readwrite("singularity_warning", &Options::singularity_warning)
+      .def_readwrite("regularization_onset", &Options::regularization_onset)
+      .def_readwrite("safe_mode", &Options::safe_mode)
+      .def_readwrite("safe_damping", &Options::safe_damping)
+      .def_readwrite("hold_cycles", &Options::hold_cycles)
+      .def_readwrite("input_limits", &Options::input_limits)
+      .def_readwrite("torque_limit", &Options::torque_limit)
+      .def_readwrite("torque_rate_limit", &Options::torque_rate_limit);
+
   py::class_<Ctrl>(module, suffixed("Controller", N).c_str(),
                    "The paper's controller (compiled). Use nsforce.Controller.")
-      .def(py::init([](const PlanarRobot<N>& robot, const ControllerGains& gains,
-                       const SecondaryTask& secondary, InverseType inverse, NullSpaceLaw law,
-                       double control_period, const Vector& posture, double posture_stiffness,
-                       double posture_damping, double singularity_warning) {
-             ControllerOptions<N> options;
-             options.inverse = inverse;
-             options.null_space_law = law;
-             options.control_period = control_period;
-             options.posture = posture;
-             options.posture_stiffness = posture_stiffness;
-             options.posture_damping = posture_damping;
-             options.singularity_warning = singularity_warning;
-             return Ctrl(robot, gains, secondary, options);
-           }),
-           py::arg("robot"), py::arg("gains"), py::arg("secondary"), py::arg("inverse"),
-           py::arg("null_space_law"), py::arg("control_period"), py::arg("posture"),
-           py::arg("posture_stiffness"), py::arg("posture_damping"),
-           py::arg("singularity_warning"))
+      .def(py::init<const PlanarRobot<N>&, const ControllerGains&, const SecondaryTask&,
+                    const ControllerOptions<N>&>(),
+           py::arg("robot"), py::arg("gains"), py::arg("secondary"), py::arg("options"))
       .def("step", &Ctrl::step, py::arg("q"), py::arg("dq"), py::arg("reference"),
            py::arg("measured_force"), py::return_value_policy::copy)
       .def("step_torque",
@@ -56,7 +60,8 @@ void bind_controller_n(py::module_& module) {
              return static_cast<std::uint32_t>(c.set_gains(gains));
            },
            py::arg("gains"))
-      .def("reset", &Ctrl::reset)
+      .def("reset", &Ctrl::reset, py::arg("applied_torque"))
+      .def_property_readonly("options", &Ctrl::options)
       .def_property_readonly("gains", &Ctrl::gains)
       .def_property_readonly("secondary", &Ctrl::secondary)
       .def_property_readonly("robot", &Ctrl::robot)
@@ -82,6 +87,18 @@ void bind_controller(py::module_& module) {
       .value("velocity", NullSpaceLaw::velocity)
       .value("posture", NullSpaceLaw::posture)
       .value("none", NullSpaceLaw::none);
+  py::enum_<SafeMode>(module, "SafeMode")
+      .value("zero", SafeMode::zero)
+      .value("damping", SafeMode::damping)
+      .value("hold", SafeMode::hold);
+  py::class_<InputLimits>(module, "InputLimits", "Per-field input magnitude limits (compiled).")
+      .def(py::init<>())
+      .def_readwrite("joint_angle", &InputLimits::joint_angle)
+      .def_readwrite("joint_velocity", &InputLimits::joint_velocity)
+      .def_readwrite("position", &InputLimits::position)
+      .def_readwrite("velocity", &InputLimits::velocity)
+      .def_readwrite("acceleration", &InputLimits::acceleration)
+      .def_readwrite("force", &InputLimits::force);
   py::class_<ControllerGains>(module, "ControllerGains", "Task gains (2x2) and kn (compiled).")
       .def(py::init([](const Matrix2& kp, const Matrix2& kv, const Matrix2& kf, double kn) {
              ControllerGains gains;

@@ -237,6 +237,28 @@ def _state(name: str, value: ArrayLike, n: int) -> FloatArray:
     return as_array(name, value, (n,), finite=False)
 
 
+SafeModeName = Literal["zero", "damping", "hold"]
+SAFE_MODES: tuple[str, ...] = ("zero", "damping", "hold")
+INPUT_LIMIT_FIELDS: tuple[str, ...] = (
+    "joint_angle",
+    "joint_velocity",
+    "position",
+    "velocity",
+    "acceleration",
+    "force",
+)
+
+
+def _limit_vector(name: str, value: ArrayLike | None, n: int) -> FloatArray:
+    if value is None:
+        return np.full(n, np.inf)
+    raw = np.asarray(value, dtype=float)
+    array = np.full(n, float(raw)) if raw.ndim == 0 else as_array(name, value, (n,), finite=False)
+    if np.any(np.isnan(array)) or np.any(array <= 0.0):
+        raise ValueError(f"{name} must be positive (inf = off), got {array.tolist()}")
+    return array
+
+
 class Controller:
     """The paper's force / impedance controller (eq. 11, 16, 17; design section 2).
 
@@ -253,14 +275,32 @@ class Controller:
         The paper's velocity controller (eq. 17), a joint-posture PD projected with ``Nbar^T``, or
         nothing.
     control_period : float
-        Sampling period (s).
+        Sampling period (s); the torque-rate limit uses it.
     posture : array_like, shape (n,), optional
         Target of the posture law (rad); default zeros.
     posture_stiffness, posture_damping : float
         Gains of the posture law (N m/rad, N m s/rad).
     singularity_warning : float
-        ``Status.NEAR_SINGULAR`` is raised when sigma_min / sigma_max of ``J H^-1 J^T`` falls
-        below it.
+        ``Status.NEAR_SINGULAR`` when sigma_min / sigma_max of ``J H^-1 J^T`` falls below it.
+    regularization_onset : float
+        Below this ratio (at most ``singularity_warning``) the task inertia is computed with a
+        damped inverse, so the torque stays bounded through singularities at the price of dynamic
+        consistency there; 0 disables it.
+    safe_mode : {"zero", "damping", "hold"}
+        Torque returned on invalid input or a failed factorisation: zero; ``-safe_damping *
+        dq_last`` from the last valid velocity (zero before any valid cycle); or the last valid
+        torque for ``hold_cycles`` cycles, then damping.
+    safe_damping : float
+        ``d`` of the damping safe torque (N m s/rad).
+    hold_cycles : int
+        Cycles the ``"hold"`` mode keeps the last valid torque.
+    input_limits : mapping, optional
+        Magnitudes beyond which an input is invalid: ``joint_angle`` (rad, default 1e3),
+        ``joint_velocity`` (rad/s, 1e3), ``position`` (m, 1e3), ``velocity`` (m/s, 1e3),
+        ``acceleration`` (m/s^2, 1e6), ``force`` (N, 1e6).
+    torque_limit, torque_rate_limit : float or array_like (n,), optional
+        Per-joint ``|tau_i|`` (N m) and ``|tau_i - tau_prev_i| / control_period`` (N m/s) limits;
+        ``None`` (default) is off. ``Status.SATURATED`` when active.
     """
 
     def __init__(
@@ -275,7 +315,14 @@ class Controller:
         posture: ArrayLike | None = None,
         posture_stiffness: float = 20.0,
         posture_damping: float = 2.0,
-        singularity_warning: float = 1e-3,
+        singularity_warning: float = 1e-2,
+        regularization_onset: float = 1e-3,
+        safe_mode: SafeModeName = "zero",
+        safe_damping: float = 1.0,
+        hold_cycles: int = 10,
+        input_limits: dict[str, float] | None = None,
+        torque_limit: ArrayLike | None = None,
+        torque_rate_limit: ArrayLike | None = None,
     ) -> None:
         if not isinstance(robot, PlanarRobot):
             raise TypeError(f"robot must be a nsforce.PlanarRobot, got {type(robot).__name__}")
@@ -290,26 +337,45 @@ class Controller:
             raise ValueError(
                 f"null_space_law must be one of {NULL_SPACE_LAWS}, got {null_space_law!r}"
             )
+        if safe_mode not in SAFE_MODES:
+            raise ValueError(f"safe_mode must be one of {SAFE_MODES}, got {safe_mode!r}")
+        if isinstance(hold_cycles, bool) or not isinstance(hold_cycles, (int, np.integer)):
+            raise TypeError(f"hold_cycles must be an integer, got {hold_cycles!r}")
         n = robot.dof
-        posture_array = np.zeros(n) if posture is None else as_array("posture", posture, (n,))
+        options = getattr(_core, f"ControllerOptions{n}")()
+        options.inverse = _core.InverseType.__members__[inverse]
+        options.null_space_law = _core.NullSpaceLaw.__members__[null_space_law]
+        options.control_period = as_float(
+            "control_period", control_period, minimum=0.0, strict=True
+        )
+        options.posture = np.zeros(n) if posture is None else as_array("posture", posture, (n,))
+        options.posture_stiffness = as_float("posture_stiffness", posture_stiffness, minimum=0.0)
+        options.posture_damping = as_float("posture_damping", posture_damping, minimum=0.0)
+        options.singularity_warning = as_float("singularity_warning", singularity_warning)
+        options.regularization_onset = as_float("regularization_onset", regularization_onset)
+        options.safe_mode = _core.SafeMode.__members__[safe_mode]
+        options.safe_damping = as_float("safe_damping", safe_damping, minimum=0.0)
+        options.hold_cycles = int(hold_cycles)
+        limits = _core.InputLimits()
+        for key, value in (input_limits or {}).items():
+            if key not in INPUT_LIMIT_FIELDS:
+                raise ValueError(
+                    f"unknown input limit {key!r} (known: {', '.join(INPUT_LIMIT_FIELDS)})"
+                )
+            setattr(limits, key, as_float(f"input_limits.{key}", value, minimum=0, strict=True))
+        options.input_limits = limits
+        options.torque_limit = _limit_vector("torque_limit", torque_limit, n)
+        options.torque_rate_limit = _limit_vector("torque_rate_limit", torque_rate_limit, n)
         self.robot = robot
         self.gains = gains
         self.secondary = secondary
         self.inverse = inverse
         self.null_space_law = null_space_law
-        self.control_period = as_float("control_period", control_period, minimum=0.0, strict=True)
+        self.control_period = float(options.control_period)
+        self.safe_mode = safe_mode
         self._n = n
         self._core = getattr(_core, f"Controller{n}")(
-            robot._core,
-            gains._to_core(),
-            secondary._to_core(),
-            _core.InverseType.__members__[inverse],
-            _core.NullSpaceLaw.__members__[null_space_law],
-            self.control_period,
-            posture_array,
-            as_float("posture_stiffness", posture_stiffness, minimum=0.0),
-            as_float("posture_damping", posture_damping, minimum=0.0),
-            as_float("singularity_warning", singularity_warning, minimum=0.0),
+            robot._core, gains._to_core(), secondary._to_core(), options
         )
 
     def step(
@@ -356,9 +422,18 @@ class Controller:
             self.gains = gains
         return status
 
-    def reset(self) -> None:
-        """Forget the history of previous steps."""
-        self._core.reset()
+    def reset(self, applied_torque: ArrayLike | None = None) -> None:
+        """Forget the history (last valid velocity and torque).
+
+        The torque-rate limiter restarts from ``applied_torque`` (default zero), the torque the
+        drives apply now, so the first command after a reset is bumpless.
+        """
+        torque = (
+            np.zeros(self._n)
+            if applied_torque is None
+            else as_array("applied_torque", applied_torque, (self._n,))
+        )
+        self._core.reset(torque)
 
     def desired_null_space_velocity(self, q: ArrayLike) -> FloatArray:
         """``phid(q) = k_o Nbar H^-1 psi(q)`` (rad/s), shape (n,)."""
@@ -387,8 +462,10 @@ def manipulability_gradient(robot: PlanarRobot, q: ArrayLike) -> FloatArray:
 
 
 __all__ = [
+    "INPUT_LIMIT_FIELDS",
     "INVERSES",
     "NULL_SPACE_LAWS",
+    "SAFE_MODES",
     "ControlCommand",
     "Controller",
     "ControllerGains",

@@ -202,7 +202,7 @@ class Scenario:
     plant_dt: float = 1e-4
     posture_stiffness: float = 20.0
     posture_damping: float = 2.0
-    singularity_warning: float = 1e-3
+    singularity_warning: float = 1e-2
     initial: InitialPoseSettings = field(default_factory=InitialPoseSettings)
     max_joint_speed: float = 200.0
     initial_q: FloatArray = field(init=False, repr=False, compare=False)
@@ -264,6 +264,9 @@ class Scenario:
                 f"rates.control_rate: the control period 1/{self.control_rate} s must be a whole "
                 f"multiple of rates.plant_dt = {self.plant_dt} s"
             ) from error
+        if self.initial.q is not None and len(self.initial.q) != self.dof:
+            raise ValueError(f"initial.q must have {self.dof} entries, got {len(self.initial.q)}")
+        self._seed()  # validates initial.seed
         self._check_stiffness()
         q0, iterations = self._find_initial_pose()
         q0.setflags(write=False)

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -68,24 +70,55 @@ struct TaskReference {
 /// projected with Nbar^T (what most peer libraries do), or none (phi = 0).
 enum class NullSpaceLaw : std::uint8_t { velocity = 0, posture = 1, none = 2 };
 
-/// Configuration that is not a gain: variants, rate, posture law, singularity handling.
+/// What the step returns when it cannot compute the control law (invalid input, failed
+/// factorisation): zero torque; damping `-d qd_last` from the last valid velocity (zero before any
+/// valid cycle); or the last valid torque for at most `hold_cycles` cycles, then damping.
+enum class SafeMode : std::uint8_t { zero = 0, damping = 1, hold = 2 };
+
+/// Magnitudes beyond which an input counts as invalid (documented per field; all > 0).
+struct InputLimits {
+  double joint_angle = 1e3;     ///< |q_i| (rad)
+  double joint_velocity = 1e3;  ///< |qd_i| (rad/s)
+  double position = 1e3;        ///< |x_d| components (m)
+  double velocity = 1e3;        ///< |xd_d| components (m/s)
+  double acceleration = 1e6;    ///< |xdd_d| components (m/s^2)
+  double force = 1e6;           ///< |F_d|, |F_E| components (N)
+};
+
+/// Configuration that is not a gain: variants, rate, posture law, singularity handling, safe mode,
+/// input limits and output limits.
 template <int N>
 struct ControllerOptions {
   InverseType inverse = InverseType::dynamically_consistent;
   NullSpaceLaw null_space_law = NullSpaceLaw::velocity;
-  double control_period = 1e-3;  ///< s
+  double control_period = 1e-3;  ///< s (used by the torque-rate limit)
   /// Posture law: tau_0 = posture_stiffness (posture - q) - posture_damping qd, projected by Nbar^T.
   VectorN<N> posture = VectorN<N>::Zero();
   double posture_stiffness = 20.0;  ///< N m / rad
   double posture_damping = 2.0;     ///< N m s / rad
-  /// Near-singular warning threshold on sigma_min / sigma_max of J H^-1 J^T.
-  double singularity_warning = 1e-3;
+  /// Status::near_singular is raised when sigma_min / sigma_max of J H^-1 J^T falls below this.
+  double singularity_warning = 1e-2;
+  /// Below this ratio the eigenvalues of J H^-1 J^T are clamped before inversion (0: never). Must
+  /// not exceed singularity_warning, so the warning comes before the regularisation.
+  double regularization_onset = 1e-3;
+  SafeMode safe_mode = SafeMode::zero;
+  double safe_damping = 1.0;  ///< d of the damping safe torque (N m s / rad)
+  int hold_cycles = 10;       ///< cycles the hold mode keeps the last valid torque
+  InputLimits input_limits{};
+  /// Per-joint |tau_i| limit (N m); +inf = off.
+  VectorN<N> torque_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
+  /// Per-joint |tau_i - tau_prev_i| / control_period limit (N m / s); +inf = off.
+  VectorN<N> torque_rate_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
 
   void validate() const {
     detail::require(std::isfinite(control_period) && control_period > 0.0, "control_period", -1,
                     "positive and finite", control_period);
     for (int i = 0; i < N; ++i) {
       detail::require(std::isfinite(posture(i)), "posture", i, "finite", posture(i));
+      detail::require(torque_limit(i) > 0.0, "torque_limit", i, "positive (inf = off)",
+                      torque_limit(i));
+      detail::require(torque_rate_limit(i) > 0.0, "torque_rate_limit", i, "positive (inf = off)",
+                      torque_rate_limit(i));
     }
     detail::require(std::isfinite(posture_stiffness) && posture_stiffness >= 0.0,
                     "posture_stiffness", -1, "finite and non-negative", posture_stiffness);
@@ -94,6 +127,22 @@ struct ControllerOptions {
     detail::require(std::isfinite(singularity_warning) && singularity_warning >= 0.0 &&
                         singularity_warning < 1.0,
                     "singularity_warning", -1, "in [0, 1)", singularity_warning);
+    detail::require(std::isfinite(regularization_onset) && regularization_onset >= 0.0 &&
+                        regularization_onset <= singularity_warning,
+                    "regularization_onset", -1, "in [0, singularity_warning]",
+                    regularization_onset);
+    detail::require(std::isfinite(safe_damping) && safe_damping >= 0.0, "safe_damping", -1,
+                    "finite and non-negative", safe_damping);
+    detail::require(hold_cycles >= 0, "hold_cycles", -1, "non-negative", hold_cycles);
+    const InputLimits& l = input_limits;
+    detail::require(l.joint_angle > 0.0, "input_limits.joint_angle", -1, "positive", l.joint_angle);
+    detail::require(l.joint_velocity > 0.0, "input_limits.joint_velocity", -1, "positive",
+                    l.joint_velocity);
+    detail::require(l.position > 0.0, "input_limits.position", -1, "positive", l.position);
+    detail::require(l.velocity > 0.0, "input_limits.velocity", -1, "positive", l.velocity);
+    detail::require(l.acceleration > 0.0, "input_limits.acceleration", -1, "positive",
+                    l.acceleration);
+    detail::require(l.force > 0.0, "input_limits.force", -1, "positive", l.force);
   }
 };
 
@@ -150,38 +199,139 @@ class Controller {
     return Status::ok;
   }
 
-  /// Forgets the history of previous steps.
-  void reset() noexcept { command_ = ControlCommand<N>{}; }
+  /// Forgets the history: no last valid velocity or torque; the rate limiter starts from
+  /// `applied_torque` (the torque the drives apply now; zero by default), so the first command
+  /// after a reset is bumpless.
+  void reset(const Vector& applied_torque = Vector::Zero()) noexcept {
+    command_ = ControlCommand<N>{};
+    previous_output_ = applied_torque.allFinite() ? applied_torque : Vector::Zero();
+    last_valid_velocity_.setZero();
+    last_valid_torque_.setZero();
+    has_valid_velocity_ = false;
+    has_valid_torque_ = false;
+    invalid_cycles_ = 0;
+  }
 
   /// One control step at the measured state (q, qd) with the measured TCP force F_E (the force the
-  /// robot exerts on the environment, N). Writes and returns the command. Non-finite input gives a
-  /// zero torque with Status::invalid_input; a failed factorisation gives a zero torque with
-  /// Status::factorization_failed.
+  /// robot exerts on the environment, N). Writes and returns the command; never throws, never
+  /// allocates.
+  ///
+  /// Input that is not finite or beyond `input_limits` gives the safe torque of `safe_mode` with
+  /// Status::invalid_input (nothing is repaired); a failed factorisation gives the safe torque with
+  /// Status::factorization_failed. J H^-1 J^T below `singularity_warning` sets
+  /// Status::near_singular; below `regularization_onset` its inverse is regularised. The torque
+  /// and torque-rate limits are applied last (Status::saturated when active).
   const ControlCommand<N>& step(const Vector& q, const Vector& qd, const TaskReference& reference,
                                 const Vector2& measured_force) noexcept {
     ControlCommand<N>& out = command_;
     out.status = Status::ok;
-    if (!(q.allFinite() && qd.allFinite() && reference.position.allFinite() &&
-          reference.velocity.allFinite() && reference.acceleration.allFinite() &&
-          reference.force.allFinite() && measured_force.allFinite())) {
-      out.torque.setZero();
+    if (!input_valid(q, qd, reference, measured_force)) {
       out.status = Status::invalid_input;
-      return out;
+      return finish_with_safe_torque(out);
     }
+    last_valid_velocity_ = qd;
+    has_valid_velocity_ = true;
+    const Status law_status = control_law(q, qd, reference, measured_force, out);
+    out.status |= law_status;
+    if (has(law_status, Status::factorization_failed)) return finish_with_safe_torque(out);
+    invalid_cycles_ = 0;
+    last_valid_torque_ = out.torque;
+    has_valid_torque_ = true;
+    limit_output(out);
+    return out;
+  }
+
+  /// phid(q) = k_o Nbar H^-1 psi(q) (eq. 27 without its Jbar xdot term), dynamically consistent.
+  /// Returns zeros where the decomposition does not exist.
+  Vector desired_null_space_velocity(const Vector& q) noexcept {
+    robot_.compute(q, Vector::Zero(), data_);
+    if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
+    ControlCommand<N> scratch;
+    null_space_references(scratch, false);
+    return scratch.null_space_velocity;
+  }
+
+  /// phidd = d/dt phid(q(t)) = (d phid / dq) qd, exact.
+  Vector desired_null_space_acceleration(const Vector& q, const Vector& qd) noexcept {
     robot_.compute(q, qd, data_);
-    Status status = consistent_.compute(data_, InverseType::dynamically_consistent);
+    if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
+    ControlCommand<N> scratch;
+    null_space_references(scratch, true);
+    return scratch.null_space_acceleration;
+  }
+
+ private:
+  bool input_valid(const Vector& q, const Vector& qd, const TaskReference& reference,
+                   const Vector2& measured_force) const noexcept {
+    const InputLimits& l = options_.input_limits;
+    // `|v| <= limit` is false for NaN, so each check rejects non-finite values too.
+    auto within = [](const auto& values, double limit) {
+      return (values.array().abs() <= limit).all();
+    };
+    return within(q, l.joint_angle) && within(qd, l.joint_velocity) &&
+           within(reference.position, l.position) && within(reference.velocity, l.velocity) &&
+           within(reference.acceleration, l.acceleration) && within(reference.force, l.force) &&
+           within(measured_force, l.force);
+  }
+
+  /// The safe torque of the configured mode, then the output limits.
+  const ControlCommand<N>& finish_with_safe_torque(ControlCommand<N>& out) noexcept {
+    if (invalid_cycles_ < std::numeric_limits<int>::max()) ++invalid_cycles_;
+    Vector& tau = out.torque;
+    const Vector damping = -options_.safe_damping * last_valid_velocity_;
+    switch (options_.safe_mode) {
+      case SafeMode::zero:
+        tau.setZero();
+        break;
+      case SafeMode::damping:
+        tau = has_valid_velocity_ ? damping : Vector::Zero();
+        break;
+      case SafeMode::hold:
+        if (has_valid_torque_ && invalid_cycles_ <= options_.hold_cycles) {
+          tau = last_valid_torque_;
+        } else {
+          tau = has_valid_velocity_ ? damping : Vector::Zero();
+        }
+        break;
+    }
+    limit_output(out);
+    return out;
+  }
+
+  /// |tau_i - tau_prev_i| <= rate_i dt, then |tau_i| <= tau_max_i (both hold: tau_prev obeys the
+  /// magnitude limit, so the two intervals intersect).
+  void limit_output(ControlCommand<N>& out) noexcept {
+    Vector& tau = out.torque;
+    bool saturated = false;
+    for (int i = 0; i < N; ++i) {
+      const double step_limit = options_.torque_rate_limit(i) * options_.control_period;
+      const double low = std::max(previous_output_(i) - step_limit, -options_.torque_limit(i));
+      const double high = std::min(previous_output_(i) + step_limit, options_.torque_limit(i));
+      const double limited = std::min(std::max(tau(i), low), high);
+      if (limited != tau(i)) saturated = true;
+      tau(i) = limited;
+    }
+    if (saturated) out.status |= Status::saturated;
+    previous_output_ = tau;
+  }
+
+  /// The control law of eq. (11); fills out.torque and the diagnostics. Returns the status bits of
+  /// the model computations (near_singular, factorization_failed).
+  Status control_law(const Vector& q, const Vector& qd, const TaskReference& reference,
+                     const Vector2& measured_force, ControlCommand<N>& out) noexcept {
+    robot_.compute(q, qd, data_);
+    const double onset = options_.regularization_onset;
+    Status status = consistent_.compute(data_, InverseType::dynamically_consistent, onset);
     const bool moore_penrose = options_.inverse == InverseType::moore_penrose;
     if (moore_penrose && status == Status::ok) {
-      status |= projection_.compute(data_, InverseType::moore_penrose);
+      status |= projection_.compute(data_, InverseType::moore_penrose, onset);
     }
-    if (status != Status::ok) {
-      out.torque.setZero();
-      out.status = status;
-      return out;
-    }
+    if (status != Status::ok) return status;
     const Decomposition<N>& proj = moore_penrose ? projection_ : consistent_;
     out.task_conditioning = consistent_.task_conditioning();
-    if (out.task_conditioning < options_.singularity_warning) out.status |= Status::near_singular;
+    if (out.task_conditioning < options_.singularity_warning) status |= Status::near_singular;
+    const Matrix2 gram = data_.jacobian * data_.jacobian.transpose();
+    out.manipulability = std::sqrt(std::max(0.0, gram.determinant()));
 
     // Task space, eq. (16).
     const Vector2 velocity = data_.jacobian * qd;
@@ -232,33 +382,10 @@ class Controller {
         break;
       }
     }
-    if (!tau.allFinite()) {
-      tau.setZero();
-      out.status |= Status::factorization_failed;
-    }
-    return out;
+    if (!tau.allFinite()) status |= Status::factorization_failed;
+    return status;
   }
 
-  /// phid(q) = k_o Nbar H^-1 psi(q) (eq. 27 without its Jbar xdot term), dynamically consistent.
-  /// Returns zeros where the decomposition does not exist.
-  Vector desired_null_space_velocity(const Vector& q) noexcept {
-    robot_.compute(q, Vector::Zero(), data_);
-    if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
-    ControlCommand<N> scratch;
-    null_space_references(scratch, false);
-    return scratch.null_space_velocity;
-  }
-
-  /// phidd = d/dt phid(q(t)) = (d phid / dq) qd, exact.
-  Vector desired_null_space_acceleration(const Vector& q, const Vector& qd) noexcept {
-    robot_.compute(q, qd, data_);
-    if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
-    ControlCommand<N> scratch;
-    null_space_references(scratch, true);
-    return scratch.null_space_acceleration;
-  }
-
- private:
   /// Fills phid and (optionally) phidd of `out` from data_ and consistent_.
   /// phidd = k_o [ Nbar_dot y - H_n^+ (Hdot y) + H_n^+ psi_dot ],  y = H^-1 psi.
   void null_space_references(ControlCommand<N>& out, bool with_rate = true) noexcept {
@@ -267,10 +394,8 @@ class Controller {
     if (!active || !secondary_task_terms(data_, secondary_.force, secondary_, with_rate, terms_)) {
       out.null_space_velocity.setZero();
       out.null_space_acceleration.setZero();
-      out.manipulability = terms_.manipulability;
       return;
     }
-    out.manipulability = terms_.manipulability;
     const Matrix& projected_inverse = consistent_.null_space_inertia_inverse();  // Nbar H^-1
     out.null_space_velocity.noalias() = secondary_.step * (projected_inverse * terms_.gradient);
     if (!with_rate) return;
@@ -293,6 +418,12 @@ class Controller {
   Decomposition<N> projection_{};
   SecondaryTaskTerms<N> terms_{};
   ControlCommand<N> command_{};
+  Vector previous_output_ = Vector::Zero();
+  Vector last_valid_velocity_ = Vector::Zero();
+  Vector last_valid_torque_ = Vector::Zero();
+  bool has_valid_velocity_ = false;
+  bool has_valid_torque_ = false;
+  int invalid_cycles_ = 0;
 };
 
 }  // namespace nsforce

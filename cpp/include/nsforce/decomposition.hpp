@@ -39,6 +39,40 @@ inline double conditioning_2x2(const Matrix2& matrix) noexcept {
   return std::max(0.0, det / largest) / largest;
 }
 
+/// Regularised inverse of a symmetric positive semi-definite 2 x 2 matrix A with eigenvalues
+/// `l_max >= l_min >= 0` and ratio `r = l_min / l_max`. At or above `onset` it is the exact inverse.
+/// Below, it is the damped inverse `A (A^2 + mu^2 I)^-1` with the variable damping
+/// `mu^2 = (1 - (r / onset)^2) (onset l_max)^2`: continuous at the onset, bounded by `1 / (2 mu)`,
+/// and zero along the singular direction at `r = 0`. `damped` tells whether it was active.
+/// With onset = 0 this is the exact inverse (and fails on a singular matrix).
+inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2& inverse,
+                                    bool& damped) noexcept {
+  damped = false;
+  if (!(onset > 0.0)) return invert_symmetric_2x2(matrix, inverse);
+  const double a = matrix(0, 0);
+  const double c = matrix(1, 1);
+  const double b = 0.5 * (matrix(0, 1) + matrix(1, 0));
+  const double half_trace = 0.5 * (a + c);
+  const double radius = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+  const double largest = half_trace + radius;
+  if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+  const double smallest = std::max(0.0, (a * c - b * b) / largest);
+  const double ratio = smallest / largest;
+  if (ratio >= onset) return invert_symmetric_2x2(matrix, inverse);
+  damped = true;
+  const double relative = ratio / onset;
+  const double scale = onset * largest;
+  const double damping_sq = (1.0 - relative * relative) * scale * scale;
+  // Eigenvector of the largest eigenvalue: (cos t, sin t), t = atan2(2b, a - c) / 2.
+  const double angle = 0.5 * std::atan2(2.0 * b, a - c);
+  const Vector2 major(std::cos(angle), std::sin(angle));
+  const Vector2 minor(-major(1), major(0));
+  inverse.noalias() = (largest / (largest * largest + damping_sq)) * major * major.transpose();
+  inverse.noalias() +=
+      (smallest / (smallest * smallest + damping_sq)) * minor * minor.transpose();
+  return inverse.allFinite();
+}
+
 }  // namespace detail
 
 /// Decomposition of the motion into task and null space at one state (design section 2).
@@ -50,9 +84,17 @@ inline double conditioning_2x2(const Matrix2& matrix) noexcept {
 /// For the Moore-Penrose inverse `jbar` is \f$J^+ = J^T (J J^T)^{-1}\f$, `nbar` is \f$I - J^+ J\f$,
 /// the task inertia is still `M`, and the null-space inertias are \f$N^T H N\f$ and \f$N H^{-1} N^T\f$.
 ///
-/// compute() is exact (never regularised), noexcept and allocation-free: one Cholesky factorisation of
-/// H per state. It reports `factorization_failed` when H is not positive definite or a result is not
-/// finite, and exposes `task_conditioning()` (smallest / largest singular value of `J H^-1 J^T`).
+/// compute() is exact by default (`regularization_onset = 0`), noexcept and allocation-free: one
+/// Cholesky factorisation of H per state. It reports `factorization_failed` when H is not positive
+/// definite, J H^-1 J^T is singular, or a result is not finite, and exposes `task_conditioning()`
+/// (smallest / largest singular value of `J H^-1 J^T`).
+///
+/// With `regularization_onset = r > 0` (the controller's choice, never `nsforce.decompose`'s), the
+/// inverse of `J H^-1 J^T` (and of `J J^T` for the Moore-Penrose inverse) becomes a damped inverse
+/// when the ratio of its eigenvalues falls below `r` (detail::regularized_inverse_2x2), so M stays
+/// bounded through singularities. The price: where the damping is active, `Jbar` is no longer the exact dynamically consistent inverse
+/// (`J Jbar != I` along the singular direction, `J H^-1 Nbar^T != 0`), and the derivatives are those
+/// of the regularised expressions only approximately. `regularized()` says when it was active.
 template <int N>
 class Decomposition {
  public:
@@ -63,8 +105,10 @@ class Decomposition {
 
   /// Computes every quantity from a workspace filled by PlanarRobot::compute().
   Status compute(const RobotData<N>& data,
-                 InverseType inverse = InverseType::dynamically_consistent) noexcept {
+                 InverseType inverse = InverseType::dynamically_consistent,
+                 double regularization_onset = 0.0) noexcept {
     inverse_ = inverse;
+    regularized_ = false;
     const Matrix& mass = data.mass_matrix;
     const Matrix2N<N>& jac = data.jacobian;
     const Matrix2N<N>& jac_dot = data.jacobian_dot;
@@ -78,7 +122,12 @@ class Decomposition {
     mass_inverse_jacobian_t_.noalias() = mass_inverse_ * jac.transpose();  // H^-1 J^T
     task_inertia_inverse_.noalias() = jac * mass_inverse_jacobian_t_;     // J H^-1 J^T
     task_conditioning_ = detail::conditioning_2x2(task_inertia_inverse_);
-    if (!detail::invert_symmetric_2x2(task_inertia_inverse_, task_inertia_)) return fail();
+    bool clamped = false;
+    if (!detail::regularized_inverse_2x2(task_inertia_inverse_, regularization_onset,
+                                         task_inertia_, clamped)) {
+      return fail();
+    }
+    regularized_ = clamped;
 
     mass_dot_ = data.coriolis_matrix + data.coriolis_matrix.transpose();  // Hdot = C + C^T
 
@@ -95,7 +144,11 @@ class Decomposition {
       weighted_right_ = jac.transpose();
       Matrix2 gram;
       gram.noalias() = jac * jac.transpose();
-      if (!detail::invert_symmetric_2x2(gram, weighted_inverse)) return fail();
+      if (!detail::regularized_inverse_2x2(gram, regularization_onset, weighted_inverse,
+                                           clamped)) {
+        return fail();
+      }
+      regularized_ = regularized_ || clamped;
       weighted_right_dot_ = jac_dot.transpose();
     }
     jbar_.noalias() = weighted_right_ * weighted_inverse;
@@ -133,6 +186,8 @@ class Decomposition {
   /// True after a successful compute().
   bool valid() const noexcept { return valid_; }
   InverseType inverse() const noexcept { return inverse_; }
+  /// True when the last compute() used the damped inverse (see regularization_onset).
+  bool regularized() const noexcept { return regularized_; }
 
   /// Generalized inverse of J (N x 2): Jbar (eq. 8) or J+.
   const MatrixN2<N>& jbar() const noexcept { return jbar_; }
@@ -190,6 +245,7 @@ class Decomposition {
   double task_conditioning_ = 0.0;
   InverseType inverse_ = InverseType::dynamically_consistent;
   bool valid_ = false;
+  bool regularized_ = false;
 };
 
 }  // namespace nsforce

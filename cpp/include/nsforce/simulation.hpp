@@ -221,7 +221,9 @@ void simulate(Controller<N>& controller, Plant<N>& plant, const Path& path, cons
   if (row != samples) log.truncate(row);
 }
 
-/// Closed-loop metrics of design section 4, over the samples with t >= `start` (s).
+/// Closed-loop metrics of design section 4, over the samples with t >= `start` (s). A diverged run's
+/// metrics describe the samples before the divergence; with no sample in the window the error
+/// metrics are NaN (nothing was measured), never zero.
 struct Metrics {
   double tangential_error_rms_mm = 0.0;
   double tangential_error_max_mm = 0.0;
@@ -276,14 +278,19 @@ Metrics compute_metrics(const SimulationLog<N>& log, const Path& path, double co
     metrics.null_space_error_rms = std::sqrt(null_sq / count);
     metrics.min_manipulability = min_manip;
   }
+  if (used == 0) {
+    // No sample in the window (a run that diverged before `start`): no error was measured.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    metrics.tangential_error_rms_mm = metrics.tangential_error_max_mm = nan;
+    metrics.force_error_rms_n = metrics.force_error_max_n = nan;
+    metrics.obstacle_force_peak_n = metrics.null_space_error_rms = nan;
+    metrics.min_manipulability = nan;
+  }
   if (contact_samples > 0) {
     metrics.obstacle_force_mean_contact_n = contact_force_sum / static_cast<double>(contact_samples);
   }
   metrics.contact_time_s = static_cast<double>(contact_samples) * control_period;
   metrics.wall_contact_lost_s = static_cast<double>(lost_samples) * control_period;
-  if (!metrics.stable) {
-    // Metrics of a diverged run describe only the samples before divergence.
-  }
   return metrics;
 }
 
