@@ -179,7 +179,8 @@ class Scenario:
         RK4 step (s).
     posture_stiffness, posture_damping : float
         Gains of the posture law (its target is the initial pose).
-    singularity_warning : float
+    singularity_warning, regularization_onset : float
+        Near-singular warning and damped-inverse onset on sigma_min / sigma_max of J H^-1 J^T.
     initial : InitialPoseSettings
     max_joint_speed : float
         A run whose joint speed reaches it is ``diverged`` (rad/s).
@@ -202,7 +203,8 @@ class Scenario:
     plant_dt: float = 1e-4
     posture_stiffness: float = 20.0
     posture_damping: float = 2.0
-    singularity_warning: float = 1e-2
+    singularity_warning: float = 5e-2
+    regularization_onset: float = 3e-2
     initial: InitialPoseSettings = field(default_factory=InitialPoseSettings)
     max_joint_speed: float = 200.0
     initial_q: FloatArray = field(init=False, repr=False, compare=False)
@@ -249,6 +251,16 @@ class Scenario:
             "singularity_warning",
             as_float("controller.singularity_warning", self.singularity_warning, minimum=0.0),
         )
+        object.__setattr__(
+            self,
+            "regularization_onset",
+            as_float("controller.regularization_onset", self.regularization_onset, minimum=0.0),
+        )
+        if self.regularization_onset > self.singularity_warning:
+            raise ValueError(
+                "controller.regularization_onset must not exceed controller.singularity_warning "
+                f"({self.singularity_warning}), got {self.regularization_onset}"
+            )
         object.__setattr__(
             self,
             "max_joint_speed",
@@ -324,6 +336,7 @@ class Scenario:
             posture_stiffness=self.posture_stiffness,
             posture_damping=self.posture_damping,
             singularity_warning=self.singularity_warning,
+            regularization_onset=self.regularization_onset,
         )
 
     def plant(self) -> Plant:
@@ -457,6 +470,7 @@ class Scenario:
             "posture_stiffness": self.posture_stiffness,
             "posture_damping": self.posture_damping,
             "singularity_warning": self.singularity_warning,
+            "regularization_onset": self.regularization_onset,
             "max_joint_speed": self.max_joint_speed,
         }
         data["rates"] = {"control_rate": self.control_rate, "plant_dt": self.plant_dt}
@@ -540,6 +554,7 @@ _SCHEMA: dict[str, dict[str, str]] = {
         "posture_stiffness": "number",
         "posture_damping": "number",
         "singularity_warning": "number",
+        "regularization_onset": "number",
         "max_joint_speed": "number",
     },
     "rates": {"control_rate": "number", "plant_dt": "number"},

@@ -322,8 +322,18 @@ def _assert_diverged(result, full_steps, full_samples):
         assert np.all(np.isfinite(values)), f"{name} has non-finite entries"
     metrics = result.metrics()
     assert metrics["stable"] is False
+    measured = result.t[-1] >= 0.2 - 1e-12  # the metrics window starts at t = 0.2 s
     for name, value in metrics.items():
-        assert math.isfinite(value), f"metric {name} = {value}"
+        if measured or name in (
+            "stable",
+            "contact_time_s",
+            "wall_contact_lost_s",
+            "obstacle_force_mean_contact_n",
+        ):
+            assert math.isfinite(value), f"metric {name} = {value}"
+        else:
+            # Nothing was measured before the divergence: NaN, never a perfect-looking zero.
+            assert math.isnan(value), f"metric {name} = {value}"
 
 
 def test_stiff_wall_with_a_long_step_diverges(paper):

@@ -136,6 +136,10 @@ def test_phid_uses_the_secondary_task_force(n, rng, draw_params, draw_state, ass
         # The measured force and the reference force of a step do not enter phid / phidd.
         phidd = controller.desired_null_space_acceleration(q, dq)
         x = robot.tcp_position(q)
+        if nf.decompose(robot, q, dq).task_conditioning < 0.05:
+            # Below the controller's regularisation onset (3e-2, with margin) the step uses the
+            # damped inverse, not the exact phid; the exact law is compared everywhere else.
+            continue
         for measured, desired in ((np.zeros(2), np.zeros(2)), rng.normal(0.0, 50.0, (2, 2))):
             reference = nf.TaskReference(x, force=desired)
             command = controller.step(q, dq, reference, measured)

@@ -97,10 +97,10 @@ struct ControllerOptions {
   double posture_stiffness = 20.0;  ///< N m / rad
   double posture_damping = 2.0;     ///< N m s / rad
   /// Status::near_singular is raised when sigma_min / sigma_max of J H^-1 J^T falls below this.
-  double singularity_warning = 1e-2;
+  double singularity_warning = 5e-2;
   /// Below this ratio the eigenvalues of J H^-1 J^T are clamped before inversion (0: never). Must
   /// not exceed singularity_warning, so the warning comes before the regularisation.
-  double regularization_onset = 1e-3;
+  double regularization_onset = 3e-2;
   SafeMode safe_mode = SafeMode::zero;
   double safe_damping = 1.0;  ///< d of the damping safe torque (N m s / rad)
   int hold_cycles = 10;       ///< cycles the hold mode keeps the last valid torque
@@ -323,8 +323,11 @@ class Controller {
     const double onset = options_.regularization_onset;
     Status status = consistent_.compute(data_, InverseType::dynamically_consistent, onset);
     const bool moore_penrose = options_.inverse == InverseType::moore_penrose;
+    // J J^T (Moore-Penrose projection, manipulability gradient) is regularised only where
+    // J H^-1 J^T is: one trigger for the whole law.
+    const double gram_onset = consistent_.regularized() ? onset : 0.0;
     if (moore_penrose && status == Status::ok) {
-      status |= projection_.compute(data_, InverseType::moore_penrose, onset);
+      status |= projection_.compute(data_, InverseType::moore_penrose, gram_onset);
     }
     if (status != Status::ok) return status;
     const Decomposition<N>& proj = moore_penrose ? projection_ : consistent_;
@@ -353,7 +356,7 @@ class Controller {
     null_acceleration.noalias() = proj.jbar_dot() * velocity;
     switch (options_.null_space_law) {
       case NullSpaceLaw::velocity: {
-        null_space_references(out);
+        null_space_references(out, true, gram_onset);
         out.null_space_error.noalias() = proj.nbar() * (out.null_space_velocity - qd);
         null_acceleration.noalias() += proj.nbar() * out.null_space_acceleration;
         null_acceleration.noalias() += proj.nbar_dot() * out.null_space_velocity;
@@ -388,10 +391,12 @@ class Controller {
 
   /// Fills phid and (optionally) phidd of `out` from data_ and consistent_.
   /// phidd = k_o [ Nbar_dot y - H_n^+ (Hdot y) + H_n^+ psi_dot ],  y = H^-1 psi.
-  void null_space_references(ControlCommand<N>& out, bool with_rate = true) noexcept {
+  void null_space_references(ControlCommand<N>& out, bool with_rate,
+                             double gram_onset = 0.0) noexcept {
     const bool active = secondary_.step != 0.0 &&
                         (secondary_.torque_weight != 0.0 || secondary_.manipulability_weight != 0.0);
-    if (!active || !secondary_task_terms(data_, secondary_.force, secondary_, with_rate, terms_)) {
+    if (!active || !secondary_task_terms(data_, secondary_.force, secondary_, with_rate, terms_,
+                                         gram_onset)) {
       out.null_space_velocity.setZero();
       out.null_space_acceleration.setZero();
       return;

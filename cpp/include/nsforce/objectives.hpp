@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "nsforce/decomposition.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/types.hpp"
 
@@ -82,10 +83,14 @@ void contract_with_tails(const MatrixN2<N>& rows, const Matrix2N<N>& tails,
 /// `dw/dq_k = w tr(J+ dJ/dq_k)`. `psi = -w_tau grad p + w_man grad w`. The rate is exact: it
 /// differentiates the closed forms along qd (no finite difference).
 /// Returns false (and zeros) where J J^T is singular (w = 0), where grad w does not exist.
+///
+/// With `regularization_onset > 0` (the controller's), `(J J^T)^-1` in `J+` becomes the damped
+/// inverse of detail::regularized_inverse_2x2 when the eigenvalue ratio of `J J^T` falls below the
+/// onset: the rate of `grad w` otherwise grows like 1 / sigma_min near a singularity.
 template <int N>
 bool secondary_task_terms(const RobotData<N>& data, const Vector2& force,
                           const SecondaryTask& task, bool with_rate,
-                          SecondaryTaskTerms<N>& terms) noexcept {
+                          SecondaryTaskTerms<N>& terms, double regularization_onset = 0.0) noexcept {
   Matrix2N<N> tails;
   Matrix2N<N> tail_rates;
   detail::chain_tails(data, tails, tail_rates);
@@ -112,7 +117,13 @@ bool secondary_task_terms(const RobotData<N>& data, const Vector2& force,
   }
   const double manip = std::sqrt(det);
   terms.manipulability = manip;
-  const Matrix2 gram_inverse = gram.inverse();
+  Matrix2 gram_inverse;
+  bool damped = false;
+  if (!detail::regularized_inverse_2x2(gram, regularization_onset, gram_inverse, damped)) {
+    terms.gradient.setZero();
+    terms.gradient_rate.setZero();
+    return false;
+  }
   const MatrixN2<N> pinv = jac.transpose() * gram_inverse;
   VectorN<N> pinv_contraction;
   detail::contract_with_tails(pinv, tails, pinv_contraction);
