@@ -141,7 +141,8 @@ class Environment {
         if (!(penetration > 0.0)) continue;
         const Vector2 normal =
             distance < 1e-12 ? Vector2(-direction(1), direction(0)) : Vector2(offset / distance);
-        const Matrix2N<N> point_jacobian = contact_jacobian(robot, data, link, along);
+        const Matrix2N<N> point_jacobian =
+            robot.point_jacobian_from_trig(data.cos_absolute, data.sin_absolute, link, along);
         const Vector2 point_velocity = point_jacobian * qd;
         const double magnitude =
             std::max(0.0, bar.stiffness * penetration - bar.damping * normal.dot(point_velocity));
@@ -156,21 +157,6 @@ class Environment {
   }
 
  private:
-  /// Jacobian of the point at distance `along` on `link`, from the trigonometry in `data`.
-  template <int N>
-  static Matrix2N<N> contact_jacobian(const PlanarRobot<N>& robot, const RobotData<N>& data,
-                                      int link, double along) noexcept {
-    Matrix2N<N> jac = Matrix2N<N>::Zero();
-    Vector2 column = Vector2::Zero();
-    for (int j = link; j >= 0; --j) {
-      const double effective = (j == link) ? along : robot.lengths()(j);
-      column(0) -= effective * data.sin_absolute(j);
-      column(1) += effective * data.cos_absolute(j);
-      jac.col(j) = column;
-    }
-    return jac;
-  }
-
   bool has_wall_ = false;
   Wall wall_{};
   std::vector<Obstacle> obstacles_{};

@@ -227,11 +227,17 @@ class PlanarRobot {
   /// Jacobian (2 x N, m/rad) of the material point at signed distance `distance` (m) along link
   /// `link` (0-based). Columns beyond `link` are zero. `link` outside [0, N) gives a zero matrix.
   Jacobian point_jacobian(const Vector& q, int link, double distance) const noexcept {
-    Jacobian jac = Jacobian::Zero();
-    if (link < 0 || link >= N) return jac;
     VectorN<N> cos_abs;
     VectorN<N> sin_abs;
     absolute_trig(q, cos_abs, sin_abs);
+    return point_jacobian_from_trig(cos_abs, sin_abs, link, distance);
+  }
+
+  /// point_jacobian() from precomputed cos/sin of the absolute angles (e.g. RobotData's).
+  Jacobian point_jacobian_from_trig(const Vector& cos_abs, const Vector& sin_abs, int link,
+                                    double distance) const noexcept {
+    Jacobian jac = Jacobian::Zero();
+    if (link < 0 || link >= N) return jac;
     Vector2 column = Vector2::Zero();
     for (int j = link; j >= 0; --j) {
       const double effective = (j == link) ? distance : lengths_(j);
