@@ -114,6 +114,7 @@ class PlanarRobot {
   /// uniform rods, no gravity (the arm moves in a horizontal plane).
   template <int Joints = N, typename = std::enable_if_t<Joints == 4>>
   static PlanarRobot paper() {
+    static_assert(Joints == N, "PlanarRobot<N>::paper() exists for N = 4 only");
     Vector lengths = Vector::Constant(0.25);
     Vector masses;
     masses << 1.0, 0.8, 0.6, 0.5;

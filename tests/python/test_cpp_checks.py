@@ -1,0 +1,487 @@
+"""Build and run the C++ check suite and the CMake install/consumer test from pytest.
+
+The single ``pytest`` command covers the C++ side too:
+
+- a session fixture configures the top-level project with ``NSFORCE_BUILD_TESTS=ON`` (Ninja) and
+  builds it once per configuration (Debug and Release) into a temporary directory, with ``-j2`` and
+  Ninja's keep-going mode, so that one broken check file does not hide the others;
+- every ``tests/cpp/test_*.cpp`` becomes one pytest test per configuration, which runs the check
+  executable (as registered with CTest) and asserts a zero exit code and the closing line
+  ``N passed, 0 failed``; a new check file is picked up without editing this file;
+- the harness self-test (``tests/cpp/check_selftest.cpp``) must fail exactly as designed;
+- ``cmake --install`` of the top-level project into a temporary prefix, then ``tests/consumer``
+  built against it with ``find_package(nsforce)``, checking the paper robot's mass matrix against
+  one computed here from the kinetic energy of the links.
+
+A missing CMake, Ninja or C++ compiler is a test failure with a clear message, never a skip. The
+environment variable ``NSFORCE_CHECK_CONFIGURATIONS`` (default ``Debug,Release``) selects the
+configurations, e.g. ``Release`` alone to halve the build time while iterating.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import importlib
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+CHECK_SOURCES = ROOT / "tests" / "cpp"
+CONSUMER_SOURCES = ROOT / "tests" / "consumer"
+# Both by default; NSFORCE_CHECK_CONFIGURATIONS=Release (comma-separated) narrows a quick run.
+CONFIGURATIONS = tuple(
+    name.strip()
+    for name in os.environ.get("NSFORCE_CHECK_CONFIGURATIONS", "Debug,Release").split(",")
+    if name.strip()
+)
+# The same rule as tests/cpp/CMakeLists.txt: one check executable per test_*.cpp file.
+CHECK_NAMES = sorted(path.stem for path in CHECK_SOURCES.glob("test_*.cpp"))
+CHECK_LABEL = "nsforce_check"
+JOBS = "2"
+BUILD_TIMEOUT_S = 3600.0
+RUN_TIMEOUT_S = 600.0
+CLOSING_LINE = re.compile(r"(\d+) passed, (\d+) failed")
+LOG_LIMIT = 30_000  # characters of a log shown in a failure message
+
+
+# ---- Tools. ------------------------------------------------------------------------------------
+
+
+def _tool(name: str) -> str:
+    """Path of ``cmake``, ``ctest`` or ``ninja``: the PyPI package's copy, else the one on PATH.
+
+    Fails the test (never skips) when neither exists.
+    """
+    module_name, attribute = ("ninja", "BIN_DIR") if name == "ninja" else ("cmake", "CMAKE_BIN_DIR")
+    try:
+        bin_dir = getattr(importlib.import_module(module_name), attribute)
+    except (ImportError, AttributeError):
+        bin_dir = None
+    found = shutil.which(name, path=bin_dir) if bin_dir else None
+    found = found or shutil.which(name)
+    if found is None:
+        pytest.fail(
+            f"`{name}` was not found, neither from the `{module_name}` Python package nor on PATH: "
+            f"install the test extra (pip install -e '.[test]') or put {name} on PATH",
+            pytrace=False,
+        )
+    return found
+
+
+def _require_compiler() -> None:
+    """Fail clearly when no C++ compiler can be found (CMake's own message is less direct)."""
+    candidates = [os.environ.get("CXX", ""), "c++", "g++", "clang++"]
+    if not any(candidate and shutil.which(candidate) for candidate in candidates):
+        pytest.fail(
+            "no C++ compiler found (set CXX, or install g++ or clang++): "
+            "the C++ checks and the consumer test need one",
+            pytrace=False,
+        )
+
+
+def _clip(text: str) -> str:
+    if len(text) <= LOG_LIMIT:
+        return text
+    half = LOG_LIMIT // 2
+    return f"{text[:half]}\n[... {len(text) - LOG_LIMIT} characters left out ...]\n{text[-half:]}"
+
+
+@dataclasses.dataclass(frozen=True)
+class Ran:
+    """A finished command."""
+
+    command: tuple[str, ...]
+    returncode: int
+    stdout: str
+    stderr: str
+    seconds: float
+
+    @property
+    def output(self) -> str:
+        return self.stdout + (f"\n[stderr]\n{self.stderr}" if self.stderr.strip() else "")
+
+    def describe(self) -> str:
+        return (
+            f"$ {' '.join(self.command)}\n(exit code {self.returncode}, {self.seconds:.1f} s)\n"
+            f"{_clip(self.output)}"
+        )
+
+
+def _run(
+    command: Sequence[str | os.PathLike[str]],
+    *,
+    cwd: Path | None = None,
+    timeout: float = BUILD_TIMEOUT_S,
+    env: dict[str, str] | None = None,
+) -> Ran:
+    arguments = tuple(str(part) for part in command)
+    start = time.monotonic()
+    try:
+        completed = subprocess.run(
+            arguments,
+            cwd=cwd,
+            env=env,
+            capture_output=True,
+            text=True,
+            errors="replace",
+            timeout=timeout,
+            check=False,
+        )
+    except subprocess.TimeoutExpired as error:
+        output = error.stdout if isinstance(error.stdout, str) else ""
+        pytest.fail(f"timed out after {timeout} s: {' '.join(arguments)}\n{_clip(output)}")
+    return Ran(
+        arguments,
+        completed.returncode,
+        completed.stdout,
+        completed.stderr,
+        time.monotonic() - start,
+    )
+
+
+def _run_ok(command: Sequence[str | os.PathLike[str]], *, cwd: Path | None = None) -> Ran:
+    ran = _run(command, cwd=cwd)
+    if ran.returncode != 0:
+        pytest.fail(f"command failed:\n{ran.describe()}", pytrace=False)
+    return ran
+
+
+def _cmeel_prefixes() -> list[str]:
+    """Every importable ``cmeel.prefix`` (where the cmeel-eigen wheel puts Eigen's CMake files)."""
+    found = []
+    for entry in sys.path:
+        prefix = Path(entry or ".") / "cmeel.prefix"
+        if prefix.is_dir() and str(prefix) not in found:
+            found.append(str(prefix))
+    return found
+
+
+def _configure_arguments(configuration: str) -> list[str]:
+    """Generator, build type and flags shared by every configure step here."""
+    arguments = [
+        "-G",
+        "Ninja",
+        f"-DCMAKE_MAKE_PROGRAM={_tool('ninja')}",
+        f"-DCMAKE_BUILD_TYPE={configuration}",
+        "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF",  # only what the prefixes given here hold
+    ]
+    if configuration == "Debug":
+        # CMake's Debug is "-g": debug information adds ~40 % to these Eigen-heavy compiles and
+        # nobody debugs these temporary binaries. Still -O0 with assertions (no NDEBUG).
+        arguments.append("-DCMAKE_CXX_FLAGS_DEBUG=-O0")
+    return arguments
+
+
+# ---- The check builds (one per configuration and session). -------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class RegisteredTest:
+    """A test as CTest knows it."""
+
+    command: tuple[str, ...]
+    working_directory: Path | None
+    labels: tuple[str, ...]
+
+
+@dataclasses.dataclass(frozen=True)
+class CheckBuild:
+    """The outcome of configuring and building the check suite in one configuration."""
+
+    configuration: str
+    directory: Path
+    configure: Ran
+    build: Ran | None
+    tests: dict[str, RegisteredTest]
+
+    @property
+    def configured(self) -> bool:
+        return self.configure.returncode == 0
+
+    def require_configured(self) -> None:
+        if not self.configured:
+            pytest.fail(
+                f"configuring the C++ checks ({self.configuration}) failed:\n"
+                f"{self.configure.describe()}",
+                pytrace=False,
+            )
+
+    def errors_of(self, name: str) -> str:
+        """The part of the build log about target `name` (the whole log if none is found)."""
+        log = self.build.output if self.build else ""
+        sections = re.split(r"\n(?=FAILED: )", log)
+        relevant = [
+            section
+            for section in sections
+            if section.startswith("FAILED: ") and f"/{name}.dir/" in section.splitlines()[0]
+        ]
+        return _clip("\n".join(relevant) if relevant else log)
+
+
+def _registered_tests(build_dir: Path) -> dict[str, RegisteredTest]:
+    ran = _run_ok([_tool("ctest"), "--show-only=json-v1"], cwd=build_dir)
+    listing = json.loads(ran.stdout)
+    tests = {}
+    for test in listing.get("tests", []):
+        properties = {item["name"]: item["value"] for item in test.get("properties", [])}
+        directory = properties.get("WORKING_DIRECTORY")
+        tests[test["name"]] = RegisteredTest(
+            command=tuple(test.get("command", ())),
+            working_directory=Path(directory) if directory else None,
+            labels=tuple(properties.get("LABELS", ())),
+        )
+    return tests
+
+
+def _build_checks(configuration: str, build_dir: Path) -> CheckBuild:
+    _require_compiler()
+    configure = _run(
+        [
+            _tool("cmake"),
+            "-S",
+            ROOT,
+            "-B",
+            build_dir,
+            *_configure_arguments(configuration),
+            f"-DPython_EXECUTABLE={sys.executable}",  # locates cmeel-eigen's Eigen
+            "-DNSFORCE_BUILD_TESTS=ON",
+            "-DNSFORCE_BUILD_PYTHON=OFF",
+        ]
+    )
+    if configure.returncode != 0:
+        return CheckBuild(configuration, build_dir, configure, None, {})
+    # Keep going past a failing target (ninja -k 0): each check then reports its own errors.
+    build = _run([_tool("cmake"), "--build", build_dir, "-j", JOBS, "--", "-k", "0"])
+    return CheckBuild(configuration, build_dir, configure, build, _registered_tests(build_dir))
+
+
+@pytest.fixture(scope="session")
+def check_build(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], CheckBuild]:
+    """``check_build(configuration)``: the check suite configured and built once per session."""
+
+    @functools.cache
+    def build(configuration: str) -> CheckBuild:
+        return _build_checks(configuration, tmp_path_factory.mktemp(f"cpp-{configuration.lower()}"))
+
+    return build
+
+
+@pytest.mark.parametrize("configuration", CONFIGURATIONS)
+def test_cpp_checks_build_cleanly(check_build: Callable[[str], CheckBuild], configuration: str):
+    """Every target builds with -Wall -Wextra -Wpedantic -Werror, and every check is registered."""
+    build = check_build(configuration)
+    build.require_configured()
+    assert build.build is not None
+    assert build.build.returncode == 0, f"the build failed:\n{build.build.describe()}"
+    registered = sorted(name for name, test in build.tests.items() if CHECK_LABEL in test.labels)
+    assert registered == CHECK_NAMES, "CTest's checks differ from the tests/cpp/test_*.cpp files"
+
+
+@pytest.mark.parametrize(
+    ("configuration", "check"),
+    [(configuration, check) for configuration in CONFIGURATIONS for check in CHECK_NAMES],
+)
+def test_cpp_check(check_build: Callable[[str], CheckBuild], configuration: str, check: str):
+    """Runs one check executable: exit code 0 and the closing line ``N passed, 0 failed``."""
+    build = check_build(configuration)
+    build.require_configured()
+    registered = build.tests.get(check)
+    if registered is None:
+        pytest.fail(f"{check} is not registered with CTest ({configuration})", pytrace=False)
+    executable = Path(registered.command[0])
+    if not executable.is_file():
+        pytest.fail(
+            f"{check} was not built ({configuration}):\n{build.errors_of(check)}", pytrace=False
+        )
+    ran = _run(
+        registered.command,
+        cwd=registered.working_directory or build.directory,
+        timeout=RUN_TIMEOUT_S,
+    )
+    assert ran.returncode == 0, f"{check} ({configuration}) failed:\n{ran.describe()}"
+    lines = ran.stdout.rstrip().splitlines()
+    closing = CLOSING_LINE.fullmatch(lines[-1]) if lines else None
+    assert closing is not None, f"no closing line 'N passed, M failed':\n{ran.describe()}"
+    assert int(closing.group(1)) > 0, ran.describe()
+    assert closing.group(2) == "0", ran.describe()
+
+
+# The harness self-test: 2 tests pass, the others fail in the ways listed here.
+SELFTEST_FAILURES = {
+    "selftest.fails_check": "FAILED CHECK(1 + 1 == 3)",
+    "selftest.fails_check_eq": "left:  2",
+    "selftest.fails_check_near": "> tol = 0.001",
+    "selftest.fails_check_near_on_nan": "left:  nan",
+    "selftest.fails_eigen_near": "(relative error 0.5)",
+    "selftest.fails_eigen_near_on_nan": "||left - right|| = nan",
+    "selftest.fails_eigen_near_on_shape": "shapes differ, 2x3 vs 3x2",
+    "selftest.fails_throws_when_nothing_is_thrown": "did not throw",
+    "selftest.fails_throws_on_another_type": 'what() = "boom" instead',
+    "selftest.fails_throws_with_on_the_message": 'does not contain "masses[0]"',
+    "selftest.fails_nothrow": "CHECK_NOTHROW(throws_runtime_error()): threw",
+    "selftest.fails_require_and_stops": "FAILED REQUIRE(false)",
+    "selftest.fails_without_any_check": "the test executed no check",
+    "selftest.fails_on_an_escaping_exception": "unexpected exception escaped the test",
+    "selftest.fails_with_context": "while: context 42",
+}
+
+
+@pytest.mark.parametrize("configuration", CONFIGURATIONS)
+def test_check_harness_reports_failures(
+    check_build: Callable[[str], CheckBuild], configuration: str
+):
+    build = check_build(configuration)
+    build.require_configured()
+    executable = build.directory / "tests" / "cpp" / "check_selftest"
+    if not executable.is_file():
+        pytest.fail(f"check_selftest was not built:\n{build.errors_of('check_selftest')}")
+    ran = _run([executable], timeout=RUN_TIMEOUT_S)
+    assert ran.returncode == 1, ran.describe()
+    lines = ran.stdout.rstrip().splitlines()
+    assert lines[-1] == f"2 passed, {len(SELFTEST_FAILURES)} failed", ran.describe()
+    # One result line per test, each failure message (file:line) under its own test's line.
+    results = [line for line in lines if line.startswith("[ ")]
+    assert len(results) == 2 + len(SELFTEST_FAILURES), ran.describe()
+    blocks = re.split(r"\n(?=\[ )", ran.stdout)
+    for name, message in SELFTEST_FAILURES.items():
+        block = next((b for b in blocks if b.startswith(f"[ FAIL ] {name} (")), None)
+        assert block is not None, f"no FAIL line for {name}:\n{ran.describe()}"
+        assert re.search(r"check_selftest\.cpp:\d+: FAILED ", block), block
+        assert message in block, block
+    assert "[ PASS ] selftest.every_check_passes (10 checks" in ran.output, ran.describe()
+    # --filter: a substring of "suite.name"; a filter that selects nothing is an error.
+    only = _run([executable, "--filter", "every_check"], timeout=RUN_TIMEOUT_S)
+    assert only.returncode == 0, only.describe()
+    assert only.stdout.rstrip().splitlines()[-1] == "1 passed, 0 failed", only.describe()
+    nothing = _run([executable, "--filter", "no such test"], timeout=RUN_TIMEOUT_S)
+    assert nothing.returncode != 0, nothing.describe()
+    # A crash (here an abort, as a failed assertion does) names the test that crashed.
+    env = {**os.environ, "NSFORCE_CHECK_SELFTEST_CRASH": "1"}
+    crash = _run([executable, "--filter", "crash."], timeout=RUN_TIMEOUT_S, env=env)
+    assert crash.returncode != 0, crash.describe()
+    assert "[CRASH ] crash.aborts_on_request" in crash.stdout, crash.describe()
+
+
+# ---- Install and consumer. --------------------------------------------------------------------
+
+PAPER_LENGTHS = np.full(4, 0.25)
+PAPER_MASSES = np.array([1.0, 0.8, 0.6, 0.5])
+CONSUMER_POSE = np.array([0.3, -0.7, 1.1, 0.4])
+
+
+def _paper_com_positions(q: np.ndarray) -> np.ndarray:
+    """Centres of mass (4, 2) of the paper's links at joint angles q (may be complex)."""
+    theta = np.cumsum(q)
+    directions = np.stack([np.cos(theta), np.sin(theta)], axis=1)
+    ends = np.cumsum(PAPER_LENGTHS[:, None] * directions, axis=0)
+    starts = np.vstack([np.zeros((1, 2)), ends[:-1]])
+    return starts + (PAPER_LENGTHS / 2.0)[:, None] * directions
+
+
+def paper_mass_matrix(q: np.ndarray) -> np.ndarray:
+    """H(q) of the paper robot from its kinetic energy, independently of nsforce.
+
+    ``T = 1/2 qd^T H qd = sum_i 1/2 m_i |Jc_i qd|^2 + 1/2 I_i (a_i . qd)^2`` with the COM Jacobians
+    ``Jc_i`` by complex-step differentiation of the COM positions (exact to round-off), ``a_i`` the
+    ones of joints 1..i, ``I_i = m_i l_i^2 / 12``.
+    """
+    n = q.size
+    step = 1e-30
+    com_jacobians = np.empty((n, 2, n))  # link, (x, y), joint
+    for joint in range(n):
+        shifted = q.astype(complex)
+        shifted[joint] += 1j * step
+        com_jacobians[:, :, joint] = _paper_com_positions(shifted).imag / step
+    inertias = PAPER_MASSES * PAPER_LENGTHS**2 / 12.0
+    ones = np.tril(np.ones((n, n)))  # row i: a_i
+    return np.einsum("i,iaj,iak->jk", PAPER_MASSES, com_jacobians, com_jacobians) + np.einsum(
+        "i,ij,ik->jk", inertias, ones, ones
+    )
+
+
+def test_paper_mass_matrix_reference():
+    """The reference itself: symmetric positive definite, and closed forms of two entries."""
+    mass = paper_mass_matrix(CONSUMER_POSE)
+    np.testing.assert_allclose(mass, mass.T, rtol=0.0, atol=1e-15)
+    assert np.all(np.linalg.eigvalsh(mass) > 0.0)
+    m, lc = PAPER_MASSES[3], PAPER_LENGTHS[3] / 2.0
+    inertia = m * PAPER_LENGTHS[3] ** 2 / 12.0
+    assert mass[3, 3] == pytest.approx(m * lc**2 + inertia, rel=1e-14)  # last joint alone
+    # Stretched (q = 0): H_00 = sum_i (m_i r_i^2 + I_i), r_i the distance of COM i from the base.
+    stretched = paper_mass_matrix(np.zeros(4))
+    radii = np.cumsum(PAPER_LENGTHS) - PAPER_LENGTHS / 2.0
+    expected = np.sum(PAPER_MASSES * radii**2 + PAPER_MASSES * PAPER_LENGTHS**2 / 12.0)
+    assert stretched[0, 0] == pytest.approx(expected, rel=1e-14)
+
+
+def test_install_and_find_package_consumer(tmp_path: Path):
+    """``cmake --install`` into a prefix, then tests/consumer finds it and agrees with numpy."""
+    _require_compiler()
+    cmake = _tool("cmake")
+    build_dir, prefix = tmp_path / "build", tmp_path / "prefix"
+    _run_ok(
+        [
+            cmake,
+            "-S",
+            ROOT,
+            "-B",
+            build_dir,
+            *_configure_arguments("Release"),
+            f"-DPython_EXECUTABLE={sys.executable}",
+            "-DNSFORCE_BUILD_PYTHON=OFF",
+            "-DNSFORCE_BUILD_TESTS=OFF",
+            f"-DCMAKE_INSTALL_PREFIX={prefix}",
+        ]
+    )
+    _run_ok([cmake, "--build", build_dir, "-j", JOBS])
+    _run_ok([cmake, "--install", build_dir, "--prefix", prefix])
+
+    config_dir = prefix / "share" / "nsforce" / "cmake"
+    for name in ("nsforceConfig.cmake", "nsforceConfigVersion.cmake", "nsforceTargets.cmake"):
+        assert (config_dir / name).is_file(), f"{name} not installed in {config_dir}"
+    headers = sorted(p.name for p in (ROOT / "cpp" / "include" / "nsforce").glob("*.hpp"))
+    installed = sorted(p.name for p in (prefix / "include" / "nsforce").glob("*.hpp"))
+    assert installed == headers
+
+    consumer_dir = tmp_path / "consumer"
+    prefix_path = ";".join([str(prefix), *_cmeel_prefixes()])
+    _run_ok(
+        [
+            cmake,
+            "-S",
+            CONSUMER_SOURCES,
+            "-B",
+            consumer_dir,
+            *_configure_arguments("Release"),
+            f"-DCMAKE_PREFIX_PATH={prefix_path}",
+        ]
+    )
+    cache = (consumer_dir / "CMakeCache.txt").read_text()
+    found = re.search(r"^nsforce_DIR:PATH=(.*)$", cache, re.MULTILINE)
+    assert found is not None, "nsforce_DIR missing from the consumer's cache"
+    assert Path(found.group(1)).resolve() == config_dir.resolve(), "found another nsforce"
+    _run_ok([cmake, "--build", consumer_dir, "-j", JOBS])
+
+    app = consumer_dir / "app"
+    expected = paper_mass_matrix(CONSUMER_POSE)
+    arguments = [repr(float(value)) for value in (*CONSUMER_POSE, *expected.ravel())]
+    agreed = _run([app, *arguments], timeout=RUN_TIMEOUT_S)
+    assert agreed.returncode == 0, f"the installed nsforce disagrees:\n{agreed.describe()}"
+    # The consumer can fail: a 1e-9 relative change of one entry must be caught.
+    perturbed = expected.copy()
+    perturbed[2, 1] *= 1.0 + 1e-9
+    arguments = [repr(float(value)) for value in (*CONSUMER_POSE, *perturbed.ravel())]
+    differed = _run([app, *arguments], timeout=RUN_TIMEOUT_S)
+    assert differed.returncode == 1, differed.describe()
+    assert _run([app, "1.0"], timeout=RUN_TIMEOUT_S).returncode == 2
