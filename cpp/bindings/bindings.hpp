@@ -42,5 +42,6 @@ void bind_decomposition(py::module_& module);
 void bind_controller(py::module_& module);
 void bind_environment(py::module_& module);
 void bind_simulation(py::module_& module);
+void bind_batch(py::module_& module);
 
 }  // namespace nsforce::bindings

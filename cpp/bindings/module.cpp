@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, module) {
   nsforce::bindings::bind_controller(module);
   nsforce::bindings::bind_environment(module);
   nsforce::bindings::bind_simulation(module);
+  nsforce::bindings::bind_batch(module);
 }

@@ -31,6 +31,14 @@ from nsforce.scenarios import (
 )
 from nsforce.simulate import SimulationResult, load_result, simulate
 from nsforce.status import Status
+from nsforce.sweep import (
+    Sweep,
+    SweepAxis,
+    load_sweep,
+    run_sweep,
+    simulate_batch,
+    simulate_batch_metrics,
+)
 
 __all__ = [
     "Contacts",
@@ -50,15 +58,21 @@ __all__ = [
     "SimulationResult",
     "Status",
     "StiffContactWarning",
+    "Sweep",
+    "SweepAxis",
     "TaskReference",
     "Wall",
     "__version__",
     "decompose",
     "load_result",
     "load_scenario",
+    "load_sweep",
     "manipulability",
     "manipulability_gradient",
     "paper_scenario",
+    "run_sweep",
     "simulate",
+    "simulate_batch",
+    "simulate_batch_metrics",
     "torque_cost_gradient",
 ]

@@ -5,7 +5,9 @@
     nsforce run paper [--out DIR] [--no-animation]     the paper's experiment (Figs. 2-5)
     nsforce run FILE.toml [--out DIR] [--no-animation] a scenario file
     nsforce compare [--out DIR]                        the variants side by side
-    nsforce sweep ... / nsforce bench ...              not implemented yet
+    nsforce sweep FILE [--out DIR] [--threads N | --dask-workers N | --scheduler ADDRESS]
+                                                       a parameter sweep (table and plots)
+    nsforce bench ...                                  not implemented yet
 
 Exit codes: 0 success; 1 the run (``nsforce run``) diverged (its outputs are still written); 2 a
 usage error, an unreadable or invalid scenario, a command not implemented yet.
@@ -30,6 +32,7 @@ if TYPE_CHECKING:
 PROG = "nsforce"
 DEFAULT_RUN_OUT = "./nsforce-paper"
 DEFAULT_COMPARE_OUT = "./nsforce-compare"
+DEFAULT_SWEEP_OUT = "./nsforce-sweep"
 EXIT_OK = 0
 EXIT_DIVERGED = 1
 EXIT_USAGE = 2
@@ -267,6 +270,73 @@ def _compare(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _sweep(args: argparse.Namespace) -> int:
+    import time
+
+    try:
+        import pandas  # noqa: F401
+
+        from nsforce import sweep as sweeps
+    except ImportError as error:
+        raise CliError(f"{error}; 'nsforce sweep' needs pip install 'nsforce[sweep]'") from error
+    file = FilePath(args.file)
+    if not file.is_file():
+        what = "is a directory" if file.is_dir() else "does not exist"
+        raise CliError(f"sweep file '{args.file}' {what}")
+    try:
+        sweep = sweeps.load_sweep(file)
+    except (TypeError, ValueError) as error:
+        raise CliError(str(error)) from error
+    options: dict[str, Any] = {"backend": "threads", "threads": args.threads}
+    where = f"{args.threads or sweeps.default_threads()} threads"
+    if args.dask_workers is not None or args.scheduler is not None:
+        options = {
+            "backend": "dask",
+            "dask_workers": args.dask_workers,
+            "scheduler": args.scheduler,
+        }
+        where = (
+            f"Dask scheduler {args.scheduler}"
+            if args.scheduler is not None
+            else f"a local Dask cluster of {args.dask_workers} workers"
+        )
+    out = FilePath(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    print(f"nsforce sweep {args.file}: {len(sweep)} scenarios on {where}", file=sys.stderr)
+    start = time.perf_counter()
+    try:
+        frame = sweeps.run_sweep(sweep, chunk_size=args.chunk_size, progress=True, **options)
+    except ImportError as error:
+        raise CliError(f"{error}") from error
+    elapsed = time.perf_counter() - start
+    written = sweeps.save_results(frame, out)
+    sweep.to_toml(out / "sweep.toml")
+    written.append(out / "sweep.toml")
+    if not args.no_plots:
+        written += sweeps.save_sweep_plots(frame, sweep, out)
+    counts = sweeps.status_counts(frame)
+    summary = ", ".join(f"{count} {status}" for status, count in counts.items())
+    print(f"{len(frame)} scenarios in {elapsed:.3g} s: {summary}")
+    print(f"wrote {len(written)} files to {out}: {', '.join(path.name for path in written)}")
+    if counts.get("ok", 0) != len(frame):
+        print(
+            f"{PROG}: warning: not every run is ok ({summary}); see the status and message "
+            f"columns of {written[0]}",
+            file=sys.stderr,
+        )
+    return EXIT_OK
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
 def _not_implemented(args: argparse.Namespace) -> int:
     print(
         f"{PROG}: error: '{PROG} {args.command}' is not implemented yet",
@@ -275,7 +345,7 @@ def _not_implemented(args: argparse.Namespace) -> int:
     return EXIT_USAGE
 
 
-_STUBS = ("sweep", "bench")
+_STUBS = ("bench",)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -336,10 +406,47 @@ def build_parser() -> argparse.ArgumentParser:
     )
     compare.set_defaults(handler=_compare)
 
-    for name, text in (
-        ("sweep", "run a parameter sweep (not implemented yet)"),
-        ("bench", "run the benchmarks (not implemented yet)"),
-    ):
+    sweep = commands.add_parser(
+        "sweep",
+        help="run a parameter sweep file",
+        description=(
+            "Run every scenario of a sweep TOML file (a base scenario plus axes) on C++ threads "
+            "(default: all cores) or on Dask, with a progress bar on stderr; write results.csv "
+            "(and results.parquet when pyarrow is installed), sweep.toml and the plots that "
+            "suit the axes: tradeoff_kn.png (a gains.kn axis), heatmap_<x>_<y>.png (two grid "
+            "axes), distributions.png (random axes). Exit code 0 even when some runs diverge "
+            "(their rows say so)."
+        ),
+    )
+    sweep.add_argument("file", metavar="FILE", help="a sweep TOML file")
+    sweep.add_argument(
+        "--out",
+        default=DEFAULT_SWEEP_OUT,
+        metavar="DIR",
+        help=f"output directory ({DEFAULT_SWEEP_OUT})",
+    )
+    where = sweep.add_mutually_exclusive_group()
+    where.add_argument(
+        "--threads", type=_positive_int, metavar="N", help="C++ threads (default: all cores)"
+    )
+    where.add_argument(
+        "--dask-workers",
+        type=_positive_int,
+        metavar="N",
+        help="run on an embedded Dask LocalCluster of N single-threaded worker processes",
+    )
+    where.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on the Dask cluster at ADDRESS (e.g. tcp://10.0.0.5:8786)",
+    )
+    sweep.add_argument(
+        "--chunk-size", type=_positive_int, metavar="N", help="scenarios per chunk (Dask task)"
+    )
+    sweep.add_argument("--no-plots", action="store_true", help="write the table only")
+    sweep.set_defaults(handler=_sweep)
+
+    for name, text in (("bench", "run the benchmarks (not implemented yet)"),):
         stub = commands.add_parser(name, help=text, description=text, add_help=True)
         stub.set_defaults(handler=_not_implemented)
     return parser

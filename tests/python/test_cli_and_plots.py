@@ -264,7 +264,7 @@ def test_run_variants_shares_runs_with_equal_options():
 
 
 # ---- stubs, version, help, errors ----
-@pytest.mark.parametrize("command", ["sweep", "bench"])
+@pytest.mark.parametrize("command", ["bench"])
 def test_stub_commands_exit_2_not_implemented(command):
     code, _, stderr = run_cli(command)
     assert code == 2

@@ -1,6 +1,7 @@
 // nsforce: umbrella header. Force control of redundant robots in unstructured environments.
 #pragma once
 
+#include "nsforce/batch.hpp"
 #include "nsforce/controller.hpp"
 #include "nsforce/decomposition.hpp"
 #include "nsforce/environment.hpp"
