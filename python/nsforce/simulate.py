@@ -149,6 +149,11 @@ def simulate(scenario: Scenario) -> SimulationResult:
         scenario.max_joint_speed,
     )
     metrics = _core.compute_metrics(log, path, scenario.control_period, METRICS_START_S)
+    return result_from_log(scenario, log, dict(metrics))
+
+
+def result_from_log(scenario: Scenario, log: Any, metrics: dict[str, Any]) -> SimulationResult:
+    """A :class:`SimulationResult` from a compiled log and its metrics (shared with the batch)."""
     return SimulationResult(
         status="diverged" if log.diverged else "ok",
         t=np.array(log.time),
@@ -163,9 +168,9 @@ def simulate(scenario: Scenario) -> SimulationResult:
         manipulability=np.array(log.manipulability),
         controller_status=np.array(log.status, dtype=np.uint32),
         scenario=scenario.to_dict(),
-        _metrics=dict(metrics),
+        _metrics=metrics,
         plant_steps=int(log.plant_steps),
     )
 
 
-__all__ = ["METRIC_NAMES", "SimulationResult", "load_result", "simulate"]
+__all__ = ["METRIC_NAMES", "SimulationResult", "load_result", "result_from_log", "simulate"]

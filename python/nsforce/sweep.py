@@ -41,7 +41,7 @@ from nsforce.scenarios import (
     load_scenario,
     paper_scenario,
 )
-from nsforce.simulate import METRIC_NAMES, METRICS_START_S, SimulationResult
+from nsforce.simulate import METRIC_NAMES, METRICS_START_S, SimulationResult, result_from_log
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -142,26 +142,6 @@ def _metrics_dict(row: np.ndarray) -> dict[str, Any]:
     return metrics
 
 
-def _result(scenario: Scenario, log: Any, metrics: dict[str, Any]) -> SimulationResult:
-    return SimulationResult(
-        status="diverged" if log.diverged else "ok",
-        t=np.array(log.time),
-        q=np.array(log.q),
-        dq=np.array(log.dq),
-        torque=np.array(log.torque),
-        x=np.array(log.x),
-        x_desired=np.array(log.x_desired),
-        force=np.array(log.force),
-        obstacle_force=np.array(log.obstacle_force),
-        null_space_error=np.array(log.null_space_error),
-        manipulability=np.array(log.manipulability),
-        controller_status=np.array(log.status, dtype=np.uint32),
-        scenario=scenario.to_dict(),
-        _metrics=metrics,
-        plant_steps=int(log.plant_steps),
-    )
-
-
 def simulate_batch(
     scenarios: Iterable[Scenario], threads: int | None = None
 ) -> list[SimulationResult]:
@@ -199,7 +179,7 @@ def simulate_batch(
         for k, index in enumerate(indices):
             if status[k] == _BATCH_FAILED:
                 raise RuntimeError(f"scenarios[{index}]: the run failed: {errors[k]}")
-            results[index] = _result(group[k], out.log(k), _metrics_dict(metrics[k]))
+            results[index] = result_from_log(group[k], out.log(k), _metrics_dict(metrics[k]))
     return [result for result in results if result is not None]
 
 
