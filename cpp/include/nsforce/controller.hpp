@@ -389,6 +389,19 @@ class Controller {
     return status;
   }
 
+  /// Factor on the secondary-task gain k_o: 1 where J H^-1 J^T is inverted exactly; inside the
+  /// regularised region (ratio r below the onset) (r / onset)^2, so at a singularity the null space
+  /// only damps. There phid = k_o Nbar H^-1 psi changes with q like 1/r, and its exact rate phidd
+  /// (which grows with qd) feeds back faster than a sampled loop can follow: unfaded, driving the
+  /// TCP reference beyond reach makes the null-space velocity grow without bound (measured: 2.5e5
+  /// N m, then NaN, at 1 kHz). The fade's own rate is left out of phidd (the regularised region has
+  /// already given up exact dynamic consistency); above the onset nothing changes.
+  double secondary_fade() const noexcept {
+    if (!consistent_.regularized()) return 1.0;
+    const double relative = consistent_.task_conditioning() / options_.regularization_onset;
+    return relative * relative;
+  }
+
   /// Fills phid and (optionally) phidd of `out` from data_ and consistent_.
   /// phidd = k_o [ Nbar_dot y - H_n^+ (Hdot y) + H_n^+ psi_dot ],  y = H^-1 psi.
   void null_space_references(ControlCommand<N>& out, bool with_rate,
@@ -402,7 +415,8 @@ class Controller {
       return;
     }
     const Matrix& projected_inverse = consistent_.null_space_inertia_inverse();  // Nbar H^-1
-    out.null_space_velocity.noalias() = secondary_.step * (projected_inverse * terms_.gradient);
+    const double k_o = secondary_.step * secondary_fade();
+    out.null_space_velocity.noalias() = k_o * (projected_inverse * terms_.gradient);
     if (!with_rate) return;
     const Vector weighted = consistent_.mass_inverse() * terms_.gradient;  // y = H^-1 psi
     Vector rate = terms_.gradient_rate;
@@ -410,7 +424,7 @@ class Controller {
     Vector acceleration;
     acceleration.noalias() = consistent_.nbar_dot() * weighted;
     acceleration.noalias() += projected_inverse * rate;
-    out.null_space_acceleration = secondary_.step * acceleration;
+    out.null_space_acceleration = k_o * acceleration;
   }
 
  private:
