@@ -1,4 +1,5 @@
 // Bindings of the controller (controller.hpp) and the secondary task (objectives.hpp).
+#include "arguments.hpp"
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
@@ -46,15 +47,26 @@ void bind_controller_n(py::module_& module) {
       .def(py::init<const PlanarRobot<N>&, const ControllerGains&, const SecondaryTask&,
                     const ControllerOptions<N>&>(),
            py::arg("robot"), py::arg("gains"), py::arg("secondary"), py::arg("options"))
-      .def("step", &Ctrl::step, py::arg("q"), py::arg("dq"), py::arg("reference"),
-           py::arg("measured_force"), py::return_value_policy::copy)
-      .def("step_torque",
-           [](Ctrl& c, const Vector& q, const Vector& dq, const TaskReference& reference,
-              const Vector2& force) {
-             const Command& command = c.step(q, dq, reference, force);
-             return py::make_tuple(command.torque, static_cast<std::uint32_t>(command.status));
-           },
-           py::arg("q"), py::arg("dq"), py::arg("reference"), py::arg("measured_force"))
+      .def(
+          "step",
+          [](Ctrl& c, py::handle q, py::handle dq, const TaskReference& reference,
+             py::handle measured_force) -> Command {
+            // Non-finite values pass: the step flags them (Status::invalid_input).
+            return c.step(vector_argument<Vector>(q, "q", Finite::allowed),
+                          vector_argument<Vector>(dq, "dq", Finite::allowed), reference,
+                          vector_argument<Vector2>(measured_force, "measured_force",
+                                                   Finite::allowed));
+          },
+          py::arg("q"), py::arg("dq"), py::arg("reference"), py::arg("measured_force"))
+      .def(
+          "noop_step",
+          [](Ctrl& /*controller*/, py::handle /*q*/, py::handle /*dq*/,
+             const TaskReference& /*reference*/, py::handle /*measured_force*/) -> Command {
+            return Command{};
+          },
+          py::arg("q"), py::arg("dq"), py::arg("reference"), py::arg("measured_force"),
+          "Does nothing, with step's signature and return type: the binding's own cost, for "
+          "benchmarks.")
       .def("set_gains",
            [](Ctrl& c, const ControllerGains& gains) {
              return static_cast<std::uint32_t>(c.set_gains(gains));

@@ -1,4 +1,5 @@
 // Bindings of Decomposition<N> (decomposition.hpp).
+#include "arguments.hpp"
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
@@ -30,9 +31,10 @@ void bind_decomposition_n(py::module_& module) {
       });
   module.def(
       "decompose",
-      [](const PlanarRobot<N>& robot, const Vector& q, const Vector& dq, bool dynamically_consistent) {
+      [](const PlanarRobot<N>& robot, py::handle q, py::handle dq, bool dynamically_consistent) {
         RobotData<N> data;
-        robot.compute(q, dq, data);
+        robot.compute(vector_argument<Vector>(q, "q", Finite::required),
+                      vector_argument<Vector>(dq, "dq", Finite::required), data);
         Decomp decomposition;
         const Status status =
             decomposition.compute(data, dynamically_consistent ? InverseType::dynamically_consistent

@@ -1,4 +1,5 @@
 // Bindings of the environment (environment.hpp) and the plant (plant.hpp).
+#include "arguments.hpp"
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
@@ -35,10 +36,11 @@ void bind_plant_n(py::module_& module) {
       .def_property_readonly("dt", &PlantN::dt)
       .def(
           "step",
-          [](PlantN& plant, const Vector& q, const Vector& dq, const Vector& tau) {
-            Vector q_next = q;
-            Vector dq_next = dq;
-            const Status status = plant.step(q_next, dq_next, tau);
+          [](PlantN& plant, py::handle q, py::handle dq, py::handle tau) {
+            Vector q_next = vector_argument<Vector>(q, "q", Finite::required);
+            Vector dq_next = vector_argument<Vector>(dq, "dq", Finite::required);
+            const Status status =
+                plant.step(q_next, dq_next, vector_argument<Vector>(tau, "tau", Finite::required));
             return py::make_tuple(q_next, dq_next, to_int(status));
           },
           py::arg("q"), py::arg("dq"), py::arg("tau"))

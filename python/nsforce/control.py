@@ -207,34 +207,53 @@ class ControlCommand:
         ``w`` at the step's state (m^2).
     """
 
-    __slots__ = (
-        "manipulability",
-        "null_space_acceleration",
-        "null_space_error",
-        "null_space_velocity",
-        "status",
-        "task_acceleration",
-        "task_conditioning",
-        "torque",
-    )
+    __slots__ = ("_core",)
 
     def __init__(self, core: Any) -> None:
-        self.torque: FloatArray = core.torque
-        self.status: Status = Status(core.status)
-        self.task_acceleration: FloatArray = core.task_acceleration
-        self.null_space_velocity: FloatArray = core.null_space_velocity
-        self.null_space_acceleration: FloatArray = core.null_space_acceleration
-        self.null_space_error: FloatArray = core.null_space_error
-        self.task_conditioning: float = float(core.task_conditioning)
-        self.manipulability: float = float(core.manipulability)
+        self._core = core
+
+    @property
+    def torque(self) -> FloatArray:
+        """Joint torque (N m), shape (n,)."""
+        return self._core.torque
+
+    @property
+    def status(self) -> Status:
+        """What happened (``Status.OK`` when nothing is to report)."""
+        return Status(self._core.status)
+
+    @property
+    def task_acceleration(self) -> FloatArray:
+        """``xdd_c`` of eq. (16) (m/s^2), shape (2,)."""
+        return self._core.task_acceleration
+
+    @property
+    def null_space_velocity(self) -> FloatArray:
+        """``phid`` (rad/s), shape (n,)."""
+        return self._core.null_space_velocity
+
+    @property
+    def null_space_acceleration(self) -> FloatArray:
+        """``phidd`` (rad/s^2), shape (n,)."""
+        return self._core.null_space_acceleration
+
+    @property
+    def null_space_error(self) -> FloatArray:
+        """``en_dot = Nbar (phid - qd)`` (rad/s), shape (n,)."""
+        return self._core.null_space_error
+
+    @property
+    def task_conditioning(self) -> float:
+        """sigma_min / sigma_max of ``J H^-1 J^T``."""
+        return float(self._core.task_conditioning)
+
+    @property
+    def manipulability(self) -> float:
+        """``w`` at the step's state (m^2)."""
+        return float(self._core.manipulability)
 
     def __repr__(self) -> str:
         return f"ControlCommand(torque={self.torque.tolist()}, status={self.status!r})"
-
-
-def _state(name: str, value: ArrayLike, n: int) -> FloatArray:
-    # Non-finite values reach the C++ step, which flags them (Status.INVALID_INPUT).
-    return as_array(name, value, (n,), finite=False)
 
 
 SafeModeName = Literal["zero", "damping", "hold"]
@@ -401,17 +420,13 @@ class Controller:
             ``.torque`` (n,) and ``.status``. Non-finite input gives the safe torque (zero) and
             ``Status.INVALID_INPUT``.
         """
-        if not isinstance(reference, TaskReference):
+        # The arrays are read (and, unless they are float64 of the right length, checked and
+        # converted by _validation.as_array) in the binding: a few tens of ns, not microseconds.
+        if type(reference) is not TaskReference and not isinstance(reference, TaskReference):
             raise TypeError(
                 f"reference must be a nsforce.TaskReference, got {type(reference).__name__}"
             )
-        command = self._core.step(
-            _state("q", q, self._n),
-            _state("dq", dq, self._n),
-            reference._core,
-            as_array("measured_force", measured_force, (2,), finite=False),
-        )
-        return ControlCommand(command)
+        return ControlCommand(self._core.step(q, dq, reference._core, measured_force))
 
     def set_gains(self, gains: ControllerGains) -> Status:
         """Replace the gains; invalid gains are refused (old ones kept) with INVALID_INPUT."""

@@ -189,10 +189,7 @@ class Plant:
             When the step produced a non-finite state (the contact is too stiff for ``dt``, or the
             torque too large).
         """
-        n = self._n
-        q_next, dq_next, status = self._core.step(
-            as_array("q", q, (n,)), as_array("dq", dq, (n,)), as_array("tau", tau, (n,))
-        )
+        q_next, dq_next, status = self._core.step(q, dq, tau)
         if Status(status) != Status.OK:
             raise FloatingPointError(
                 "Plant.step produced a non-finite state; reduce dt or the contact stiffness"

@@ -148,11 +148,11 @@ class PlanarRobot:
     # ---- kinematics ----
     def tcp_position(self, q: ArrayLike) -> FloatArray:
         """TCP position ``x(q)`` (m), shape (2,)."""
-        return self._core.tcp_position(self._q(q))
+        return self._core.tcp_position(q)
 
     def joint_positions(self, q: ArrayLike) -> FloatArray:
         """Positions of the base, every joint and the TCP (m), shape (n + 1, 2)."""
-        return self._core.joint_positions(self._q(q))
+        return self._core.joint_positions(q)
 
     def point_jacobian(self, q: ArrayLike, link: int, distance: float) -> FloatArray:
         """Jacobian (2, n) of the point at signed ``distance`` (m) along ``link`` (0-based)."""
@@ -161,44 +161,44 @@ class PlanarRobot:
         if not 0 <= int(link) < self._n:
             raise ValueError(f"link must be in [0, {self._n}), got {link}")
         distance_value = as_float("distance", distance)
-        return self._core.point_jacobian(self._q(q), int(link), distance_value)
+        return self._core.point_jacobian(q, int(link), distance_value)
 
     def jacobian(self, q: ArrayLike) -> FloatArray:
         """TCP Jacobian ``J(q)`` (m/rad), shape (2, n) (paper eq. 1)."""
-        return self._core.jacobian(self._q(q))
+        return self._core.jacobian(q)
 
     def jacobian_dot(self, q: ArrayLike, dq: ArrayLike) -> FloatArray:
         """Time derivative of the TCP Jacobian along ``dq``, shape (2, n)."""
-        return self._core.jacobian_dot(self._q(q), self._q(dq, "dq"))
+        return self._core.jacobian_dot(q, dq)
 
     def jacobian_derivatives(self, q: ArrayLike) -> FloatArray:
         """Partial derivatives ``dJ/dq_k``, shape (n, 2, n): entry ``[k]`` is ``dJ/dq_k``."""
-        return self._core.jacobian_derivatives(self._q(q))
+        return self._core.jacobian_derivatives(q)
 
     # ---- dynamics ----
     def mass_matrix(self, q: ArrayLike) -> FloatArray:
         """Joint-space inertia ``H(q)`` (kg m^2), shape (n, n), symmetric positive definite."""
-        return self._core.mass_matrix(self._q(q))
+        return self._core.mass_matrix(q)
 
     def coriolis_matrix(self, q: ArrayLike, dq: ArrayLike) -> FloatArray:
         """Christoffel Coriolis matrix ``C(q, dq)``, shape (n, n), with ``Hdot = C + C^T``."""
-        return self._core.coriolis_matrix(self._q(q), self._q(dq, "dq"))
+        return self._core.coriolis_matrix(q, dq)
 
     def gravity_torque(self, q: ArrayLike) -> FloatArray:
         """Gravity torque ``g(q)`` (N m), shape (n,)."""
-        return self._core.gravity_torque(self._q(q))
+        return self._core.gravity_torque(q)
 
     def forward_dynamics(self, q: ArrayLike, dq: ArrayLike, tau: ArrayLike) -> FloatArray:
         """Joint accelerations ``H^-1 (tau - C dq - g)`` (rad/s^2), shape (n,)."""
-        return self._core.forward_dynamics(self._q(q), self._q(dq, "dq"), self._q(tau, "tau"))
+        return self._core.forward_dynamics(q, dq, tau)
 
     def kinetic_energy(self, q: ArrayLike, dq: ArrayLike) -> float:
         """Kinetic energy ``dq^T H dq / 2`` (J)."""
-        return float(self._core.kinetic_energy(self._q(q), self._q(dq, "dq")))
+        return float(self._core.kinetic_energy(q, dq))
 
     def potential_energy(self, q: ArrayLike) -> float:
         """Gravitational potential energy (J); zero without gravity."""
-        return float(self._core.potential_energy(self._q(q)))
+        return float(self._core.potential_energy(q))
 
 
 class Decomposition:
@@ -276,14 +276,11 @@ def decompose(
     if not isinstance(robot, PlanarRobot):
         raise TypeError(f"robot must be a nsforce.PlanarRobot, got {type(robot).__name__}")
     check_inverse(inverse)
-    q_array = robot._q(q)
-    dq_array = robot._q(dq, "dq")
-    core, status = _core.decompose(
-        robot._core, q_array, dq_array, inverse == "dynamically_consistent"
-    )
+    core, status = _core.decompose(robot._core, q, dq, inverse == "dynamically_consistent")
     if Status(status) & Status.FACTORIZATION_FAILED:
         raise ValueError(
-            f"decompose: the Jacobian is singular at q={q_array.tolist()} (J H^-1 J^T is not "
+            f"decompose: the Jacobian is singular at q={np.asarray(q, dtype=float).tolist()} "
+            "(J H^-1 J^T is not "
             "invertible); the decomposition does not exist there"
         )
     return Decomposition(core)
