@@ -72,7 +72,7 @@ void bind_controller_n(py::module_& module) {
              return static_cast<std::uint32_t>(c.set_gains(gains));
            },
            py::arg("gains"))
-      .def("reset", &Ctrl::reset, py::arg("applied_torque"))
+      .def("reset", py::overload_cast<const Vector&>(&Ctrl::reset), py::arg("applied_torque"))
       .def_property_readonly("options", &Ctrl::options)
       .def_property_readonly("gains", &Ctrl::gains)
       .def_property_readonly("secondary", &Ctrl::secondary)

@@ -111,6 +111,14 @@ struct ControllerOptions {
   VectorN<N> torque_rate_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
 
   void validate() const {
+    // Enumerators set by a cast (from a configuration integer, or pybind11 enums, which accept
+    // any integer) must name a case: an unknown one would silently match no branch of the step.
+    detail::require(static_cast<int>(inverse) <= 1, "inverse", -1,
+                    "dynamically_consistent (0) or moore_penrose (1)", static_cast<int>(inverse));
+    detail::require(static_cast<int>(null_space_law) <= 2, "null_space_law", -1,
+                    "velocity (0), posture (1) or none (2)", static_cast<int>(null_space_law));
+    detail::require(static_cast<int>(safe_mode) <= 2, "safe_mode", -1,
+                    "zero (0), damping (1) or hold (2)", static_cast<int>(safe_mode));
     detail::require(std::isfinite(control_period) && control_period > 0.0, "control_period", -1,
                     "positive and finite", control_period);
     for (int i = 0; i < N; ++i) {
@@ -202,7 +210,8 @@ class Controller {
   /// Forgets the history: no last valid velocity or torque; the rate limiter starts from
   /// `applied_torque` (the torque the drives apply now; zero by default), so the first command
   /// after a reset is bumpless.
-  void reset(const Vector& applied_torque = Vector::Zero()) noexcept {
+  void reset() noexcept { reset(Vector::Zero()); }
+  void reset(const Vector& applied_torque) noexcept {
     command_ = ControlCommand<N>{};
     previous_output_ = applied_torque.allFinite() ? applied_torque : Vector::Zero();
     last_valid_velocity_.setZero();
@@ -298,16 +307,19 @@ class Controller {
     return out;
   }
 
-  /// |tau_i - tau_prev_i| <= rate_i dt, then |tau_i| <= tau_max_i (both hold: tau_prev obeys the
-  /// magnitude limit, so the two intervals intersect).
+  /// |tau_i - tau_prev_i| <= rate_i dt, then |tau_i| <= tau_max_i. The magnitude is clamped last,
+  /// so it always holds; the rate limit holds too whenever tau_prev obeys the magnitude limit,
+  /// i.e. always except after reset(applied_torque) beyond it, where the first command jumps to
+  /// the limit (the actuators' protection wins over bumplessness).
   void limit_output(ControlCommand<N>& out) noexcept {
     Vector& tau = out.torque;
     bool saturated = false;
     for (int i = 0; i < N; ++i) {
       const double step_limit = options_.torque_rate_limit(i) * options_.control_period;
-      const double low = std::max(previous_output_(i) - step_limit, -options_.torque_limit(i));
-      const double high = std::min(previous_output_(i) + step_limit, options_.torque_limit(i));
-      const double limited = std::min(std::max(tau(i), low), high);
+      const double rate_limited = std::min(std::max(tau(i), previous_output_(i) - step_limit),
+                                           previous_output_(i) + step_limit);
+      const double limited =
+          std::min(std::max(rate_limited, -options_.torque_limit(i)), options_.torque_limit(i));
       if (limited != tau(i)) saturated = true;
       tau(i) = limited;
     }
@@ -348,7 +360,7 @@ class Controller {
 
     Vector& tau = out.torque;
     tau.noalias() = data_.jacobian.transpose() * (task_force + measured_force);
-    tau.noalias() += data_.coriolis_matrix * qd;
+    tau += data_.coriolis_torque;
     tau += data_.gravity_torque;
 
     // Null space.

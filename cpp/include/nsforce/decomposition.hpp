@@ -1,11 +1,11 @@
 // nsforce: the task / null-space decomposition of paper sections III-IV (eq. 7, 8, 10).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
+#include "nsforce/cholesky.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/types.hpp"
 
@@ -113,12 +113,8 @@ class Decomposition {
     const Matrix2N<N>& jac = data.jacobian;
     const Matrix2N<N>& jac_dot = data.jacobian_dot;
 
-    mass_factor_.compute(mass);
-    if (mass_factor_.info() != Eigen::Success || !mass_factor_.matrixLLT().allFinite()) {
-      return fail();
-    }
-    mass_inverse_.setIdentity();
-    mass_factor_.solveInPlace(mass_inverse_);
+    if (!mass_factor_.compute(mass)) return fail();
+    mass_factor_.inverse(mass_inverse_);
     mass_inverse_jacobian_t_.noalias() = mass_inverse_ * jac.transpose();  // H^-1 J^T
     task_inertia_inverse_.noalias() = jac * mass_inverse_jacobian_t_;     // J H^-1 J^T
     task_conditioning_ = detail::conditioning_2x2(task_inertia_inverse_);
@@ -211,7 +207,7 @@ class Decomposition {
   /// Hdot = C + C^T (N x N).
   const Matrix& mass_dot() const noexcept { return mass_dot_; }
   /// The Cholesky factor of H, for solves that must reuse it.
-  const Eigen::LLT<Matrix>& mass_factor() const noexcept { return mass_factor_; }
+  const Cholesky<N>& mass_factor() const noexcept { return mass_factor_; }
   /// Smallest over largest singular value of J H^-1 J^T (0 at a singularity, 1 when isotropic).
   double task_conditioning() const noexcept { return task_conditioning_; }
 
@@ -221,13 +217,16 @@ class Decomposition {
     return Status::factorization_failed;
   }
 
+  /// One finite sum per result: a NaN or an infinity in any entry makes it non-finite (so does an
+  /// overflow of the sum, a failure worth reporting too). A fifth of the cost of allFinite().
   bool all_finite() const noexcept {
-    return jbar_.allFinite() && nbar_.allFinite() && jbar_dot_.allFinite() &&
-           nbar_dot_.allFinite() && null_space_inertia_.allFinite() &&
-           null_space_inertia_inverse_.allFinite() && task_inertia_.allFinite();
+    const double sum = jbar_.sum() + nbar_.sum() + jbar_dot_.sum() + nbar_dot_.sum() +
+                       null_space_inertia_.sum() + null_space_inertia_inverse_.sum() +
+                       task_inertia_.sum();
+    return std::isfinite(sum);
   }
 
-  Eigen::LLT<Matrix> mass_factor_{};
+  Cholesky<N> mass_factor_{};
   Matrix mass_inverse_ = Matrix::Identity();
   Matrix mass_dot_ = Matrix::Zero();
   MatrixN2<N> mass_inverse_jacobian_t_ = MatrixN2<N>::Zero();

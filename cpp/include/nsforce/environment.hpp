@@ -113,8 +113,11 @@ class Environment {
         const Vector2 tcp_velocity = data.jacobian * qd;
         const double normal =
             std::max(0.0, wall_.stiffness * penetration + wall_.damping * tcp_velocity(1));
+        // (tanh is the dearest operation of the contact model: skipped without friction.)
         const double tangential =
-            -wall_.friction * normal * std::tanh(tcp_velocity(0) / wall_.v_eps);
+            wall_.friction == 0.0
+                ? 0.0
+                : -wall_.friction * normal * std::tanh(tcp_velocity(0) / wall_.v_eps);
         const Vector2 on_robot(tangential, -normal);
         forces.joint_torque.noalias() += data.jacobian.transpose() * on_robot;
         forces.tcp_force = -on_robot;

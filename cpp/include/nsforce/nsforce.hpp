@@ -2,6 +2,7 @@
 #pragma once
 
 #include "nsforce/batch.hpp"
+#include "nsforce/cholesky.hpp"
 #include "nsforce/controller.hpp"
 #include "nsforce/decomposition.hpp"
 #include "nsforce/environment.hpp"

@@ -1,16 +1,17 @@
 // nsforce: the planar serial arm with N revolute joints about z (model and closed-form dynamics).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
+#include "nsforce/cholesky.hpp"
 #include "nsforce/types.hpp"
 
 namespace nsforce {
@@ -52,6 +53,7 @@ struct RobotData {
   Matrix2N<N> jacobian_dot = Matrix2N<N>::Zero();     ///< dJ/dt (m/(rad s))
   MatrixNN<N> mass_matrix = MatrixNN<N>::Identity();  ///< H(q) (kg m^2)
   MatrixNN<N> coriolis_matrix = MatrixNN<N>::Zero();  ///< Christoffel C(q, qd) (kg m^2/s)
+  VectorN<N> coriolis_torque = VectorN<N>::Zero();    ///< C(q, qd) qd (N m)
   VectorN<N> gravity_torque = VectorN<N>::Zero();     ///< g(q) (N m)
 };
 
@@ -127,15 +129,53 @@ class PlanarRobot {
   const Vector& inertias() const noexcept { return inertias_; }
   const Vector2& gravity() const noexcept { return gravity_; }
 
-  /// Fills every quantity of `data` at (q, qd): kinematics, J, Jdot, H, C, g. One sin/cos per joint.
+  /// Fills every quantity of `data` at (q, qd): kinematics, J, Jdot, H, C, C qd, g. One sin/cos
+  /// per joint.
   const RobotData<N>& compute(const Vector& q, const Vector& qd, RobotData<N>& data) const noexcept {
     compute_kinematics(q, qd, data);
     compute_dynamics(data);
     return data;
   }
 
+  /// What forward dynamics and the contact model need, and nothing more: the kinematics without
+  /// Jdot, H, g and the Coriolis torque C qd, without the matrix C (`jacobian_dot` and
+  /// `coriolis_matrix` are left as they were). The plant calls it at each of its RK4 stages.
+  const RobotData<N>& compute_forward_terms(const Vector& q, const Vector& qd,
+                                            RobotData<N>& data) const noexcept {
+    compute_trigonometry(q, qd, data);
+    compute_jacobian<false>(data);
+    Matrix absolute_mass;
+    Vector absolute_coriolis_torque;  // F thd, with F_ab = P_ab sin(th_a - th_b) thd_b
+    for (int a = 0; a < N; ++a) {
+      double torque = 0.0;
+      for (int b = 0; b < N; ++b) {
+        absolute_mass(a, b) = coupling_(a, b) * data.cos_relative(a, b);
+        torque += coupling_(a, b) * data.sin_relative(a, b) * data.absolute_rates(b) *
+                  data.absolute_rates(b);
+      }
+      absolute_mass(a, a) += inertias_(a);
+      absolute_coriolis_torque(a) = torque;
+    }
+    suffix_sandwich(absolute_mass, data.mass_matrix);
+    // C qd = S F S^T qd = S (F thd): suffix sums.
+    double accumulated = 0.0;
+    for (int j = N - 1; j >= 0; --j) {
+      accumulated += absolute_coriolis_torque(j);
+      data.coriolis_torque(j) = accumulated;
+    }
+    compute_gravity(data);
+    return data;
+  }
+
   /// Fills the kinematic part of `data` (angles, trigonometry, TCP, J, Jdot).
   void compute_kinematics(const Vector& q, const Vector& qd, RobotData<N>& data) const noexcept {
+    compute_trigonometry(q, qd, data);
+    compute_jacobian<true>(data);
+  }
+
+ private:
+  /// Angles, rates, their sines and cosines (absolute and relative).
+  static void compute_trigonometry(const Vector& q, const Vector& qd, RobotData<N>& data) noexcept {
     data.joint_angles = q;
     data.joint_velocities = qd;
     double angle = 0.0;
@@ -148,15 +188,27 @@ class PlanarRobot {
       data.cos_absolute(a) = std::cos(angle);
       data.sin_absolute(a) = std::sin(angle);
     }
+    // cos(th_a - th_b) is symmetric, sin(th_a - th_b) antisymmetric: half of each, mirrored.
     for (int a = 0; a < N; ++a) {
-      for (int b = 0; b < N; ++b) {
-        data.cos_relative(a, b) = data.cos_absolute(a) * data.cos_absolute(b) +
-                                  data.sin_absolute(a) * data.sin_absolute(b);
-        data.sin_relative(a, b) = data.sin_absolute(a) * data.cos_absolute(b) -
-                                  data.cos_absolute(a) * data.sin_absolute(b);
+      data.cos_relative(a, a) = 1.0;
+      data.sin_relative(a, a) = 0.0;
+      for (int b = a + 1; b < N; ++b) {
+        const double cosine = data.cos_absolute(a) * data.cos_absolute(b) +
+                              data.sin_absolute(a) * data.sin_absolute(b);
+        const double sine = data.sin_absolute(a) * data.cos_absolute(b) -
+                            data.cos_absolute(a) * data.sin_absolute(b);
+        data.cos_relative(a, b) = cosine;
+        data.cos_relative(b, a) = cosine;
+        data.sin_relative(a, b) = sine;
+        data.sin_relative(b, a) = -sine;
       }
     }
-    // J[:, j] = sum_{a>=j} l_a u_perp_a;  Jdot[:, j] = -sum_{a>=j} l_a u_a thd_a (suffix sums).
+  }
+
+  /// TCP, J and (WithDot) Jdot from the trigonometry:
+  /// J[:, j] = sum_{a>=j} l_a u_perp_a;  Jdot[:, j] = -sum_{a>=j} l_a u_a thd_a (suffix sums).
+  template <bool WithDot>
+  void compute_jacobian(RobotData<N>& data) const noexcept {
     Vector2 column = Vector2::Zero();
     Vector2 column_dot = Vector2::Zero();
     for (int j = N - 1; j >= 0; --j) {
@@ -164,14 +216,30 @@ class PlanarRobot {
       const double s = data.sin_absolute(j);
       column(0) -= lengths_(j) * s;
       column(1) += lengths_(j) * c;
-      column_dot(0) -= lengths_(j) * c * data.absolute_rates(j);
-      column_dot(1) -= lengths_(j) * s * data.absolute_rates(j);
       data.jacobian.col(j) = column;
-      data.jacobian_dot.col(j) = column_dot;
+      if (WithDot) {
+        column_dot(0) -= lengths_(j) * c * data.absolute_rates(j);
+        column_dot(1) -= lengths_(j) * s * data.absolute_rates(j);
+        data.jacobian_dot.col(j) = column_dot;
+      }
     }
-    data.tcp_position(0) = lengths_.dot(data.cos_absolute);
-    data.tcp_position(1) = lengths_.dot(data.sin_absolute);
+    // The TCP is the first column's lever arm: x = (J_1y, -J_1x).
+    data.tcp_position(0) = column(1);
+    data.tcp_position(1) = -column(0);
   }
+
+  /// g_j = -sum_{a>=j} G_a (u_perp_a . g_vec)
+  void compute_gravity(RobotData<N>& data) const noexcept {
+    double accumulated = 0.0;
+    for (int j = N - 1; j >= 0; --j) {
+      const double perp_dot_gravity =
+          -data.sin_absolute(j) * gravity_(0) + data.cos_absolute(j) * gravity_(1);
+      accumulated -= first_moment_(j) * perp_dot_gravity;
+      data.gravity_torque(j) = accumulated;
+    }
+  }
+
+ public:
 
   /// Fills H, C and g of `data` from its kinematic part (call compute_kinematics first).
   void compute_dynamics(RobotData<N>& data) const noexcept {
@@ -188,14 +256,8 @@ class PlanarRobot {
     }
     suffix_sandwich(absolute_mass, data.mass_matrix);
     suffix_sandwich(absolute_coriolis, data.coriolis_matrix);
-    // g_j = -sum_{a>=j} G_a (u_perp_a . g_vec)
-    double accumulated = 0.0;
-    for (int j = N - 1; j >= 0; --j) {
-      const double perp_dot_gravity =
-          -data.sin_absolute(j) * gravity_(0) + data.cos_absolute(j) * gravity_(1);
-      accumulated -= first_moment_(j) * perp_dot_gravity;
-      data.gravity_torque(j) = accumulated;
-    }
+    data.coriolis_torque.noalias() = data.coriolis_matrix * data.joint_velocities;
+    compute_gravity(data);
   }
 
   // ---- Convenience functions (each computes what it needs; fixed size, no allocation). ----
@@ -326,13 +388,16 @@ class PlanarRobot {
     return forward_dynamics(data, tau);
   }
 
-  /// Forward dynamics from a filled workspace.
+  /// Forward dynamics from a workspace filled by compute() or compute_forward_terms(); NaN where
+  /// H is not positive definite (never, for a validated robot and a finite state).
   Vector forward_dynamics(const RobotData<N>& data, const Vector& tau) const noexcept {
-    const Eigen::LLT<Matrix> factor(data.mass_matrix);
-    Vector rhs = tau;
-    rhs.noalias() -= data.coriolis_matrix * data.joint_velocities;
-    rhs -= data.gravity_torque;
-    return factor.solve(rhs);
+    Cholesky<N> factor;
+    if (!factor.compute(data.mass_matrix)) {
+      return Vector::Constant(std::numeric_limits<double>::quiet_NaN());
+    }
+    Vector acceleration = tau - data.coriolis_torque - data.gravity_torque;
+    factor.solve_in_place(acceleration);
+    return acceleration;
   }
 
   /// Kinetic energy `1/2 qd^T H qd` (J).

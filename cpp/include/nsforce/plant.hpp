@@ -1,11 +1,11 @@
 // nsforce: the simulated robot: eq. (9) with the environment's contacts, classic RK4 at a fixed step.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <stdexcept>
 
+#include "nsforce/cholesky.hpp"
 #include "nsforce/environment.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/types.hpp"
@@ -35,13 +35,11 @@ class Plant {
 
   /// qdd = H^-1 (tau - C qd - g + tau_E) at (q, qd). False if H cannot be factorised.
   bool acceleration(const Vector& q, const Vector& qd, const Vector& tau, Vector& qdd) noexcept {
-    robot_.compute(q, qd, data_);
+    robot_.compute_forward_terms(q, qd, data_);  // H, C qd, g, J: not Jdot, not C itself
     environment_.evaluate(robot_, data_, forces_);
-    factor_.compute(data_.mass_matrix);
-    if (factor_.info() != Eigen::Success) return false;
-    qdd = tau + forces_.joint_torque - data_.gravity_torque;
-    qdd.noalias() -= data_.coriolis_matrix * qd;
-    factor_.solveInPlace(qdd);
+    if (!factor_.compute(data_.mass_matrix)) return false;
+    qdd = tau + forces_.joint_torque - data_.gravity_torque - data_.coriolis_torque;
+    factor_.solve_in_place(qdd);
     return qdd.allFinite();
   }
 
@@ -79,7 +77,7 @@ class Plant {
   double dt_;
   RobotData<N> data_{};
   ContactForces<N> forces_;
-  Eigen::LLT<MatrixNN<N>> factor_{};
+  Cholesky<N> factor_{};
 };
 
 }  // namespace nsforce

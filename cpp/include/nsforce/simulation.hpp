@@ -2,6 +2,7 @@
 // reference path of the paper's experiment, the initial pose and the metrics (design section 4).
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,92 @@
+// nsforce: Cholesky factorisation of the small, fixed-size mass matrix.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "nsforce/types.hpp"
+
+namespace nsforce {
+
+/// `H = L L^T` of a symmetric positive definite N x N matrix (only its lower triangle is read),
+/// with loops whose bounds are compile-time constants, so the compiler unrolls them completely.
+///
+/// Why not Eigen::LLT: for N = 3..7 its generic (blocked, runtime-sized inner loops) code costs
+/// four times the instructions of this one (measured with callgrind on the RK4 plant step, which
+/// factorises H four times), and it reports success on a matrix holding NaN. Here `compute`
+/// fails unless every pivot is positive and finite; a NaN or infinity anywhere in the lower
+/// triangle reaches a later pivot, so it fails too. noexcept and allocation-free.
+template <int N>
+class Cholesky {
+ public:
+  using Vector = VectorN<N>;
+  using Matrix = MatrixNN<N>;
+
+  /// Factorises `matrix`; false (and invalid until the next success) when it is not positive
+  /// definite or not finite.
+  bool compute(const Matrix& matrix) noexcept {
+    valid_ = false;
+    for (int j = 0; j < N; ++j) {
+      double pivot = matrix(j, j);
+      for (int k = 0; k < j; ++k) pivot -= lower_(j, k) * lower_(j, k);
+      if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+      const double root = std::sqrt(pivot);
+      lower_(j, j) = root;
+      inverse_diagonal_(j) = 1.0 / root;
+      for (int i = j + 1; i < N; ++i) {
+        double entry = matrix(i, j);
+        for (int k = 0; k < j; ++k) entry -= lower_(i, k) * lower_(j, k);
+        lower_(i, j) = entry * inverse_diagonal_(j);
+      }
+    }
+    valid_ = true;
+    return true;
+  }
+
+  bool valid() const noexcept { return valid_; }
+
+  /// The factor L (lower triangle; the strict upper triangle is not used).
+  const Matrix& lower() const noexcept { return lower_; }
+
+  /// b <- H^-1 b.
+  void solve_in_place(Vector& b) const noexcept {
+    for (int i = 0; i < N; ++i) {  // L y = b
+      double value = b(i);
+      for (int k = 0; k < i; ++k) value -= lower_(i, k) * b(k);
+      b(i) = value * inverse_diagonal_(i);
+    }
+    for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+      double value = b(i);
+      for (int k = i + 1; k < N; ++k) value -= lower_(k, i) * b(k);
+      b(i) = value * inverse_diagonal_(i);
+    }
+  }
+
+  /// H^-1, symmetric: (L^-1)^T L^-1.
+  void inverse(Matrix& out) const noexcept {
+    Matrix lower_inverse = Matrix::Zero();
+    for (int j = 0; j < N; ++j) {
+      lower_inverse(j, j) = inverse_diagonal_(j);
+      for (int i = j + 1; i < N; ++i) {
+        double value = 0.0;
+        for (int k = j; k < i; ++k) value -= lower_(i, k) * lower_inverse(k, j);
+        lower_inverse(i, j) = value * inverse_diagonal_(i);
+      }
+    }
+    for (int j = 0; j < N; ++j) {
+      for (int i = j; i < N; ++i) {
+        double value = 0.0;
+        for (int k = i; k < N; ++k) value += lower_inverse(k, i) * lower_inverse(k, j);
+        out(i, j) = value;
+        out(j, i) = value;
+      }
+    }
+  }
+
+ private:
+  Matrix lower_ = Matrix::Identity();
+  Vector inverse_diagonal_ = Vector::Ones();
+  bool valid_ = false;
+};
+
+}  // namespace nsforce
