@@ -73,6 +73,7 @@ endif()
 if(NSFORCE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+  add_subdirectory(examples)  # built (strict warnings) and run by the tests: they are documentation
 endif()
 if(NSFORCE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -6,9 +6,15 @@
 // replace the Plant by the drive interface and run the process with a real-time scheduling policy.
 //
 // Usage: realtime_loop [cycles] [period_us]     (defaults: 1000 cycles at 1000 us)
+//
+// It ends with one summary line, e.g.
+//   realtime_loop: 1000 cycles, status checked 1000 times: 1000 ok, 0 near_singular,
+//   0 saturated, 0 invalid_input, 0 factorization_failed; 0 deadlines missed; TCP (...) m
+// and exits with 1 if any cycle commanded the safe torque (invalid input or failed factorisation).
 #include <sys/mman.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +32,30 @@ timespec add_nanoseconds(timespec t, long nanoseconds) {
   }
   return t;
 }
+
+bool later(const timespec& a, const timespec& b) {
+  return a.tv_sec != b.tv_sec ? a.tv_sec > b.tv_sec : a.tv_nsec > b.tv_nsec;
+}
+
+/// How often each status bit was seen: plain counters, updated in the loop without allocation.
+struct StatusCounts {
+  long checked = 0;  ///< cycles whose status was inspected (all of them)
+  long ok = 0;
+  long near_singular = 0;         ///< warning: J H^-1 J^T ill-conditioned (regularised below 3e-2)
+  long saturated = 0;             ///< warning: a torque or rate limit was active
+  long invalid_input = 0;         ///< failure: the safe torque was commanded
+  long factorization_failed = 0;  ///< failure: the safe torque was commanded
+
+  void count(nsforce::Status status) {
+    ++checked;
+    if (status == nsforce::Status::ok) ++ok;
+    if (nsforce::has(status, nsforce::Status::near_singular)) ++near_singular;
+    if (nsforce::has(status, nsforce::Status::saturated)) ++saturated;
+    if (nsforce::has(status, nsforce::Status::invalid_input)) ++invalid_input;
+    if (nsforce::has(status, nsforce::Status::factorization_failed)) ++factorization_failed;
+  }
+  long failures() const { return invalid_input + factorization_failed; }
+};
 
 }  // namespace
 
@@ -50,8 +80,8 @@ int main(int argc, char** argv) {
   nsforce::ControllerOptions<4> options;
   options.control_period = static_cast<double>(period_us) * 1e-6;
   options.safe_mode = nsforce::SafeMode::damping;
-  options.torque_limit = nsforce::VectorN<4>::Constant(50.0);        // N m
-  options.torque_rate_limit = nsforce::VectorN<4>::Constant(2e4);    // N m / s
+  options.torque_limit = nsforce::VectorN<4>::Constant(50.0);      // N m
+  options.torque_rate_limit = nsforce::VectorN<4>::Constant(2e4);  // N m / s
   nsforce::Controller<4> controller(robot, nsforce::ControllerGains{}, nsforce::SecondaryTask{},
                                     options);
   const nsforce::Wall wall{};
@@ -73,9 +103,8 @@ int main(int argc, char** argv) {
   controller.reset();
 
   // ---- The loop: no allocation, no exception, no lock, no I/O. ----
-  long warnings = 0;
-  long failures = 0;
-  std::uint32_t seen = 0;
+  StatusCounts statuses;
+  long missed_deadlines = 0;
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
   for (long k = 0; k < cycles; ++k) {
@@ -84,22 +113,24 @@ int main(int argc, char** argv) {
     const nsforce::ControlCommand<4>& command =
         controller.step(q, dq, path.reference(t), measured_force);
     // Check the status every cycle: INVALID_INPUT or FACTORIZATION_FAILED mean the safe torque
-    // was commanded; NEAR_SINGULAR and SATURATED are warnings.
-    seen |= static_cast<std::uint32_t>(command.status);
-    if (nsforce::has(command.status, nsforce::Status::invalid_input) ||
-        nsforce::has(command.status, nsforce::Status::factorization_failed)) {
-      ++failures;
-    } else if (command.status != nsforce::Status::ok) {
-      ++warnings;
-    }
+    // was commanded (a real application would raise an alarm or stop); NEAR_SINGULAR and SATURATED
+    // are warnings.
+    statuses.count(command.status);
     for (int s = 0; s < substeps; ++s) plant.step(q, dq, command.torque);  // drive write
     next = add_nanoseconds(next, period_us * 1000L);
+    timespec now{};
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    if (later(now, next)) ++missed_deadlines;  // this cycle overran its period
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
   }
 
+  // ---- After the loop: report (I/O is allowed again). ----
   const nsforce::Vector2 tcp = robot.tcp_position(q);
-  std::printf("realtime_loop: %ld cycles, %ld warnings, %ld failures, status bits seen %u, "
-              "TCP (%.4f, %.4f) m\n",
-              cycles, warnings, failures, seen, tcp(0), tcp(1));
-  return failures == 0 && q.allFinite() ? 0 : 1;
+  std::printf(
+      "realtime_loop: %ld cycles, status checked %ld times: %ld ok, %ld near_singular, "
+      "%ld saturated, %ld invalid_input, %ld factorization_failed; %ld deadlines missed; "
+      "TCP (%.4f, %.4f) m\n",
+      cycles, statuses.checked, statuses.ok, statuses.near_singular, statuses.saturated,
+      statuses.invalid_input, statuses.factorization_failed, missed_deadlines, tcp(0), tcp(1));
+  return statuses.failures() == 0 && q.allFinite() ? 0 : 1;
 }

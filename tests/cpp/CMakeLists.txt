@@ -30,14 +30,21 @@ endfunction()
 add_library(nsforce_check_main OBJECT check_main.cpp)
 nsforce_check_flags(nsforce_check_main)
 
-# nsforce_add_check(<name> [SOURCES <extra sources>...] [DEFINITIONS <definitions>...])
+# nsforce_add_check(<name> [SOURCES <extra sources>...] [DEFINITIONS <definitions>...]
+#                   [FORCE_INCLUDE <header>])
 # Builds the executable <name> from <name>.cpp (plus SOURCES) and registers the CTest test <name>.
-# With DEFINITIONS, the harness main is compiled into <name> itself, with the same definitions.
+# With DEFINITIONS or FORCE_INCLUDE, the harness main is compiled into <name> itself, with the same
+# definitions and the same force-included header (`-include`, before anything else in every
+# translation unit: the way to define a macro such as eigen_assert before any Eigen header).
 function(nsforce_add_check name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;DEFINITIONS")
-  if(ARG_DEFINITIONS)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "FORCE_INCLUDE" "SOURCES;DEFINITIONS")
+  if(ARG_DEFINITIONS OR ARG_FORCE_INCLUDE)
     add_executable(${name} ${name}.cpp ${ARG_SOURCES} check_main.cpp)
     target_compile_definitions(${name} PRIVATE ${ARG_DEFINITIONS})
+    if(ARG_FORCE_INCLUDE)
+      target_compile_options(${name} PRIVATE
+        "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_FORCE_INCLUDE}")
+    endif()
   else()
     add_executable(${name} ${name}.cpp ${ARG_SOURCES} $<TARGET_OBJECTS:nsforce_check_main>)
   endif()
@@ -47,6 +54,9 @@ function(nsforce_add_check name)
 endfunction()
 
 set(NSFORCE_CHECK_OPTIONS_test_instantiation SOURCES instantiate_6_to_8.cpp)
+# The allocation checks: EIGEN_RUNTIME_NO_MALLOC and an eigen_assert that aborts under NDEBUG too,
+# in Debug and Release alike, identical in each of its translation units (realtime_eigen_assert.hpp).
+set(NSFORCE_CHECK_OPTIONS_test_realtime_alloc FORCE_INCLUDE realtime_eigen_assert.hpp)
 
 file(GLOB NSFORCE_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(SORT NSFORCE_CHECK_SOURCES)

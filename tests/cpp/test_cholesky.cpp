@@ -1,7 +1,6 @@
-// Checks of nsforce/cholesky.hpp (the mass matrix's factorisation) against Eigen's own dense LU,
-// and of PlanarRobot::compute_forward_terms (the plant's reduced dynamics) against compute().
-#include <Eigen/LU>
-#include <Eigen/QR>
+// Checks of nsforce/cholesky.hpp (the mass matrix's factorisation) by its defining identities
+// (L L^T = H, H H^-1 = I, H x = b), and of PlanarRobot::compute_forward_terms (the plant's reduced
+// dynamics) against compute(). No Eigen decomposition here: they would triple the compile time.
 #include <cmath>
 #include <limits>
 #include <random>
@@ -16,23 +15,16 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// A random symmetric positive definite matrix with condition number up to ~1e6.
+/// A random symmetric positive definite matrix `B B^T + 1e-3 I` (condition number up to ~1e4).
 template <int N>
 nsforce::MatrixNN<N> random_spd(std::mt19937& generator) {
   using Matrix = nsforce::MatrixNN<N>;
   std::uniform_real_distribution<double> entry(-1.0, 1.0);
-  std::uniform_real_distribution<double> exponent(-6.0, 0.0);
   Matrix basis;
   for (int i = 0; i < N; ++i) {
     for (int j = 0; j < N; ++j) basis(i, j) = entry(generator);
   }
-  const Eigen::HouseholderQR<Matrix> qr(basis);
-  const Matrix rotation = qr.householderQ();
-  nsforce::VectorN<N> eigenvalues;
-  for (int i = 0; i < N; ++i) eigenvalues(i) = std::pow(10.0, exponent(generator));
-  eigenvalues(0) = 1.0;
-  const Matrix spd = rotation * eigenvalues.asDiagonal() * rotation.transpose();
-  return 0.5 * (spd + spd.transpose());
+  return basis * basis.transpose() + 1e-3 * Matrix::Identity();
 }
 
 template <int N>
@@ -48,11 +40,12 @@ void check_factor_solve_inverse() {
     CHECK(cholesky.valid());
     const Matrix lower = cholesky.lower().template triangularView<Eigen::Lower>();
     EXPECT_EIGEN_NEAR(lower * lower.transpose(), matrix, 1e-14);
-    const Matrix reference_inverse = matrix.fullPivLu().inverse();
     Matrix inverse;
     cholesky.inverse(inverse);
-    // Relative to the inverse's size: the condition number (<= 1e6) scales the round-off.
-    CHECK((inverse - reference_inverse).norm() <= 1e-9 * reference_inverse.norm());
+    // Both products: the round-off scales with ||H|| ||H^-1|| (the condition number, <= ~1e4).
+    const double condition = matrix.norm() * inverse.norm();
+    EXPECT_EIGEN_NEAR(matrix * inverse, Matrix::Identity(), 1e-14 * condition);
+    EXPECT_EIGEN_NEAR(inverse * matrix, Matrix::Identity(), 1e-14 * condition);
     CHECK((inverse - inverse.transpose()).norm() == 0.0);  // symmetric by construction
     const Vector rhs = Vector::Random();
     Vector solution = rhs;
@@ -61,7 +54,7 @@ void check_factor_solve_inverse() {
   }
 }
 
-TEST(cholesky, factor_solve_and_inverse_match_lu) {
+TEST(cholesky, factor_solve_and_inverse_satisfy_their_identities) {
   check_factor_solve_inverse<3>();
   check_factor_solve_inverse<4>();
   check_factor_solve_inverse<5>();

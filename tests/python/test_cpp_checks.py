@@ -8,7 +8,14 @@ The single ``pytest`` command covers the C++ side too:
 - every ``tests/cpp/test_*.cpp`` becomes one pytest test per configuration, which runs the check
   executable (as registered with CTest) and asserts a zero exit code and the closing line
   ``N passed, 0 failed``; a new check file is picked up without editing this file;
+- the Debug build is also the NaN-initialised one (``NSFORCE_CHECK_NAN_INIT``: every Eigen matrix
+  starts as NaN, so a read before a write shows), without a third build; Release is the normal
+  build; ``test_realtime_alloc`` has Eigen's ``EIGEN_RUNTIME_NO_MALLOC`` check with an
+  ``eigen_assert`` that aborts in both (``tests/cpp/realtime_eigen_assert.hpp``);
+  ``test_check_build_modes`` verifies all three in the compile commands;
 - the harness self-test (``tests/cpp/check_selftest.cpp``) must fail exactly as designed;
+- ``examples/realtime_loop.cpp`` (built with the checks) runs 1000 cycles at 1 ms against the
+  simulated plant and reports every status it checked;
 - ``cmake --install`` of the top-level project into a temporary prefix, then ``tests/consumer``
   built against it with ``find_package(nsforce)``, checking the paper robot's mass matrix against
   one computed here from the kinetic energy of the links.
@@ -244,6 +251,23 @@ def _registered_tests(build_dir: Path) -> dict[str, RegisteredTest]:
     return tests
 
 
+# The Debug build of the checks is the NaN-initialised one too (EIGEN_INITIALIZE_MATRICES_BY_NAN:
+# a matrix read before it is written is NaN, which the checks see): one build for both purposes,
+# so the suite costs two builds, not three. Release stays the normal, optimised build.
+NAN_INIT_CONFIGURATIONS = ("Debug",)
+
+
+def _check_arguments(configuration: str) -> list[str]:
+    """Configure flags of the check build only (not of the install / consumer builds)."""
+    nan_init = "ON" if configuration in NAN_INIT_CONFIGURATIONS else "OFF"
+    return [
+        f"-DPython_EXECUTABLE={sys.executable}",  # locates cmeel-eigen's Eigen
+        "-DNSFORCE_BUILD_TESTS=ON",
+        "-DNSFORCE_BUILD_PYTHON=OFF",
+        f"-DNSFORCE_CHECK_NAN_INIT={nan_init}",
+    ]
+
+
 def _build_checks(configuration: str, build_dir: Path) -> CheckBuild:
     _require_compiler()
     configure = _run(
@@ -254,9 +278,7 @@ def _build_checks(configuration: str, build_dir: Path) -> CheckBuild:
             "-B",
             build_dir,
             *_configure_arguments(configuration),
-            f"-DPython_EXECUTABLE={sys.executable}",  # locates cmeel-eigen's Eigen
-            "-DNSFORCE_BUILD_TESTS=ON",
-            "-DNSFORCE_BUILD_PYTHON=OFF",
+            *_check_arguments(configuration),
         ]
     )
     if configure.returncode != 0:
@@ -315,6 +337,84 @@ def test_cpp_check(check_build: Callable[[str], CheckBuild], configuration: str,
     assert closing is not None, f"no closing line 'N passed, M failed':\n{ran.describe()}"
     assert int(closing.group(1)) > 0, ran.describe()
     assert closing.group(2) == "0", ran.describe()
+
+
+def _compile_commands(build: CheckBuild) -> list[dict[str, str]]:
+    """The compile commands of the check build (CMAKE_EXPORT_COMPILE_COMMANDS is on)."""
+    entries = json.loads((build.directory / "compile_commands.json").read_text())
+    for entry in entries:
+        if "command" not in entry:  # the "arguments" form
+            entry["command"] = " ".join(entry["arguments"])
+    return entries
+
+
+REALTIME_ASSERT_HEADER = "realtime_eigen_assert.hpp"
+
+
+@pytest.mark.parametrize("configuration", CONFIGURATIONS)
+def test_check_build_modes(check_build: Callable[[str], CheckBuild], configuration: str):
+    """Debug is NaN-initialised and Release is not, in every translation unit of the checks;
+    test_realtime_alloc force-includes the aborting eigen_assert (with EIGEN_RUNTIME_NO_MALLOC) in
+    each of its translation units, its harness main included, in both configurations, and no other
+    target does (Eigen's inline functions must see the same macros in a whole executable)."""
+    build = check_build(configuration)
+    build.require_configured()
+    cpp_checks = str(CHECK_SOURCES) + os.sep
+    commands = [entry for entry in _compile_commands(build) if entry["file"].startswith(cpp_checks)]
+    assert commands, "no compile command for tests/cpp"
+    nan_init = configuration in NAN_INIT_CONFIGURATIONS
+    for entry in commands:
+        has_nan_init = "-DEIGEN_INITIALIZE_MATRICES_BY_NAN" in entry["command"].split()
+        assert has_nan_init == nan_init, f"NaN init should be {nan_init}:\n{entry['command']}"
+    alloc = [entry for entry in commands if "/test_realtime_alloc.dir/" in entry["command"]]
+    assert sorted(Path(entry["file"]).name for entry in alloc) == [
+        "check_main.cpp",
+        "test_realtime_alloc.cpp",
+    ]
+    for entry in commands:
+        forced = f"-include {CHECK_SOURCES / REALTIME_ASSERT_HEADER}" in entry["command"]
+        assert forced == (entry in alloc), entry["command"]
+    assert "EIGEN_RUNTIME_NO_MALLOC" in (CHECK_SOURCES / REALTIME_ASSERT_HEADER).read_text()
+
+
+# examples/realtime_loop.cpp: run once, in Release (the build a real-time user runs) when built.
+EXAMPLE_CONFIGURATION = "Release" if "Release" in CONFIGURATIONS else CONFIGURATIONS[0]
+EXAMPLE_CYCLES = 1000
+EXAMPLE_PERIOD_US = 1000  # 1000 cycles of 1 ms: about 1 s
+EXAMPLE_SUMMARY = re.compile(
+    r"realtime_loop: (?P<cycles>\d+) cycles, status checked (?P<checked>\d+) times: "
+    r"(?P<ok>\d+) ok, (?P<near_singular>\d+) near_singular, (?P<saturated>\d+) saturated, "
+    r"(?P<invalid_input>\d+) invalid_input, (?P<factorization_failed>\d+) factorization_failed; "
+    r"(?P<missed>\d+) deadlines missed; TCP \((?P<x>\S+), (?P<y>\S+)\) m"
+)
+
+
+def test_realtime_loop_example(check_build: Callable[[str], CheckBuild]):
+    """The real-time example runs 1000 cycles against the plant, checks the status of every cycle
+    (its summary line says so, with a count per status bit), never needs the safe torque, keeps
+    the TCP on the wall, and exits with 0."""
+    build = check_build(EXAMPLE_CONFIGURATION)
+    build.require_configured()
+    executable = build.directory / "examples" / "realtime_loop"
+    if not executable.is_file():
+        pytest.fail(f"realtime_loop was not built:\n{build.errors_of('realtime_loop')}")
+    ran = _run([executable, str(EXAMPLE_CYCLES), str(EXAMPLE_PERIOD_US)], timeout=RUN_TIMEOUT_S)
+    assert ran.returncode == 0, ran.describe()
+    summary = EXAMPLE_SUMMARY.search(ran.stdout)
+    assert summary is not None, f"no summary line:\n{ran.describe()}"
+    fields = summary.groupdict()
+    count = {name: int(value) for name, value in fields.items() if name not in ("x", "y")}
+    assert count["cycles"] == EXAMPLE_CYCLES, ran.describe()
+    assert count["checked"] == EXAMPLE_CYCLES, "not every status was checked:\n" + ran.describe()
+    assert count["invalid_input"] == 0, ran.describe()
+    assert count["factorization_failed"] == 0, ran.describe()
+    # Every cycle is ok or carries a warning bit (no failure bits, as asserted above).
+    assert 0 < count["ok"] <= EXAMPLE_CYCLES, ran.describe()
+    assert count["ok"] + count["near_singular"] + count["saturated"] >= EXAMPLE_CYCLES
+    # The loop kept its rate (clock_nanosleep to absolute deadlines): at least the nominal time.
+    assert ran.seconds >= 0.9 * EXAMPLE_CYCLES * EXAMPLE_PERIOD_US * 1e-6, ran.describe()
+    # It controlled the arm: the TCP is on the wall (y = 0.65 m) within 5 mm after 1 s.
+    assert abs(float(summary["y"]) - 0.65) < 5e-3, ran.describe()
 
 
 # The harness self-test: 2 tests pass, the others fail in the ways listed here.

@@ -1,0 +1,231 @@
+// Shared fixtures of the real-time checks (test_realtime_alloc.cpp, test_realtime_input.cpp,
+// test_realtime_limits.cpp): the paper robot at the paper's start pose, one valid controller input
+// and a way to address every input component, the invalid values of the checks, a contact
+// environment, and bitwise comparison of torques.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "nsforce/controller.hpp"
+#include "nsforce/environment.hpp"
+#include "nsforce/planar_robot.hpp"
+#include "nsforce/plant.hpp"
+#include "nsforce/types.hpp"
+
+namespace nsforce_realtime {
+
+inline constexpr int kJoints = 4;
+
+using Vector = nsforce::VectorN<kJoints>;
+using Vector2 = nsforce::Vector2;
+using Robot = nsforce::PlanarRobot<kJoints>;
+using Controller = nsforce::Controller<kJoints>;
+using Options = nsforce::ControllerOptions<kJoints>;
+using Command = nsforce::ControlCommand<kJoints>;
+using Plant = nsforce::Plant<kJoints>;
+using nsforce::SafeMode;
+using nsforce::Status;
+
+inline Vector vector_of(double a, double b, double c, double d) {
+  Vector v;
+  v << a, b, c, d;
+  return v;
+}
+
+/// The paper scenario's start pose (nf.paper_scenario().initial_q): TCP at (-0.35, 0.651) m,
+/// 1 mm into the wall at y = 0.65, at the optimum of the secondary task; J H^-1 J^T well
+/// conditioned (ratio above 0.1).
+inline Vector start_pose() {
+  return vector_of(2.9200200124454767, -0.3086646349341757, -1.0023856995322444,
+                   -0.5347338038141018);
+}
+
+/// The gains, secondary task and options used unless a check says otherwise: the defaults, with
+/// limits off.
+inline Controller paper_controller(const Options& options = {}) {
+  return Controller(Robot::paper(), nsforce::ControllerGains{}, nsforce::SecondaryTask{}, options);
+}
+
+/// One input of Controller::step(q, qd, reference, measured_force).
+struct Inputs {
+  Vector q = Vector::Zero();
+  Vector qd = Vector::Zero();
+  nsforce::TaskReference reference{};
+  Vector2 measured_force = Vector2::Zero();
+};
+
+/// A valid input at the start pose: every joint moving, every reference field non-zero, the
+/// measured force 1 N off the desired one. Every field matters to the torque (so a change of any
+/// component changes it).
+inline Inputs nominal_inputs() {
+  Inputs in;
+  in.q = start_pose();
+  in.qd = vector_of(0.3, -0.2, 0.25, -0.15);
+  const Vector2 tcp = Robot::paper().tcp_position(in.q);
+  in.reference.position = tcp + Vector2(0.002, -0.001);
+  in.reference.velocity = Vector2(0.05, 0.01);
+  in.reference.acceleration = Vector2(0.2, -0.1);
+  in.reference.force = Vector2(0.5, 10.0);
+  in.measured_force = Vector2(0.3, 9.0);
+  return in;
+}
+
+inline const Command& step(Controller& controller, const Inputs& in) {
+  return controller.step(in.q, in.qd, in.reference, in.measured_force);
+}
+
+/// The input fields of step(), each component addressable by (field, index).
+enum class Field : int { q, qd, position, velocity, acceleration, force, measured_force };
+
+inline constexpr Field kFields[] = {Field::q,
+                                    Field::qd,
+                                    Field::position,
+                                    Field::velocity,
+                                    Field::acceleration,
+                                    Field::force,
+                                    Field::measured_force};
+
+inline const char* field_name(Field field) {
+  switch (field) {
+    case Field::q:
+      return "q";
+    case Field::qd:
+      return "qd";
+    case Field::position:
+      return "reference.position";
+    case Field::velocity:
+      return "reference.velocity";
+    case Field::acceleration:
+      return "reference.acceleration";
+    case Field::force:
+      return "reference.force";
+    case Field::measured_force:
+      return "measured_force";
+  }
+  return "?";
+}
+
+inline int field_size(Field field) {
+  return (field == Field::q || field == Field::qd) ? kJoints : 2;
+}
+
+/// The `index`-th component of `field` in `in`.
+inline double& component(Inputs& in, Field field, int index) {
+  switch (field) {
+    case Field::q:
+      return in.q(index);
+    case Field::qd:
+      return in.qd(index);
+    case Field::position:
+      return in.reference.position(index);
+    case Field::velocity:
+      return in.reference.velocity(index);
+    case Field::acceleration:
+      return in.reference.acceleration(index);
+    case Field::force:
+      return in.reference.force(index);
+    case Field::measured_force:
+      break;
+  }
+  return in.measured_force(index);
+}
+
+/// Every (field, index) of an input: 4 + 4 + 2 * 5 = 18 components.
+struct FieldComponent {
+  Field field;
+  int index;
+};
+
+inline std::vector<FieldComponent> all_components() {
+  std::vector<FieldComponent> components;
+  for (const Field field : kFields) {
+    for (int i = 0; i < field_size(field); ++i) components.push_back({field, i});
+  }
+  return components;
+}
+
+/// A value the controller must refuse (non-finite, or finite and beyond every documented limit).
+struct InvalidValue {
+  const char* name;
+  double value;
+};
+
+inline const std::vector<InvalidValue>& invalid_values() {
+  static const std::vector<InvalidValue> values = {
+      {"quiet NaN", std::numeric_limits<double>::quiet_NaN()},
+      {"signalling NaN", std::numeric_limits<double>::signaling_NaN()},
+      {"+Inf", std::numeric_limits<double>::infinity()},
+      {"-Inf", -std::numeric_limits<double>::infinity()},
+      {"+1e300", 1e300},
+      {"-1e300", -1e300},
+  };
+  return values;
+}
+
+inline const char* mode_name(SafeMode mode) {
+  switch (mode) {
+    case SafeMode::zero:
+      return "zero";
+    case SafeMode::damping:
+      return "damping";
+    case SafeMode::hold:
+      return "hold";
+  }
+  return "?";
+}
+
+inline constexpr SafeMode kSafeModes[] = {SafeMode::zero, SafeMode::damping, SafeMode::hold};
+
+/// The bit pattern of a double (memcpy: the only portable, well-defined way).
+inline std::uint64_t bits_of(double value) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+/// "(1.5 [0x3ff8000000000000], ...)": values and bit patterns, so that a failed bitwise comparison
+/// shows where the vectors differ (-0.0 against 0.0, two NaN payloads).
+template <typename Derived>
+std::string bits_text(const Eigen::MatrixBase<Derived>& values) {
+  std::ostringstream out;
+  out.precision(17);
+  out << '(';
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    out << (i > 0 ? ", " : "") << values(i) << " [0x" << std::hex << bits_of(values(i)) << std::dec
+        << ']';
+  }
+  out << ')';
+  return out.str();
+}
+
+/// Safe-torque expectations of the checks, written from the documentation (README "Real-time
+/// use"), not from the implementation: `-safe_damping * qd_last`, evaluated element by element.
+inline Vector damping_torque(double safe_damping, const Vector& last_valid_velocity) {
+  Vector torque;
+  for (int i = 0; i < kJoints; ++i) torque(i) = -safe_damping * last_valid_velocity(i);
+  return torque;
+}
+
+/// The wall of the paper (the start pose's TCP is 1 mm into it) and a bar pressing 5 mm into the
+/// middle of link 2 at the start pose: both contacts are active there.
+inline nsforce::Environment contact_environment() {
+  const Robot robot = Robot::paper();
+  const auto joints = robot.joint_positions(start_pose());
+  const Vector2 start = joints.row(1).transpose();
+  const Vector2 end = joints.row(2).transpose();
+  const Vector2 along = (end - start).normalized();
+  const Vector2 normal(-along(1), along(0));
+  nsforce::Obstacle bar;
+  bar.radius = 0.02;
+  bar.center = 0.5 * (start + end) + (bar.radius - 0.005) * normal;
+  return nsforce::Environment(true, nsforce::Wall{}, {bar});
+}
+
+}  // namespace nsforce_realtime
