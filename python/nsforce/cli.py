@@ -7,16 +7,20 @@
     nsforce compare [--out DIR]                        the variants side by side
     nsforce sweep FILE [--out DIR] [--threads N | --dask-workers N | --scheduler ADDRESS]
                                                        a parameter sweep (table and plots)
-    nsforce bench ...                                  not implemented yet
+    nsforce bench [--quick] [--json FILE] [--cpp-json FILE] [--rounds N] [--min-time S]
+                                                       the Python benchmarks (and the C++ ones'
+                                                       JSON) as a table
 
-Exit codes: 0 success; 1 the run (``nsforce run``) diverged (its outputs are still written); 2 a
-usage error, an unreadable or invalid scenario, a command not implemented yet.
+Exit codes: 0 success; 1 the run (``nsforce run``) diverged (its outputs are still written), or a
+benchmark peer disagrees with nsforce (``nsforce bench``; the table is still printed); 2 a usage
+error, an unreadable or invalid scenario or C++ benchmark file.
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import json
 import math
 import sys
@@ -327,6 +331,39 @@ def _sweep(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from nsforce import bench
+
+    cpp = bench.load_cpp_results(args.cpp_json) if args.cpp_json is not None else None
+    if args.json is not None:
+        target = FilePath(args.json)
+        if target.is_dir() or not target.parent.is_dir():
+            what = "is a directory" if target.is_dir() else "is in a directory that does not exist"
+            raise CliError(f"--json {args.json} {what}")
+    settings = bench.BenchSettings.quick() if args.quick else bench.BenchSettings()
+    changes = {"rounds": args.rounds, "min_time": args.min_time}
+    settings = dataclasses.replace(settings, **{k: v for k, v in changes.items() if v is not None})
+    report = bench.run_benchmarks(settings, cpp=cpp, log=sys.stderr)
+    print(report.table())
+    if args.json is not None:
+        bench.write_json(report, args.json)
+        print(f"wrote {args.json}")
+    if not report.agreement_passed:
+        print(f"{PROG}: warning: a benchmark peer disagrees with nsforce", file=sys.stderr)
+        return EXIT_DIVERGED
+    return EXIT_OK
+
+
+def _non_negative_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not math.isfinite(value) or value < 0.0:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds >= 0, got {text!r}")
+    return value
+
+
 def _positive_int(text: str) -> int:
     try:
         value = int(text)
@@ -335,17 +372,6 @@ def _positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
     return value
-
-
-def _not_implemented(args: argparse.Namespace) -> int:
-    print(
-        f"{PROG}: error: '{PROG} {args.command}' is not implemented yet",
-        file=sys.stderr,
-    )
-    return EXIT_USAGE
-
-
-_STUBS = ("bench",)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -446,9 +472,40 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--no-plots", action="store_true", help="write the table only")
     sweep.set_defaults(handler=_sweep)
 
-    for name, text in (("bench", "run the benchmarks (not implemented yet)"),):
-        stub = commands.add_parser(name, help=text, description=text, add_help=True)
-        stub.set_defaults(handler=_not_implemented)
+    bench = commands.add_parser(
+        "bench",
+        help="run the Python benchmarks",
+        description=(
+            "Time the public API per call (Controller.step and the do-nothing binding, "
+            "PlanarRobot.mass_matrix, decompose, Plant.step, simulate of the paper scenario, ...) "
+            "beside Pinocchio and MuJoCo from Python when they are installed (pip install "
+            "'nsforce[bench]'), and print a table: median, p10, p90, min and the peer / nsforce "
+            "ratio. Peers are checked against nsforce before they are timed."
+        ),
+        epilog=(
+            "exit codes: 0 success, 1 a peer disagrees with nsforce (table still printed), "
+            "2 usage error or an invalid --cpp-json file"
+        ),
+    )
+    bench.add_argument(
+        "--quick", action="store_true", help="a few batches of each benchmark (a smoke run)"
+    )
+    bench.add_argument("--json", metavar="FILE", help="write every figure and the metadata")
+    bench.add_argument(
+        "--cpp-json",
+        metavar="FILE",
+        help="add the rows of the C++ benchmark's JSON (nsforce_bench --json FILE) to the table",
+    )
+    bench.add_argument(
+        "--rounds", type=_positive_int, metavar="N", help="rounds over all benchmarks (5)"
+    )
+    bench.add_argument(
+        "--min-time",
+        type=_non_negative_float,
+        metavar="S",
+        help="least seconds per benchmark and round (0.2)",
+    )
+    bench.set_defaults(handler=_bench)
     return parser
 
 
@@ -467,9 +524,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     parser = build_parser()
     try:
-        args, extra = parser.parse_known_args(argv)
-        if extra and args.command not in _STUBS:
-            parser.error(f"unrecognized arguments: {' '.join(extra)}")
+        args = parser.parse_args(argv)
     except SystemExit as error:
         return _exit_code(error)
     try:

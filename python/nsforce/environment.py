@@ -12,7 +12,6 @@ from numpy.typing import ArrayLike
 from nsforce import _core
 from nsforce._validation import FloatArray, as_array, as_float
 from nsforce.robot import PlanarRobot
-from nsforce.status import Status
 
 
 @dataclass(frozen=True)
@@ -190,7 +189,7 @@ class Plant:
             torque too large).
         """
         q_next, dq_next, status = self._core.step(q, dq, tau)
-        if Status(status) != Status.OK:
+        if status != 0:  # (an int: building a Status flag would cost more than the step)
             raise FloatingPointError(
                 "Plant.step produced a non-finite state; reduce dt or the contact stiffness"
             )

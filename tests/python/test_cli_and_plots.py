@@ -263,16 +263,12 @@ def test_run_variants_shares_runs_with_equal_options():
     assert results["a"] is results["b"]
 
 
-# ---- stubs, version, help, errors ----
-@pytest.mark.parametrize("command", ["bench"])
-def test_stub_commands_exit_2_not_implemented(command):
-    code, _, stderr = run_cli(command)
+# ---- version, help, errors ----
+def test_bench_refuses_unknown_arguments():
+    # `nsforce bench` itself is tested in test_bench.py
+    code, _, stderr = run_cli("bench", "anything.toml", "--threads", "4")
     assert code == 2
-    assert "not implemented yet" in stderr
-    assert stderr.startswith("nsforce: error:")
-    code, _, stderr = run_cli(command, "anything.toml", "--threads", "4")
-    assert code == 2
-    assert "not implemented yet" in stderr
+    assert "unrecognized arguments: anything.toml --threads 4" in stderr
 
 
 def test_help_lists_every_command(capsys):

@@ -45,9 +45,7 @@ def _module_classes() -> dict[str, set[str]]:
 
 def test_stub_declares_every_class_and_function_of_the_module():
     stub_names = {
-        node.name
-        for node in _stub_tree().body
-        if isinstance(node, (ast.ClassDef, ast.FunctionDef))
+        node.name for node in _stub_tree().body if isinstance(node, (ast.ClassDef, ast.FunctionDef))
     }
     module_names = {
         name
