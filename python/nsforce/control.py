@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -17,30 +18,49 @@ NullSpaceLawName = Literal["velocity", "posture", "none"]
 NULL_SPACE_LAWS: tuple[str, ...] = ("velocity", "posture", "none")
 
 
+def _is_scalar(value: Any) -> bool:
+    return isinstance(value, (numbers.Number, np.generic)) or (
+        isinstance(value, np.ndarray) and value.ndim == 0
+    )
+
+
 def _gain_matrix(name: str, value: ArrayLike) -> FloatArray:
     """A 2x2 gain from a 2x2 array, a diagonal of length 2, or a scalar (isotropic)."""
-    raw = np.asarray(value)
-    if raw.ndim == 0:
+    try:
+        shape = np.shape(value)
+    except ValueError:  # ragged: as_array names it
+        shape = None
+    if shape == ():
         return as_float(name, value) * np.eye(2)
-    if raw.shape == (2,):
+    if shape == (2,):
         return np.diag(as_array(name, value, (2,)))
     return as_array(name, value, (2, 2))
 
 
-def _check_gain(name: str, matrix: FloatArray, *, definite: bool) -> None:
-    if not np.allclose(matrix, matrix.T, rtol=0.0, atol=1e-12 * (1.0 + np.abs(matrix).max())):
-        raise ValueError(f"gains.{name} must be symmetric, got {matrix.tolist()}")
-    eigenvalues = np.linalg.eigvalsh(matrix)
-    if definite and not eigenvalues.min() > 0.0:
-        raise ValueError(
-            f"gains.{name} must be positive definite, got {matrix.tolist()} "
-            f"(eigenvalues {eigenvalues.tolist()})"
-        )
-    if not definite and eigenvalues.min() < -1e-12 * (1.0 + np.abs(matrix).max()):
-        raise ValueError(
-            f"gains.{name} must be positive semi-definite, got {matrix.tolist()} "
-            f"(eigenvalues {eigenvalues.tolist()})"
-        )
+def _symmetric_2x2(matrix: FloatArray) -> bool:
+    # The tolerance of C++ detail::symmetric_2x2 (used here for the message only).
+    return abs(matrix[0, 1] - matrix[1, 0]) <= 1e-12 * (1.0 + np.abs(matrix).max())
+
+
+def _check_gains(kp: FloatArray, kv: FloatArray, kf: FloatArray, kn: float) -> None:
+    """Refuse exactly the gains C++ refuses (``detail::gains_problem``), naming the value.
+
+    One criterion for both layers: gains built here are never refused by the C++ ``Controller``
+    or by ``Controller.set_gains``.
+    """
+    problem = _core.gains_problem(_core.ControllerGains(kp, kv, kf, kn))
+    if problem is None:
+        return
+    field_name = str(problem).split(" ", 1)[0]  # "gains.kp"
+    values = {"gains.kp": kp, "gains.kv": kv, "gains.kf": kf}
+    if field_name not in values:
+        raise ValueError(f"{problem}, got {kn!r}")
+    matrix = values[field_name]
+    if not _symmetric_2x2(matrix):
+        detail = f"not symmetric: {matrix[0, 1]!r} != {matrix[1, 0]!r}"
+    else:
+        detail = f"eigenvalues {np.linalg.eigvalsh(matrix).tolist()}"
+    raise ValueError(f"{problem}, got {matrix.tolist()} ({detail})")
 
 
 @dataclass(frozen=True)
@@ -70,10 +90,8 @@ class ControllerGains:
         kp = _gain_matrix("gains.kp", self.kp)
         kv = _gain_matrix("gains.kv", self.kv)
         kf = _gain_matrix("gains.kf", self.kf)
-        _check_gain("kp", kp, definite=False)
-        _check_gain("kv", kv, definite=True)
-        _check_gain("kf", kf, definite=False)
         kn = as_float("gains.kn", self.kn, minimum=0.0)
+        _check_gains(kp, kv, kf, kn)
         for name, matrix in (("kp", kp), ("kv", kv), ("kf", kf)):
             matrix.setflags(write=False)
             object.__setattr__(self, name, matrix)
@@ -269,10 +287,17 @@ INPUT_LIMIT_FIELDS: tuple[str, ...] = (
 
 
 def _limit_vector(name: str, value: ArrayLike | None, n: int) -> FloatArray:
+    """A per-joint limit from ``None`` (off), a positive number or an (n,) array (inf = off)."""
     if value is None:
         return np.full(n, np.inf)
-    raw = np.asarray(value, dtype=float)
-    array = np.full(n, float(raw)) if raw.ndim == 0 else as_array(name, value, (n,), finite=False)
+    if _is_scalar(value):
+        if isinstance(value, bool) or np.asarray(value).dtype.kind not in "iuf":
+            raise TypeError(
+                f"{name} must be a positive number or an array of shape ({n},), got {value!r}"
+            )
+        array = np.full(n, float(value))
+    else:
+        array = as_array(name, value, (n,), finite=False)
     if np.any(np.isnan(array)) or np.any(array <= 0.0):
         raise ValueError(f"{name} must be positive (inf = off), got {array.tolist()}")
     return array

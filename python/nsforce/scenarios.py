@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from nsforce import _core
-from nsforce._validation import FloatArray, as_array, as_float
+from nsforce._validation import FloatArray, as_array, as_float, vector_length
 from nsforce.control import NULL_SPACE_LAWS, Controller, ControllerGains, SecondaryTask
 from nsforce.environment import Environment, Obstacle, Plant, Wall
 from nsforce.robot import INVERSES, PlanarRobot
@@ -132,10 +132,10 @@ class InitialPoseSettings:
 
     def __post_init__(self) -> None:
         if self.seed is not None:
-            seed = as_array("initial.seed", self.seed, (len(self.seed),))
+            seed = as_array("initial.seed", self.seed, (vector_length("initial.seed", self.seed),))
             object.__setattr__(self, "seed", tuple(seed.tolist()))
         if self.q is not None:
-            q = as_array("initial.q", self.q, (len(self.q),))
+            q = as_array("initial.q", self.q, (vector_length("initial.q", self.q),))
             object.__setattr__(self, "q", tuple(q.tolist()))
         object.__setattr__(
             self, "gain", as_float("initial.gain", self.gain, minimum=0.0, strict=True)

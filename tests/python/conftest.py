@@ -9,10 +9,18 @@ helpers are handed out as fixtures instead:
 - ``pin_model(params)``: a Pinocchio model built from the PARAMETERS (never from nsforce output).
 - ``assert_rel(a, b, tol)``: norm-wise relative agreement.
 - ``reference``: the test's own forward kinematics and energies, computed from the parameters.
+- ``robot_params_strategy(n)``: a Hypothesis strategy of :class:`RobotParams` in the same ranges as
+  ``draw_params`` (for ``@given`` tests, drawn with ``data.draw``).
+
+Hypothesis runs under one settings profile, registered here: ``ci`` (the default) is derandomised
+with a fixed example count and no example database, so every run tries the same examples; ``dev``
+explores (random, 2000 examples). Choose with ``pytest --hypothesis-profile=dev`` or the
+``HYPOTHESIS_PROFILE`` environment variable.
 """
 
 from __future__ import annotations
 
+import os
 import types
 import zlib
 from dataclasses import dataclass
@@ -20,9 +28,26 @@ from dataclasses import dataclass
 import nsforce as nf
 import numpy as np
 import pytest
+from hypothesis import settings
+from hypothesis import strategies as st
+
+settings.register_profile(
+    "ci", derandomize=True, max_examples=100, deadline=None, database=None, print_blob=True
+)
+settings.register_profile("dev", max_examples=2000, deadline=None, print_blob=True)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 GRAVITY_NORM = 9.81
 TINY = 1e-300
+# Ranges of the random arms (draw_params and robot_params_strategy).
+LENGTH_RANGE = (0.1, 1.0)  # m
+MASS_RANGE = (0.1, 5.0)  # kg
+COM_FRACTION_RANGE = (0.05, 1.0)  # lc / l
+
+
+def _inertia_bounds(rod: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Range of I for ``rod = m l^2``: 1 % of a uniform rod's ``m l^2 / 12`` to ``m l^2 / 3``."""
+    return 0.01 * rod / 12.0, rod / 3.0
 
 
 @dataclass(frozen=True)
@@ -46,14 +71,34 @@ class RobotParams:
 
 
 def _draw_params(rng: np.random.Generator, n: int) -> RobotParams:
-    lengths = rng.uniform(0.1, 1.0, n)
-    masses = rng.uniform(0.1, 5.0, n)
-    com_distances = rng.uniform(0.05, 1.0, n) * lengths
+    lengths = rng.uniform(*LENGTH_RANGE, n)
+    masses = rng.uniform(*MASS_RANGE, n)
+    com_distances = rng.uniform(*COM_FRACTION_RANGE, n) * lengths
     rod = masses * lengths**2
-    inertias = rng.uniform(0.01 * rod / 12.0, rod / 3.0)
+    inertias = rng.uniform(*_inertia_bounds(rod))
     angle = rng.uniform(-np.pi, np.pi)
     gravity = GRAVITY_NORM * np.array([np.cos(angle), np.sin(angle)])
     return RobotParams(lengths, masses, com_distances, inertias, gravity)
+
+
+def _robot_params_strategy(n: int) -> st.SearchStrategy[RobotParams]:
+    """Hypothesis strategy of an ``n``-link arm in the ranges of :func:`_draw_params`."""
+
+    def vector(low: float, high: float) -> st.SearchStrategy[np.ndarray]:
+        return st.lists(st.floats(low, high), min_size=n, max_size=n).map(np.array)
+
+    @st.composite
+    def params(draw: st.DrawFn) -> RobotParams:
+        lengths = draw(vector(*LENGTH_RANGE))
+        masses = draw(vector(*MASS_RANGE))
+        com_distances = draw(vector(*COM_FRACTION_RANGE)) * lengths
+        low, high = _inertia_bounds(masses * lengths**2)
+        inertias = low + draw(vector(0.0, 1.0)) * (high - low)
+        angle = draw(st.floats(-np.pi, np.pi))
+        gravity = GRAVITY_NORM * np.array([np.cos(angle), np.sin(angle)])
+        return RobotParams(lengths, masses, com_distances, inertias, gravity)
+
+    return params()
 
 
 def _draw_state(rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -156,6 +201,11 @@ def draw_params():
 @pytest.fixture(scope="session")
 def draw_state():
     return _draw_state
+
+
+@pytest.fixture(scope="session")
+def robot_params_strategy():
+    return _robot_params_strategy
 
 
 @pytest.fixture(scope="session")

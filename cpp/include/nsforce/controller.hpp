@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "nsforce/decomposition.hpp"
@@ -31,13 +33,23 @@ namespace detail {
 inline bool symmetric_2x2(const Matrix2& m) noexcept {
   return std::abs(m(0, 1) - m(1, 0)) <= 1e-12 * (1.0 + m.cwiseAbs().maxCoeff());
 }
+// Both tests work on m / max|m_ij|, so they are scale-free: neither the determinant's round-off
+// (about 1e-16 max^2 for a rank-one gain k v v^T along a tilted direction) nor its underflow or
+// overflow (1e-300 I, 1e300 I) decides.
 inline bool positive_semidefinite_2x2(const Matrix2& m) noexcept {
-  const double tolerance = 1e-12 * (1.0 + m.cwiseAbs().maxCoeff());
-  return m(0, 0) >= 0.0 && m(1, 1) >= 0.0 &&
-         m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0) >= -tolerance * tolerance;
+  const double scale = m.cwiseAbs().maxCoeff();
+  if (scale == 0.0) return true;
+  const Matrix2 unit = m / scale;
+  const double tolerance = 1e-12 * (1.0 + scale) / scale;
+  // The diagonal is given, not computed: a negative entry is the user's, refused exactly.
+  return unit(0, 0) >= 0.0 && unit(1, 1) >= 0.0 &&
+         unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) >= -tolerance;
 }
 inline bool positive_definite_2x2(const Matrix2& m) noexcept {
-  return m(0, 0) > 0.0 && m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0) > 0.0;
+  const double scale = m.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return false;
+  const Matrix2 unit = m / scale;
+  return unit(0, 0) > 0.0 && unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) > 0.0;
 }
 
 /// Why gains are refused, or nullptr when they are valid (no allocation: static strings).
@@ -53,6 +65,26 @@ inline const char* gains_problem(const ControllerGains& gains) noexcept {
     return "gains.kf must be symmetric positive semi-definite";
   if (!std::isfinite(gains.kn) || gains.kn < 0.0) return "gains.kn must be finite and >= 0";
   return nullptr;
+}
+
+/// `problem` (from gains_problem) followed by the refused value: ", got [[a, b], [c, d]]" for a
+/// matrix, ", got x" for kn. For construction only (allocates).
+inline std::string gains_message(const ControllerGains& gains, const char* problem) {
+  const std::string text = problem;
+  std::ostringstream out;
+  out.precision(17);
+  out << text << ", got ";
+  const Matrix2* matrix = text.rfind("gains.kp", 0) == 0   ? &gains.kp
+                          : text.rfind("gains.kv", 0) == 0 ? &gains.kv
+                          : text.rfind("gains.kf", 0) == 0 ? &gains.kf
+                                                           : nullptr;
+  if (matrix == nullptr) {
+    out << gains.kn;
+  } else {
+    out << "[[" << (*matrix)(0, 0) << ", " << (*matrix)(0, 1) << "], [" << (*matrix)(1, 0) << ", "
+        << (*matrix)(1, 1) << "]]";
+  }
+  return out.str();
 }
 
 }  // namespace detail
@@ -188,7 +220,9 @@ class Controller {
   Controller(const PlanarRobot<N>& robot, const ControllerGains& gains,
              const SecondaryTask& secondary, const ControllerOptions<N>& options = {})
       : robot_(robot), gains_(gains), secondary_(secondary), options_(options) {
-    if (const char* problem = detail::gains_problem(gains)) throw std::invalid_argument(problem);
+    if (const char* problem = detail::gains_problem(gains)) {
+      throw std::invalid_argument(detail::gains_message(gains, problem));
+    }
     secondary.validate();
     options.validate();
   }
@@ -235,6 +269,8 @@ class Controller {
     ControlCommand<N>& out = command_;
     out.status = Status::ok;
     if (!input_valid(q, qd, reference, measured_force)) {
+      // Nothing was computed at this state: no diagnostics left over from the last valid step.
+      out = ControlCommand<N>{};
       out.status = Status::invalid_input;
       return finish_with_safe_torque(out);
     }
