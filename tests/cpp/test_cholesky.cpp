@@ -1,5 +1,5 @@
 // Checks of nsforce/cholesky.hpp (the mass matrix's factorisation) by its defining identities
-// (L L^T = H, H H^-1 = I, H x = b), and of PlanarRobot::compute_forward_terms (the plant's reduced
+// (L D L^T = H, H H^-1 = I, H x = b), and of PlanarRobot::compute_forward_terms (the plant's reduced
 // dynamics) against compute(). No Eigen decomposition here: they would triple the compile time.
 #include <cmath>
 #include <limits>
@@ -38,8 +38,10 @@ void check_factor_solve_inverse() {
     const Matrix matrix = random_spd<N>(generator);
     REQUIRE(cholesky.compute(matrix));
     CHECK(cholesky.valid());
-    const Matrix lower = cholesky.lower().template triangularView<Eigen::Lower>();
-    EXPECT_EIGEN_NEAR(lower * lower.transpose(), matrix, 1e-14);
+    const Matrix lower = cholesky.lower().template triangularView<Eigen::UnitLower>();
+    CHECK((cholesky.diagonal().array() > 0.0).all());
+    EXPECT_EIGEN_NEAR(lower * cholesky.diagonal().asDiagonal() * lower.transpose(), matrix,
+                      1e-14 * matrix.norm());
     Matrix inverse;
     cholesky.inverse(inverse);
     // Both products: the round-off scales with ||H|| ||H^-1|| (the condition number, <= ~1e4).

@@ -8,14 +8,17 @@
 
 namespace nsforce {
 
-/// `H = L L^T` of a symmetric positive definite N x N matrix (only its lower triangle is read),
+/// `H = L D L^T` (L unit lower triangular, D diagonal: the square-root-free Cholesky
+/// factorisation) of a symmetric positive definite N x N matrix (only its lower triangle is read),
 /// with loops whose bounds are compile-time constants, so the compiler unrolls them completely.
 ///
 /// Why not Eigen::LLT: for N = 3..7 its generic (blocked, runtime-sized inner loops) code costs
 /// four times the instructions of this one (measured with callgrind on the RK4 plant step, which
-/// factorises H four times), and it reports success on a matrix holding NaN. Here `compute`
-/// fails unless every pivot is positive and finite; a NaN or infinity anywhere in the lower
-/// triangle reaches a later pivot, so it fails too. noexcept and allocation-free.
+/// factorises H four times), and it reports success on a matrix holding NaN. Why no square root:
+/// each column's pivot waits for the previous column, so the factorisation is a chain of
+/// dependent divisions, and a square root per column would lengthen it by as much again. Here
+/// `compute` fails unless every pivot is positive and finite; a NaN or infinity anywhere in the
+/// lower triangle reaches a later pivot, so it fails too. noexcept and allocation-free.
 template <int N>
 class Cholesky {
  public:
@@ -28,14 +31,14 @@ class Cholesky {
     valid_ = false;
     for (int j = 0; j < N; ++j) {
       double pivot = matrix(j, j);
-      for (int k = 0; k < j; ++k) pivot -= lower_(j, k) * lower_(j, k);
+      for (int k = 0; k < j; ++k) pivot -= lower_(j, k) * scaled_(j, k);
       if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
-      const double root = std::sqrt(pivot);
-      lower_(j, j) = root;
-      inverse_diagonal_(j) = 1.0 / root;
+      diagonal_(j) = pivot;
+      inverse_diagonal_(j) = 1.0 / pivot;
       for (int i = j + 1; i < N; ++i) {
         double entry = matrix(i, j);
-        for (int k = 0; k < j; ++k) entry -= lower_(i, k) * lower_(j, k);
+        for (int k = 0; k < j; ++k) entry -= lower_(i, k) * scaled_(j, k);
+        scaled_(i, j) = entry;  // L_ij d_j
         lower_(i, j) = entry * inverse_diagonal_(j);
       }
     }
@@ -45,38 +48,41 @@ class Cholesky {
 
   bool valid() const noexcept { return valid_; }
 
-  /// The factor L (lower triangle; the strict upper triangle is not used).
+  /// The unit lower triangular factor L (its diagonal and strict upper triangle are not used).
   const Matrix& lower() const noexcept { return lower_; }
+  /// The diagonal D (the pivots, all positive after a successful compute).
+  const Vector& diagonal() const noexcept { return diagonal_; }
 
   /// b <- H^-1 b.
   void solve_in_place(Vector& b) const noexcept {
     for (int i = 0; i < N; ++i) {  // L y = b
       double value = b(i);
       for (int k = 0; k < i; ++k) value -= lower_(i, k) * b(k);
-      b(i) = value * inverse_diagonal_(i);
+      b(i) = value;
     }
-    for (int i = N - 1; i >= 0; --i) {  // L^T x = y
-      double value = b(i);
+    for (int i = N - 1; i >= 0; --i) {  // L^T x = D^-1 y
+      double value = b(i) * inverse_diagonal_(i);
       for (int k = i + 1; k < N; ++k) value -= lower_(k, i) * b(k);
-      b(i) = value * inverse_diagonal_(i);
+      b(i) = value;
     }
   }
 
-  /// H^-1, symmetric: (L^-1)^T L^-1.
+  /// H^-1, symmetric: (L^-1)^T D^-1 L^-1.
   void inverse(Matrix& out) const noexcept {
-    Matrix lower_inverse = Matrix::Zero();
+    Matrix lower_inverse = Matrix::Identity();  // unit lower triangular
     for (int j = 0; j < N; ++j) {
-      lower_inverse(j, j) = inverse_diagonal_(j);
       for (int i = j + 1; i < N; ++i) {
-        double value = 0.0;
-        for (int k = j; k < i; ++k) value -= lower_(i, k) * lower_inverse(k, j);
-        lower_inverse(i, j) = value * inverse_diagonal_(i);
+        double value = -lower_(i, j);
+        for (int k = j + 1; k < i; ++k) value -= lower_(i, k) * lower_inverse(k, j);
+        lower_inverse(i, j) = value;
       }
     }
     for (int j = 0; j < N; ++j) {
       for (int i = j; i < N; ++i) {
         double value = 0.0;
-        for (int k = i; k < N; ++k) value += lower_inverse(k, i) * lower_inverse(k, j);
+        for (int k = i; k < N; ++k) {
+          value += lower_inverse(k, i) * inverse_diagonal_(k) * lower_inverse(k, j);
+        }
         out(i, j) = value;
         out(j, i) = value;
       }
@@ -85,6 +91,8 @@ class Cholesky {
 
  private:
   Matrix lower_ = Matrix::Identity();
+  Matrix scaled_ = Matrix::Zero();  ///< L D below the diagonal
+  Vector diagonal_ = Vector::Ones();
   Vector inverse_diagonal_ = Vector::Ones();
   bool valid_ = false;
 };

@@ -143,6 +143,52 @@ class PlanarRobot {
   const RobotData<N>& compute_forward_terms(const Vector& q, const Vector& qd,
                                             RobotData<N>& data) const noexcept {
     compute_trigonometry(q, qd, data);
+    return forward_terms_from_trigonometry(data);
+  }
+
+  /// compute_forward_terms() at (q, qd) for a q close to `near.joint_angles` (a workspace filled at
+  /// another state): the sines and cosines of the absolute angles come from `near`'s by the
+  /// angle-addition formulas, those of the offsets from their Taylor series while an offset is at
+  /// most 1e-2 rad (truncation below 3e-22 relative: exact to round-off), from std::sin/cos
+  /// beyond. The RK4 plant's later stages sit within h qd of the first: this removes three
+  /// quarters of its sine and cosine evaluations, a third of its cost.
+  const RobotData<N>& compute_forward_terms_near(const RobotData<N>& near, const Vector& q,
+                                                 const Vector& qd,
+                                                 RobotData<N>& data) const noexcept {
+    data.joint_angles = q;
+    data.joint_velocities = qd;
+    double offset = 0.0;
+    double rate = 0.0;
+    for (int a = 0; a < N; ++a) {
+      offset += q(a) - near.joint_angles(a);
+      rate += qd(a);
+      data.absolute_angles(a) = near.absolute_angles(a) + offset;
+      data.absolute_rates(a) = rate;
+      double sine;
+      double cosine;
+      small_angle_sin_cos(offset, sine, cosine);
+      data.cos_absolute(a) = near.cos_absolute(a) * cosine - near.sin_absolute(a) * sine;
+      data.sin_absolute(a) = near.sin_absolute(a) * cosine + near.cos_absolute(a) * sine;
+    }
+    relative_trigonometry(data);
+    return forward_terms_from_trigonometry(data);
+  }
+
+ private:
+  /// sin and cos of `angle`: Taylor polynomials (to x^7 and x^8) for |angle| <= 1e-2, else libm.
+  static void small_angle_sin_cos(double angle, double& sine, double& cosine) noexcept {
+    if (!(std::abs(angle) <= 1e-2)) {
+      sine = std::sin(angle);
+      cosine = std::cos(angle);
+      return;
+    }
+    const double square = angle * angle;
+    sine = angle * (1.0 - square / 6.0 * (1.0 - square / 20.0 * (1.0 - square / 42.0)));
+    cosine = 1.0 - square / 2.0 * (1.0 - square / 12.0 * (1.0 - square / 30.0 * (1.0 - square / 56.0)));
+  }
+
+  /// H, C qd, g, the TCP and J from the trigonometry of `data`.
+  const RobotData<N>& forward_terms_from_trigonometry(RobotData<N>& data) const noexcept {
     compute_jacobian<false>(data);
     Matrix absolute_mass;
     Vector absolute_coriolis_torque;  // F thd, with F_ab = P_ab sin(th_a - th_b) thd_b
@@ -167,6 +213,7 @@ class PlanarRobot {
     return data;
   }
 
+ public:
   /// Fills the kinematic part of `data` (angles, trigonometry, TCP, J, Jdot).
   void compute_kinematics(const Vector& q, const Vector& qd, RobotData<N>& data) const noexcept {
     compute_trigonometry(q, qd, data);
@@ -188,7 +235,11 @@ class PlanarRobot {
       data.cos_absolute(a) = std::cos(angle);
       data.sin_absolute(a) = std::sin(angle);
     }
-    // cos(th_a - th_b) is symmetric, sin(th_a - th_b) antisymmetric: half of each, mirrored.
+    relative_trigonometry(data);
+  }
+
+  /// cos(th_a - th_b) is symmetric, sin(th_a - th_b) antisymmetric: half of each, mirrored.
+  static void relative_trigonometry(RobotData<N>& data) noexcept {
     for (int a = 0; a < N; ++a) {
       data.cos_relative(a, a) = 1.0;
       data.sin_relative(a, a) = 0.0;

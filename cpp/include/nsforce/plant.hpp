@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "nsforce/cholesky.hpp"
@@ -36,29 +37,30 @@ class Plant {
   /// qdd = H^-1 (tau - C qd - g + tau_E) at (q, qd). False if H cannot be factorised.
   bool acceleration(const Vector& q, const Vector& qd, const Vector& tau, Vector& qdd) noexcept {
     robot_.compute_forward_terms(q, qd, data_);  // H, C qd, g, J: not Jdot, not C itself
-    environment_.evaluate(robot_, data_, forces_);
-    if (!factor_.compute(data_.mass_matrix)) return false;
-    qdd = tau + forces_.joint_torque - data_.gravity_torque - data_.coriolis_torque;
-    factor_.solve_in_place(qdd);
-    return qdd.allFinite();
+    return acceleration_from(data_, tau, qdd);
   }
 
   /// One RK4 step in place. Returns Status::ok, or Status::factorization_failed (state left as the
-  /// non-finite result, for the caller to detect divergence) when a stage fails.
+  /// non-finite result, for the caller to detect divergence) when a stage fails. The later stages
+  /// take their trigonometry from the first (PlanarRobot::compute_forward_terms_near).
   Status step(Vector& q, Vector& qd, const Vector& tau) noexcept {
     const double h = dt_;
     Vector k1q = qd;
     Vector k1v;
-    bool ok = acceleration(q, qd, tau, k1v);
+    robot_.compute_forward_terms(q, qd, first_stage_);
+    bool ok = acceleration_from(first_stage_, tau, k1v);
     Vector k2q = qd + 0.5 * h * k1v;
     Vector k2v;
-    ok = acceleration(q + 0.5 * h * k1q, k2q, tau, k2v) && ok;
+    robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k1q, k2q, data_);
+    ok = acceleration_from(data_, tau, k2v) && ok;
     Vector k3q = qd + 0.5 * h * k2v;
     Vector k3v;
-    ok = acceleration(q + 0.5 * h * k2q, k3q, tau, k3v) && ok;
+    robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k2q, k3q, data_);
+    ok = acceleration_from(data_, tau, k3v) && ok;
     Vector k4q = qd + h * k3v;
     Vector k4v;
-    ok = acceleration(q + h * k3q, k4q, tau, k4v) && ok;
+    robot_.compute_forward_terms_near(first_stage_, q + h * k3q, k4q, data_);
+    ok = acceleration_from(data_, tau, k4v) && ok;
     q += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
     qd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
     return ok && q.allFinite() && qd.allFinite() ? Status::ok : Status::factorization_failed;
@@ -75,7 +77,20 @@ class Plant {
   PlanarRobot<N> robot_;
   Environment environment_;
   double dt_;
+  /// qdd at the state of a workspace filled by compute_forward_terms(_near).
+  bool acceleration_from(const RobotData<N>& data, const Vector& tau, Vector& qdd) noexcept {
+    environment_.evaluate(robot_, data, forces_);
+    if (!factor_.compute(data.mass_matrix)) {
+      qdd.setConstant(std::numeric_limits<double>::quiet_NaN());  // the failure shows in the state
+      return false;
+    }
+    qdd = tau + forces_.joint_torque - data.gravity_torque - data.coriolis_torque;
+    factor_.solve_in_place(qdd);
+    return std::isfinite(qdd.sum());
+  }
+
   RobotData<N> data_{};
+  RobotData<N> first_stage_{};
   ContactForces<N> forces_;
   Cholesky<N> factor_{};
 };
