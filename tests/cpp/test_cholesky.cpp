@@ -115,6 +115,30 @@ void check_forward_terms() {
                       1e-14 * (1.0 + full.gravity_torque.norm()));
     EXPECT_EIGEN_NEAR(reduced.jacobian, full.jacobian, 1e-15 * (1.0 + full.jacobian.norm()));
     EXPECT_EIGEN_NEAR(reduced.tcp_position, full.tcp_position, 1e-15 * (1.0 + parameters.lengths.sum()));
+    // From a workspace at a nearby state (the RK4 stages): small offsets use the Taylor series,
+    // offsets beyond 1e-2 rad std::sin/cos; both agree with the direct computation.
+    for (const double spread : {1e-6, 3e-3, 0.2}) {
+      SCOPED_CONTEXT("offsets up to ", spread, " rad");
+      const nsforce::VectorN<N> q_near =
+          q + nsforce_test::uniform_vector(generator, N, -spread, spread);
+      nsforce::RobotData<N> near;
+      nsforce::RobotData<N> from_near;
+      nsforce::RobotData<N> direct;
+      robot.compute_forward_terms(q_near, qd, near);
+      robot.compute_forward_terms_near(near, q, qd, from_near);
+      robot.compute_forward_terms(q, qd, direct);
+      // The two ways sum the absolute angles differently: they differ by a few ulp of
+      // sum |q_i| (up to ~1e-15 rad here), and so do their sines and cosines.
+      const double angle_round_off = 4e-16 * (1.0 + q.cwiseAbs().sum() + q_near.cwiseAbs().sum());
+      EXPECT_EIGEN_NEAR(from_near.absolute_angles, direct.absolute_angles, angle_round_off);
+      EXPECT_EIGEN_NEAR(from_near.cos_absolute, direct.cos_absolute, angle_round_off);
+      EXPECT_EIGEN_NEAR(from_near.sin_absolute, direct.sin_absolute, angle_round_off);
+      EXPECT_EIGEN_NEAR(from_near.mass_matrix, direct.mass_matrix, 10.0 * angle_round_off * scale);
+      EXPECT_EIGEN_NEAR(from_near.coriolis_torque, direct.coriolis_torque,
+                        10.0 * angle_round_off * (1.0 + coriolis_torque.norm()));
+      EXPECT_EIGEN_NEAR(from_near.jacobian, direct.jacobian,
+                        10.0 * angle_round_off * (1.0 + direct.jacobian.norm()));
+    }
     const nsforce::VectorN<N> tau = nsforce::VectorN<N>::Random();
     EXPECT_EIGEN_NEAR(robot.forward_dynamics(reduced, tau), robot.forward_dynamics(full, tau),
                       1e-9 * (1.0 + robot.forward_dynamics(full, tau).norm()));
