@@ -1,0 +1,798 @@
+// nsforce C++ benchmarks (issue 5): the paper's arm, PlanarRobot<4>::paper().
+//
+// nsforce side: the dynamics (compute: H, C, g, J, Jdot in one call; and each convenience function),
+// Decomposition<4>::compute, secondary_task_terms, Controller<4>::step with the paper's defaults,
+// a basic operational-space step, Plant<4>::step (RK4) contact-free and with the wall and a bar in
+// contact, and the whole paper scenario through simulate(). Peers (bench_pinocchio.cpp,
+// bench_mujoco.cpp) are compiled in when enabled and run in the same process: the same states, the
+// rounds interleaved, their results compared for agreement (1e-10 relative) before any timing.
+//
+//   nsforce_bench [--json FILE] [--filter REGEX] [--min-time S] [--repetitions R] ... (--help)
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bench_common.hpp"
+#include "nsforce/controller.hpp"
+#include "nsforce/decomposition.hpp"
+#include "nsforce/environment.hpp"
+#include "nsforce/objectives.hpp"
+#include "nsforce/planar_robot.hpp"
+#include "nsforce/plant.hpp"
+#include "nsforce/simulation.hpp"
+#include "nsforce_bench_build_info.hpp"
+#include "reference_law.hpp"
+#include "timing.hpp"
+
+namespace nsforce_bench {
+namespace {
+
+using Robot = nsforce::PlanarRobot<kJoints>;
+constexpr double kTolerance = 1e-10;
+constexpr std::size_t kStateCount = 64;  // a power of two: inputs cycle with i & 63
+constexpr std::uint64_t kSeed = 20240605;
+
+// ---- Inputs -------------------------------------------------------------------------------------
+
+/// SplitMix64: the same numbers with every compiler and standard library.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  double uniform(double low, double high) {
+    return low + (high - low) * (static_cast<double>(next() >> 11) * 0x1.0p-53);
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+ArmParameters parameters_of(const Robot& robot) {
+  ArmParameters arm;
+  arm.lengths = robot.lengths();
+  arm.masses = robot.masses();
+  arm.com_distances = robot.com_distances();
+  arm.inertias = robot.inertias();
+  arm.gravity = robot.gravity();
+  return arm;
+}
+
+/// The paper's settings (design section 4; python/nsforce/scenarios.py paper_scenario()).
+struct PaperSettings {
+  Robot robot = Robot::paper();
+  nsforce::Path path{};
+  nsforce::ControllerGains gains{};
+  nsforce::SecondaryTask secondary{};
+  nsforce::ControllerOptions<kJoints> options{};
+  nsforce::Wall wall{};
+  nsforce::Obstacle bar{};
+  double plant_dt = 1e-4;
+  double control_rate = 1000.0;
+
+  PaperSettings() {
+    secondary.force = path.force;  // the torque cost uses F_d (design section 2)
+    options.control_period = 1.0 / control_rate;
+  }
+  nsforce::Environment environment() const { return nsforce::Environment(true, wall, {bar}); }
+};
+
+LawSettings law_settings(const PaperSettings& paper) {
+  LawSettings law;
+  law.kp = paper.gains.kp;
+  law.kv = paper.gains.kv;
+  law.kf = paper.gains.kf;
+  law.kn = paper.gains.kn;
+  law.torque_weight = paper.secondary.torque_weight;
+  law.manipulability_weight = paper.secondary.manipulability_weight;
+  law.step = paper.secondary.step;
+  law.secondary_force = paper.secondary.force;
+  law.osc_damping = paper.options.posture_damping;
+  return law;
+}
+
+/// Smallest over largest eigenvalue of a symmetric positive semi-definite 2 x 2 matrix.
+double eigen_ratio(const Mat2& m) {
+  const Eigen::SelfAdjointEigenSolver<Mat2> solver(m);
+  const Vec2 values = solver.eigenvalues();
+  return values(1) > 0.0 ? std::max(0.0, values(0)) / values(1) : 0.0;
+}
+
+/// kStateCount seeded states away from singularities (both J H^-1 J^T and J J^T have an eigenvalue
+/// ratio >= 0.1, so no regularisation or warning is involved), with a reference near the TCP.
+std::vector<State> make_states(const PaperSettings& paper) {
+  Random random(kSeed);
+  std::vector<State> states;
+  nsforce::RobotData<kJoints> data;
+  nsforce::Decomposition<kJoints> decomposition;
+  const double pi = 3.14159265358979323846;
+  while (states.size() < kStateCount) {
+    State s;
+    s.q(0) = random.uniform(-pi, pi);
+    for (int i = 1; i < kJoints; ++i) s.q(i) = random.uniform(-2.4, 2.4);
+    for (int i = 0; i < kJoints; ++i) s.qd(i) = random.uniform(-2.0, 2.0);
+    for (int i = 0; i < kJoints; ++i) s.tau(i) = random.uniform(-1.5, 1.5);
+    paper.robot.compute(s.q, s.qd, data);
+    if (decomposition.compute(data) != nsforce::Status::ok) continue;
+    if (decomposition.task_conditioning() < 0.1) continue;
+    if (eigen_ratio(data.jacobian * data.jacobian.transpose()) < 0.1) continue;
+    s.input.position = data.tcp_position + Vec2(random.uniform(-0.02, 0.02),
+                                                random.uniform(-0.02, 0.02));
+    s.input.velocity = Vec2(random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3));
+    s.input.acceleration = Vec2(random.uniform(-2.0, 2.0), random.uniform(-2.0, 2.0));
+    s.input.force = paper.path.force;
+    s.input.measured_force =
+        paper.path.force + Vec2(random.uniform(-1.0, 1.0), random.uniform(-3.0, 3.0));
+    states.push_back(s);
+  }
+  return states;
+}
+
+nsforce::TaskReference reference_of(const LawInput& in) {
+  nsforce::TaskReference ref;
+  ref.position = in.position;
+  ref.velocity = in.velocity;
+  ref.acceleration = in.acceleration;
+  ref.force = in.force;
+  return ref;
+}
+
+/// nsforce's values at every state of `model` (the agreement check's reference).
+std::vector<Expected> expected_values(const Robot& robot, const PaperSettings& paper,
+                                      const LawSettings& law, const std::vector<State>& states) {
+  std::vector<Expected> out;
+  nsforce::RobotData<kJoints> data;
+  nsforce::Controller<kJoints> controller(robot, paper.gains, paper.secondary, paper.options);
+  nsforce::Plant<kJoints> plant(robot, nsforce::Environment(), paper.plant_dt);
+  for (const State& s : states) {
+    Expected e;
+    robot.compute(s.q, s.qd, data);
+    e.mass_matrix = data.mass_matrix;
+    e.coriolis_matrix = data.coriolis_matrix;
+    e.mass_matrix_dot = data.coriolis_matrix + data.coriolis_matrix.transpose();
+    e.coriolis_times_qd = data.coriolis_matrix * s.qd;
+    e.gravity_torque = data.gravity_torque;
+    e.jacobian = data.jacobian;
+    e.jacobian_dot = data.jacobian_dot;
+    e.jacobian_dot_times_qd = data.jacobian_dot * s.qd;
+    e.tcp_position = data.tcp_position;
+    const auto derivatives = robot.jacobian_derivatives(s.q);
+    for (int k = 0; k < kJoints; ++k) {
+      e.jacobian_derivatives[static_cast<std::size_t>(k)] =
+          derivatives[static_cast<std::size_t>(k)];
+    }
+    e.forward_dynamics = robot.forward_dynamics(s.q, s.qd, s.tau);
+    controller.reset();
+    const auto& command = controller.step(s.q, s.qd, reference_of(s.input), s.input.measured_force);
+    if (command.status != nsforce::Status::ok) {
+      throw std::runtime_error("a benchmark state gave controller status " +
+                               std::to_string(static_cast<unsigned>(command.status)));
+    }
+    e.full_torque = command.torque;
+    e.null_space_velocity = command.null_space_velocity;
+    e.null_space_acceleration = command.null_space_acceleration;
+    e.osc_torque = basic_osc_step<kJoints>(data.mass_matrix, e.coriolis_times_qd + data.gravity_torque,
+                                           data.jacobian, data.jacobian_dot, data.tcp_position,
+                                           s.qd, s.input, law);
+    e.next_q = s.q;
+    e.next_qd = s.qd;
+    plant.step(e.next_q, e.next_qd, s.tau);
+    out.push_back(e);
+  }
+  return out;
+}
+
+/// Self-consistency of nsforce's own law pieces (its full law against the reference law fed with
+/// nsforce's model quantities): separates a model disagreement from a law disagreement.
+void check_reference_law(const Robot& robot, const ModelCase& model, const LawSettings& law,
+                         Agreement& agreement) {
+  nsforce::RobotData<kJoints> data;
+  for (std::size_t i = 0; i < model.states.size(); ++i) {
+    const State& s = model.states[i];
+    const Expected& e = model.expected[i];
+    robot.compute(s.q, s.qd, data);
+    ModelQuantities<kJoints> m;
+    m.mass_matrix = data.mass_matrix;
+    m.coriolis_matrix = data.coriolis_matrix;
+    m.gravity_torque = data.gravity_torque;
+    m.jacobian = data.jacobian;
+    m.jacobian_dot = data.jacobian_dot;
+    m.tcp_position = data.tcp_position;
+    // d/dt dJ/dq_k by a central difference along qd (the reference law's only use of it here).
+    const double h = 1e-6;
+    const auto plus = robot.jacobian_derivatives(s.q + h * s.qd);
+    const auto minus = robot.jacobian_derivatives(s.q - h * s.qd);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(kJoints); ++k) {
+      m.jacobian_derivatives[k] = e.jacobian_derivatives[k];
+      m.jacobian_derivative_rates[k] = (plus[k] - minus[k]) / (2.0 * h);
+    }
+    FullLawResult<kJoints> result;
+    full_law<kJoints>(m, s.qd, s.input, law, result);
+    const int state = static_cast<int>(i);
+    agreement.record("full-law torque, reference law (FD rate)", "nsforce", model.label, state,
+                     relative_difference(result.torque, e.full_torque), false,
+                     "reference_law.hpp on nsforce's model; d/dt dJ/dq by central difference");
+    agreement.record("phid, reference law", "nsforce", model.label, state,
+                     relative_difference(result.null_space_velocity, e.null_space_velocity), false);
+  }
+}
+
+// ---- The paper scenario ---------------------------------------------------------------------------
+
+struct Scenario {
+  PaperSettings paper{};
+  nsforce::VectorN<kJoints> q0 = nsforce::VectorN<kJoints>::Zero();
+  int initial_pose_iterations = 0;
+  nsforce::SimulationSettings settings{};
+  std::unique_ptr<nsforce::Controller<kJoints>> controller;
+  std::unique_ptr<nsforce::Plant<kJoints>> plant;
+  nsforce::SimulationLog<kJoints> log{};
+};
+
+/// Builds the paper scenario as nsforce.paper_scenario() does (initial pose included) and runs it.
+std::shared_ptr<Scenario> paper_scenario() {
+  auto scenario = std::make_shared<Scenario>();
+  PaperSettings& p = scenario->paper;
+  // The initial pose optimises the dynamically consistent phid of a finder controller (period 1 s).
+  nsforce::ControllerOptions<kJoints> finder_options{};
+  finder_options.control_period = 1.0;
+  nsforce::Controller<kJoints> finder(p.robot, p.gains, p.secondary, finder_options);
+  const Vec2 start(p.path.x_start, p.wall.y + std::max(0.0, p.path.force(1)) / p.wall.stiffness);
+  nsforce::VectorN<kJoints> seed;
+  seed << 1.2, 0.9, -0.6, -0.9;
+  const auto pose = nsforce::initial_pose(finder, start, seed, 0.02, 1e-7, 20000);
+  if (!pose.converged) throw std::runtime_error(std::string("initial pose: ") + pose.message);
+  scenario->q0 = pose.q;
+  scenario->initial_pose_iterations = pose.iterations;
+  p.options.posture = pose.q;
+  scenario->settings.duration = p.path.duration();
+  scenario->settings.control_decimation =
+      nsforce::control_decimation(p.options.control_period, p.plant_dt);
+  scenario->settings.max_joint_speed = 200.0;
+  scenario->controller =
+      std::make_unique<nsforce::Controller<kJoints>>(p.robot, p.gains, p.secondary, p.options);
+  scenario->plant = std::make_unique<nsforce::Plant<kJoints>>(p.robot, p.environment(), p.plant_dt);
+  const nsforce::VectorN<kJoints> at_rest = nsforce::VectorN<kJoints>::Zero();
+  nsforce::simulate(*scenario->controller, *scenario->plant, p.path, scenario->q0, at_rest,
+                    scenario->settings, scenario->log);
+  return scenario;
+}
+
+/// States of the paper run with both the wall and the bar in contact (with the logged torque).
+std::vector<State> contact_states(const Scenario& scenario, std::size_t wanted) {
+  nsforce::Plant<kJoints> probe(scenario.paper.robot, scenario.paper.environment(),
+                                scenario.paper.plant_dt);
+  std::vector<State> candidates;
+  const auto& log = scenario.log;
+  for (Eigen::Index r = 0; r < static_cast<Eigen::Index>(log.samples); ++r) {
+    State s;
+    s.q = log.q.row(r).transpose();
+    s.qd = log.dq.row(r).transpose();
+    s.tau = log.torque.row(r).transpose();
+    const auto& contacts = probe.contacts(s.q, s.qd);
+    if (contacts.wall_contact && contacts.obstacle_contact) candidates.push_back(s);
+  }
+  std::size_t count = 1;
+  while (count * 2 <= std::min(wanted, candidates.size())) count *= 2;
+  std::vector<State> chosen;
+  if (candidates.empty()) return chosen;
+  for (std::size_t k = 0; k < count; ++k) {
+    chosen.push_back(candidates[k * candidates.size() / count]);
+  }
+  return chosen;
+}
+
+// ---- nsforce benchmarks -----------------------------------------------------------------------------
+
+struct NsforceBench {
+  PaperSettings paper{};
+  LawSettings law{};
+  std::vector<State> states;
+  std::vector<State> contacts;
+  std::vector<nsforce::RobotData<kJoints>> data_per_state;
+  nsforce::RobotData<kJoints> data{};
+  nsforce::Decomposition<kJoints> decomposition{};
+  nsforce::SecondaryTaskTerms<kJoints> terms{};
+  std::unique_ptr<nsforce::Controller<kJoints>> controller;
+  std::unique_ptr<nsforce::Plant<kJoints>> free_plant;
+  std::unique_ptr<nsforce::Plant<kJoints>> contact_plant;
+  std::vector<nsforce::TaskReference> references;
+};
+
+void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
+                      const std::shared_ptr<Scenario>& scenario) {
+  const std::size_t mask = b->states.size() - 1;
+  const std::size_t contact_mask = b->contacts.size() - 1;
+  auto state = [b, mask](std::size_t i) -> const State& { return b->states[i & mask]; };
+
+  runner.add("dynamics", "all_terms", "nsforce",
+             "PlanarRobot<4>::compute(q, qd, data): x, J, Jdot, H, C, g in one call",
+             [b, state](std::size_t i) {
+               const State& s = state(i);
+               do_not_optimize(b->paper.robot.compute(s.q, s.qd, b->data));
+             });
+  runner.add("dynamics", "kinematics", "nsforce",
+             "PlanarRobot<4>::compute_kinematics(q, qd, data): x, J, Jdot",
+             [b, state](std::size_t i) {
+               const State& s = state(i);
+               b->paper.robot.compute_kinematics(s.q, s.qd, b->data);
+               do_not_optimize(b->data);
+             });
+  runner.add("dynamics", "dynamics_from_kinematics", "nsforce",
+             "PlanarRobot<4>::compute_dynamics(data): H, C, g from a filled kinematic part",
+             [b, mask](std::size_t i) {
+               nsforce::RobotData<kJoints>& d = b->data_per_state[i & mask];
+               b->paper.robot.compute_dynamics(d);
+               do_not_optimize(d);
+             });
+  runner.add("dynamics", "mass_matrix", "nsforce",
+             "PlanarRobot<4>::mass_matrix(q) (computes every term, returns H)",
+             [b, state](std::size_t i) { do_not_optimize(b->paper.robot.mass_matrix(state(i).q)); });
+  runner.add("dynamics", "coriolis_matrix", "nsforce", "PlanarRobot<4>::coriolis_matrix(q, qd)",
+             [b, state](std::size_t i) {
+               const State& s = state(i);
+               do_not_optimize(b->paper.robot.coriolis_matrix(s.q, s.qd));
+             });
+  runner.add("dynamics", "gravity_torque", "nsforce", "PlanarRobot<4>::gravity_torque(q)",
+             [b, state](std::size_t i) {
+               do_not_optimize(b->paper.robot.gravity_torque(state(i).q));
+             });
+  runner.add("dynamics", "jacobian", "nsforce", "PlanarRobot<4>::jacobian(q) (TCP, 2 x 4)",
+             [b, state](std::size_t i) { do_not_optimize(b->paper.robot.jacobian(state(i).q)); });
+  runner.add("dynamics", "jacobian_dot", "nsforce", "PlanarRobot<4>::jacobian_dot(q, qd)",
+             [b, state](std::size_t i) {
+               const State& s = state(i);
+               do_not_optimize(b->paper.robot.jacobian_dot(s.q, s.qd));
+             });
+  runner.add("dynamics", "jacobian_derivatives", "nsforce",
+             "PlanarRobot<4>::jacobian_derivatives(q): dJ/dq_k, k = 1..4",
+             [b, state](std::size_t i) {
+               do_not_optimize(b->paper.robot.jacobian_derivatives(state(i).q));
+             });
+  runner.add("dynamics", "forward_dynamics", "nsforce",
+             "PlanarRobot<4>::forward_dynamics(q, qd, tau): compute + LLT solve",
+             [b, state](std::size_t i) {
+               const State& s = state(i);
+               do_not_optimize(b->paper.robot.forward_dynamics(s.q, s.qd, s.tau));
+             });
+  runner.add("decomposition", "compute", "nsforce",
+             "Decomposition<4>::compute(data, dynamically_consistent, onset 3e-2)",
+             [b, mask](std::size_t i) {
+               const nsforce::RobotData<kJoints>& d = b->data_per_state[i & mask];
+               do_not_optimize(b->decomposition.compute(
+                   d, nsforce::InverseType::dynamically_consistent, 3e-2));
+               do_not_optimize(b->decomposition);
+             });
+  runner.add("objectives", "secondary_task_terms", "nsforce",
+             "secondary_task_terms(data, F_d, paper weights, with rate): psi and psi_dot",
+             [b, mask](std::size_t i) {
+               const nsforce::RobotData<kJoints>& d = b->data_per_state[i & mask];
+               do_not_optimize(nsforce::secondary_task_terms(d, b->paper.secondary.force,
+                                                             b->paper.secondary, true, b->terms));
+               do_not_optimize(b->terms);
+             });
+  runner.add("controller", "full_step", "nsforce",
+             "Controller<4>::step: paper defaults, velocity null-space law with the secondary task",
+             [b, mask](std::size_t i) {
+               const State& s = b->states[i & mask];
+               const auto& command = b->controller->step(s.q, s.qd, b->references[i & mask],
+                                                         s.input.measured_force);
+               do_not_optimize(command);
+             });
+  runner.add("controller", "basic_osc_step", "nsforce",
+             "compute + basic OSC law (reference_law.hpp basic_osc_step)",
+             [b, state](std::size_t i) {
+               const State& s = state(i);
+               const auto& d = b->paper.robot.compute(s.q, s.qd, b->data);
+               const Vec4 bias = d.coriolis_matrix * s.qd + d.gravity_torque;
+               do_not_optimize(basic_osc_step<kJoints>(d.mass_matrix, bias, d.jacobian,
+                                                       d.jacobian_dot, d.tcp_position, s.qd,
+                                                       s.input, b->law));
+             });
+  runner.add("plant", "rk4_step", "nsforce",
+             "Plant<4>::step, RK4 dt 0.1 ms, no contact (empty environment)",
+             [b, state](std::size_t i) {
+               const State& s = state(i);
+               Vec4 q = s.q;
+               Vec4 qd = s.qd;
+               do_not_optimize(b->free_plant->step(q, qd, s.tau));
+               do_not_optimize(q);
+               do_not_optimize(qd);
+             });
+  runner.add("plant", "rk4_step_two_contacts", "nsforce",
+             "Plant<4>::step, RK4 dt 0.1 ms, wall and bar contacts active (paper run states)",
+             [b, contact_mask](std::size_t i) {
+               const State& s = b->contacts[i & contact_mask];
+               Vec4 q = s.q;
+               Vec4 qd = s.qd;
+               do_not_optimize(b->contact_plant->step(q, qd, s.tau));
+               do_not_optimize(q);
+               do_not_optimize(qd);
+             });
+  runner.add("plant", "one_stage", "nsforce",
+             "Plant<4>::acceleration (one RK4 stage: compute, contacts, LLT solve), no contact",
+             [b, state](std::size_t i) {
+               const State& s = state(i);
+               Vec4 qdd;
+               do_not_optimize(b->free_plant->acceleration(s.q, s.qd, s.tau, qdd));
+               do_not_optimize(qdd);
+             });
+  runner.add("simulation", "paper_scenario", "nsforce",
+             "simulate(): the paper scenario, 2.18 s, 21,833 RK4 steps, 2,184 controller steps",
+             [scenario](std::size_t) {
+               Scenario& sc = *scenario;
+               const nsforce::VectorN<kJoints> at_rest = nsforce::VectorN<kJoints>::Zero();
+               sc.controller->reset();
+               nsforce::simulate(*sc.controller, *sc.plant, sc.paper.path, sc.q0, at_rest,
+                                 sc.settings, sc.log);
+               do_not_optimize(sc.log);
+             });
+}
+
+// ---- Report ---------------------------------------------------------------------------------------
+
+std::string format_ns(double ns) {
+  char buffer[32];
+  if (!std::isfinite(ns)) return "-";
+  if (ns < 1e4) {
+    std::snprintf(buffer, sizeof(buffer), "%.1f ns", ns);
+  } else if (ns < 1e7) {
+    std::snprintf(buffer, sizeof(buffer), "%.2f us", ns / 1e3);
+  } else {
+    std::snprintf(buffer, sizeof(buffer), "%.2f ms", ns / 1e6);
+  }
+  return buffer;
+}
+
+struct Comparison {
+  std::string group;
+  std::string quantity;   ///< nsforce's
+  std::string peer;
+  std::string peer_quantity;
+  std::string note;
+};
+
+/// Median over the rounds of peer round median / nsforce round median (the rounds run the two back
+/// to back), and the ratio of their best rounds.
+double paired_ratio(const Benchmark& ours, const Benchmark& peer) {
+  std::vector<double> ratios;
+  const std::size_t rounds = std::min(ours.repetition_medians.size(), peer.repetition_medians.size());
+  for (std::size_t r = 0; r < rounds; ++r) {
+    ratios.push_back(peer.repetition_medians[r] / ours.repetition_medians[r]);
+  }
+  return summarize(ratios).median;
+}
+double best_round_ratio(const Benchmark& ours, const Benchmark& peer) {
+  return summarize(peer.repetition_medians).min / summarize(ours.repetition_medians).min;
+}
+
+std::vector<Comparison> comparisons() {
+  return {
+      {"dynamics", "all_terms", "pinocchio", "all_terms", ""},
+      {"dynamics", "mass_matrix", "pinocchio", "mass_matrix", ""},
+      {"dynamics", "coriolis_matrix", "pinocchio", "coriolis_matrix", ""},
+      {"dynamics", "gravity_torque", "pinocchio", "gravity_torque", ""},
+      {"dynamics", "jacobian", "pinocchio", "jacobian", ""},
+      {"dynamics", "jacobian_dot", "pinocchio", "jacobian_dot", ""},
+      {"dynamics", "jacobian_derivatives", "pinocchio", "jacobian_derivatives", ""},
+      {"dynamics", "forward_dynamics", "pinocchio", "forward_dynamics", ""},
+      {"dynamics", "forward_dynamics", "mujoco", "forward_dynamics", ""},
+      {"controller", "full_step", "pinocchio", "full_step", ""},
+      {"controller", "basic_osc_step", "pinocchio", "basic_osc_step", ""},
+      {"plant", "rk4_step", "mujoco", "rk4_step", ""},
+      {"plant", "rk4_step_two_contacts", "mujoco", "rk4_step",
+       "our two-contact step against MuJoCo's contact-free step"},
+      {"plant", "one_stage", "mujoco", "euler_step",
+       "one stage of our RK4 against one MuJoCo Euler step (one forward + update)"},
+  };
+}
+
+void print_table(const Runner& runner) {
+  // Columns: the three sides.
+  // Rows: every (group, quantity), groups in the order they first appear, then registration order.
+  std::vector<std::string> groups;
+  for (const Benchmark& bench : runner.benchmarks()) {
+    if (std::find(groups.begin(), groups.end(), bench.group) == groups.end()) {
+      groups.push_back(bench.group);
+    }
+  }
+  std::vector<std::pair<std::string, std::string>> rows;
+  for (const std::string& group : groups) {
+    for (const Benchmark& bench : runner.benchmarks()) {
+      const auto key = std::make_pair(bench.group, bench.quantity);
+      if (bench.group == group && std::find(rows.begin(), rows.end(), key) == rows.end()) {
+        rows.push_back(key);
+      }
+    }
+  }
+  const char* sides[] = {"nsforce", "pinocchio", "mujoco"};
+  std::cout << "\nPer-call time: median [p99] over all batches of all rounds; xR = peer median / "
+               "nsforce median of the same quantity (> 1: nsforce is faster), (xP) = median over "
+               "the rounds of the same ratio of round medians (paired)\n";
+  std::cout << std::left << std::setw(36) << "group/quantity";
+  for (const char* side : sides) std::cout << std::setw(side == sides[0] ? 24 : 40) << side;
+  std::cout << "\n";
+  for (const auto& row : rows) {
+    std::cout << std::left << std::setw(36) << (row.first + "/" + row.second);
+    const Benchmark* ours = runner.find(row.first, row.second, "nsforce");
+    for (const char* side : sides) {
+      const Benchmark* bench = runner.find(row.first, row.second, side);
+      std::string cell = "";
+      if (bench != nullptr) {
+        const Summary s = summarize(bench->samples);
+        cell = format_ns(s.median) + " [" + format_ns(s.p99) + "]";
+        if (ours != nullptr && bench != ours) {
+          char ratio[48];
+          std::snprintf(ratio, sizeof(ratio), " x%.2f (x%.2f)",
+                        s.median / summarize(ours->samples).median, paired_ratio(*ours, *bench));
+          cell += ratio;
+        }
+      }
+      std::cout << std::setw(side == sides[0] ? 24 : 40) << cell;
+    }
+    std::cout << "\n";
+  }
+  std::vector<double> others;
+  for (const Benchmark& bench : runner.benchmarks()) {
+    for (double share : bench.repetition_others) {
+      if (std::isfinite(share)) others.push_back(share);
+    }
+  }
+  const Summary share = summarize(others);
+  std::cout << "\nCPU share other processes took on the watched CPU during the rounds: median "
+            << std::setprecision(2) << share.median << ", max " << share.max
+            << std::setprecision(6) << " (per benchmark and round in the JSON)\n";
+  std::cout << "\nCross-quantity comparisons:\n";
+  for (const Comparison& c : comparisons()) {
+    if (c.note.empty()) continue;
+    const Benchmark* ours = runner.find(c.group, c.quantity, "nsforce");
+    const Benchmark* peer = runner.find(c.group, c.peer_quantity, c.peer);
+    if (ours == nullptr || peer == nullptr) continue;
+    const double ratio = summarize(peer->samples).median / summarize(ours->samples).median;
+    std::cout << "  " << c.group << "/" << c.peer_quantity << "/" << c.peer << " / " << c.group
+              << "/" << c.quantity << "/nsforce = " << std::fixed << std::setprecision(2) << ratio
+              << " (best rounds " << best_round_ratio(*ours, *peer) << ")" << std::defaultfloat
+              << "  (" << c.note << ")\n";
+  }
+}
+
+std::string comparisons_json(const Runner& runner) {
+  std::vector<std::string> items;
+  for (const Comparison& c : comparisons()) {
+    const Benchmark* ours = runner.find(c.group, c.quantity, "nsforce");
+    const Benchmark* peer = runner.find(c.group, c.peer_quantity, c.peer);
+    if (ours == nullptr || peer == nullptr) continue;
+    const Summary so = summarize(ours->samples);
+    const Summary sp = summarize(peer->samples);
+    JsonObject o;
+    o.add_string("group", c.group)
+        .add_string("nsforce", ours->id())
+        .add_string("peer_side", c.peer)
+        .add_string("peer", peer->id())
+        .add_number("nsforce_median_ns", so.median)
+        .add_number("peer_median_ns", sp.median)
+        .add_number("ratio_median", sp.median / so.median)
+        .add_number("ratio_p99", sp.p99 / so.p99)
+        .add_number("ratio_paired_rounds", paired_ratio(*ours, *peer))
+        .add_number("ratio_best_rounds", best_round_ratio(*ours, *peer))
+        .add_string("ratio_meaning", "peer / nsforce (> 1: nsforce is faster)");
+    if (!c.note.empty()) o.add_string("note", c.note);
+    items.push_back(o.str(4));
+  }
+  return json_array(items, 2);
+}
+
+int run(int argc, char** argv) {
+  Options options = parse_options(argc, argv);
+  if (!options.profile.empty()) options.check = false;
+  const std::string load_start = load_average();
+  const std::string date = utc_now();
+  Runner runner(options);
+
+  // Inputs and nsforce's values.
+  auto bench = std::make_shared<NsforceBench>();
+  bench->law = law_settings(bench->paper);
+  bench->states = make_states(bench->paper);
+  PeerContext context;
+  context.law = bench->law;
+  context.plant_dt = bench->paper.plant_dt;
+  context.state_mask = bench->states.size() - 1;
+  {
+    ModelCase paper_case;
+    paper_case.label = "paper";
+    paper_case.arm = parameters_of(bench->paper.robot);
+    paper_case.states = bench->states;
+    paper_case.expected = expected_values(bench->paper.robot, bench->paper, bench->law,
+                                          bench->states);
+    context.cases.push_back(paper_case);
+    // The same arm under gravity (0, -9.81) m/s^2: makes g non-zero for the agreement check.
+    const Robot& r = bench->paper.robot;
+    const Robot heavy(r.lengths(), r.masses(), r.com_distances(), r.inertias(), Vec2(0.0, -9.81));
+    ModelCase gravity_case;
+    gravity_case.label = "gravity";
+    gravity_case.arm = parameters_of(heavy);
+    gravity_case.states = bench->states;
+    gravity_case.expected = expected_values(heavy, bench->paper, bench->law, bench->states);
+    context.cases.push_back(gravity_case);
+  }
+  for (const State& s : bench->states) {
+    bench->references.push_back(reference_of(s.input));
+    nsforce::RobotData<kJoints> d;
+    bench->paper.robot.compute(s.q, s.qd, d);
+    bench->data_per_state.push_back(d);
+  }
+  bench->controller = std::make_unique<nsforce::Controller<kJoints>>(
+      bench->paper.robot, bench->paper.gains, bench->paper.secondary, bench->paper.options);
+  bench->free_plant = std::make_unique<nsforce::Plant<kJoints>>(
+      bench->paper.robot, nsforce::Environment(), bench->paper.plant_dt);
+  bench->contact_plant = std::make_unique<nsforce::Plant<kJoints>>(
+      bench->paper.robot, bench->paper.environment(), bench->paper.plant_dt);
+
+  // The paper scenario: its step counts, and the contact states of its run.
+  const auto scenario = paper_scenario();
+  const std::size_t expected_plant_steps = 21833;
+  const std::size_t expected_samples = 2184;
+  const bool counts_ok = scenario->log.plant_steps == expected_plant_steps &&
+                         scenario->log.samples == expected_samples && !scenario->log.diverged;
+  const nsforce::Metrics metrics = nsforce::compute_metrics(
+      scenario->log, scenario->paper.path, scenario->paper.options.control_period, 0.2);
+  std::cout << "paper scenario: duration " << std::setprecision(6) << scenario->settings.duration
+            << " s, " << scenario->log.plant_steps << " plant steps, " << scenario->log.samples
+            << " controller steps (expected " << expected_plant_steps << ", " << expected_samples
+            << "): " << (counts_ok ? "ok" : "MISMATCH") << "; initial pose after "
+            << scenario->initial_pose_iterations << " iterations; tangential error rms "
+            << metrics.tangential_error_rms_mm << " mm, force error rms " << metrics.force_error_rms_n
+            << " N, bar force peak " << metrics.obstacle_force_peak_n << " N\n";
+  bench->contacts = contact_states(*scenario, kStateCount);
+  std::cout << "states: " << bench->states.size() << " seeded (seed " << kSeed << "), "
+            << bench->contacts.size() << " with wall and bar contact from the paper run\n";
+  if (bench->contacts.empty()) throw std::runtime_error("the paper run has no two-contact state");
+
+  // Registration: nsforce, then the peers (which check their agreement first).
+  Agreement agreement;
+  JsonObject peers;
+  register_nsforce(runner, bench, scenario);
+  if (options.check) {
+    check_reference_law(bench->paper.robot, context.cases[0], bench->law, agreement);
+  }
+#ifdef NSFORCE_BENCH_WITH_PINOCCHIO
+  peers.add("pinocchio", register_pinocchio(context, runner, agreement).str(4));
+#endif
+#ifdef NSFORCE_BENCH_WITH_MUJOCO
+  peers.add("mujoco", register_mujoco(context, runner, agreement).str(4));
+#endif
+
+  if (options.list) {
+    for (const Benchmark& b : runner.benchmarks()) {
+      std::cout << b.id() << "  -- " << b.description << "\n";
+    }
+    return 0;
+  }
+  if (!options.profile.empty()) return runner.profile() ? 0 : 2;
+
+  bool agreement_ok = true;
+  if (options.check) {
+    agreement.print(std::cout, kTolerance);
+    agreement_ok = agreement.passed(kTolerance);
+    std::cout << "agreement: " << (agreement_ok ? "all gated quantities within " : "FAILED, gate ")
+              << kTolerance << "\n";
+  }
+
+  std::cout << "\nbuild: " << NSFORCE_BENCH_COMPILER << ", flags '" << NSFORCE_BENCH_FLAGS
+            << "', native " << (NSFORCE_BENCH_NATIVE ? "yes" : "no") << "; cpu " << cpu_model()
+            << "; pinned to CPU(s) " << cpu_list(allowed_cpus()) << "; timer " << std::fixed
+            << std::setprecision(1) << runner.timer_ns() << std::defaultfloat << " ns/read; load "
+            << load_start << "\n";
+  runner.run();
+  const std::string load_end = load_average();
+  print_table(runner);
+  std::cout << "\nload average at start: " << load_start << "; at end: " << load_end << "\n";
+
+  if (!options.json_path.empty()) {
+    JsonObject meta;
+    meta.add_string("date", date)
+        .add_string("nsforce_version", NSFORCE_BENCH_VERSION)
+        .add_string("compiler", NSFORCE_BENCH_COMPILER)
+        .add_string("compiler_version_macro", __VERSION__)
+        .add_string("flags", NSFORCE_BENCH_FLAGS)
+        .add_string("flags_note",
+                    "the same compile flags for every benchmark translation unit (nsforce and "
+                    "Pinocchio, header-only); libmujoco.so is the wheel's prebuilt binary")
+        .add_string("build_type", NSFORCE_BENCH_BUILD_TYPE)
+        .add("native", json_bool(NSFORCE_BENCH_NATIVE != 0))
+        .add_string("eigen_version", std::to_string(EIGEN_WORLD_VERSION) + "." +
+                                         std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                                         std::to_string(EIGEN_MINOR_VERSION))
+        .add_string("cpu_model", cpu_model())
+        .add("cpus_online", json_integer(sysconf(_SC_NPROCESSORS_ONLN)))
+        .add_string("cpus_allowed", cpu_list(allowed_cpus()))
+        .add_string("load_average_start", load_start)
+        .add_string("load_average_end", load_end)
+        .add_number("timer_ns_per_read", runner.timer_ns())
+        .add_number("min_time_s", options.min_time)
+        .add_number("max_time_s", options.max_time)
+        .add_number("warmup_s", options.warmup)
+        .add_number("batch_ns", options.batch_ns)
+        .add("min_batches", json_integer(static_cast<long long>(options.min_batches)))
+        .add("repetitions", json_integer(options.repetitions))
+        .add_string("filter", options.filter)
+        .add("states", json_integer(static_cast<long long>(bench->states.size())))
+        .add("contact_states", json_integer(static_cast<long long>(bench->contacts.size())))
+        .add("state_seed", json_integer(static_cast<long long>(kSeed)))
+        .add_string("statistics",
+                    "per-call ns = batch time / batch size (steady_clock); percentiles over all "
+                    "batches of all rounds; others_cpu_share = CPU time other processes took on "
+                    "the pinned CPU during each round (fraction of that CPU)")
+        .add("peers", peers.str(2));
+    JsonObject scenario_check;
+    scenario_check.add_number("duration_s", scenario->settings.duration, true)
+        .add("plant_steps", json_integer(static_cast<long long>(scenario->log.plant_steps)))
+        .add("controller_steps", json_integer(static_cast<long long>(scenario->log.samples)))
+        .add("expected_plant_steps", json_integer(static_cast<long long>(expected_plant_steps)))
+        .add("expected_controller_steps", json_integer(static_cast<long long>(expected_samples)))
+        .add("passed", json_bool(counts_ok))
+        .add("initial_pose_iterations", json_integer(scenario->initial_pose_iterations))
+        .add_number("tangential_error_rms_mm", metrics.tangential_error_rms_mm, true)
+        .add_number("force_error_rms_n", metrics.force_error_rms_n, true)
+        .add_number("obstacle_force_peak_n", metrics.obstacle_force_peak_n, true);
+    JsonObject agreement_json;
+    agreement_json.add("tolerance", json_number(kTolerance, true))
+        .add("checked", json_bool(options.check))
+        .add("passed", json_bool(agreement_ok))
+        .add("entries", agreement.json(kTolerance, 4));
+    std::vector<std::string> benchmarks;
+    for (const Benchmark& b : runner.benchmarks()) benchmarks.push_back(benchmark_json(b, 4));
+    JsonObject root;
+    root.add_string("schema", "nsforce-bench/1")
+        .add("metadata", meta.str(2))
+        .add("benchmarks", json_array(benchmarks, 2))
+        .add("comparisons", comparisons_json(runner))
+        .add("agreement", agreement_json.str(2))
+        .add("paper_scenario", scenario_check.str(2));
+    std::ofstream file(options.json_path);
+    file << root.str() << "\n";
+    if (!file) throw std::runtime_error("cannot write " + options.json_path);
+    std::cout << "wrote " << options.json_path << "\n";
+  }
+  if (!counts_ok) {
+    std::cerr << "error: the paper scenario's step counts differ from the expected ones\n";
+    return 1;
+  }
+  if (!agreement_ok) {
+    std::cerr << "error: a peer disagrees with nsforce by more than " << kTolerance << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace nsforce_bench
+
+int main(int argc, char** argv) {
+  try {
+    return nsforce_bench::run(argc, argv);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "error: " << error.what() << "\n" << nsforce_bench::usage();
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 1;
+  }
+}

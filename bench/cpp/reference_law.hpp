@@ -1,0 +1,150 @@
+// nsforce benchmarks: the paper's control law written straight from its equations (design section
+// 2), in generic fixed-size Eigen, from model quantities computed by anyone (here: Pinocchio).
+//
+// Nothing of nsforce is used: no closed forms of the planar arm, no O(N) contractions of the chain,
+// only the equations on dense matrices and tensors, as a user of a general rigid-body library would
+// write them. The basic operational-space step is shared by both sides of its comparison.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+
+#include "bench_common.hpp"
+
+namespace nsforce_bench {
+
+/// Model quantities at (q, qd) for an arm with N joints and a 2-D task (the TCP's x, y).
+template <int N>
+struct ModelQuantities {
+  Eigen::Matrix<double, N, N> mass_matrix = Eigen::Matrix<double, N, N>::Identity();  ///< H
+  Eigen::Matrix<double, N, N> coriolis_matrix = Eigen::Matrix<double, N, N>::Zero();  ///< C
+  Eigen::Matrix<double, N, 1> gravity_torque = Eigen::Matrix<double, N, 1>::Zero();   ///< g
+  Eigen::Matrix<double, 2, N> jacobian = Eigen::Matrix<double, 2, N>::Zero();         ///< J
+  Eigen::Matrix<double, 2, N> jacobian_dot = Eigen::Matrix<double, 2, N>::Zero();     ///< Jdot
+  Eigen::Vector2d tcp_position = Eigen::Vector2d::Zero();                             ///< x
+  std::array<Eigen::Matrix<double, 2, N>, N> jacobian_derivatives{};  ///< dJ/dq_k
+  std::array<Eigen::Matrix<double, 2, N>, N> jacobian_derivative_rates{};  ///< d/dt dJ/dq_k
+};
+
+template <int N>
+struct FullLawResult {
+  Eigen::Matrix<double, N, 1> torque = Eigen::Matrix<double, N, 1>::Zero();
+  Eigen::Matrix<double, N, 1> null_space_velocity = Eigen::Matrix<double, N, 1>::Zero();      ///< phid
+  Eigen::Matrix<double, N, 1> null_space_acceleration = Eigen::Matrix<double, N, 1>::Zero();  ///< phidd
+};
+
+/// The full law of eq. (11), (16), (17) with the secondary task of eq. (25)-(28):
+/// \code
+///   M = (J H^-1 J^T)^-1, Jbar = H^-1 J^T M, Nbar = I - Jbar J, Hdot = C + C^T
+///   Bdot = H^-1 (Jdot^T - Hdot H^-1 J^T), Adot = Jdot H^-1 J^T + J Bdot
+///   Jbar_dot = (Bdot - Jbar Adot) M, Nbar_dot = -(Jbar_dot J + Jbar Jdot)
+///   psi = -w_tau grad p + w_man grad w,  p = |J^T F|^2,  w = sqrt(det J J^T)
+///   phid = k_o Nbar H^-1 psi,  phidd = k_o (Nbar_dot y + Nbar H^-1 (psi_dot - Hdot y)), y = H^-1 psi
+///   xdd_c = xdd_d + Kv (xd_d - J qd) + Kp (x_d - x) + Kf (F_d - F_E)
+///   en = Nbar (phid - qd),  phi = Nbar phidd + Nbar_dot phid + kn en + H^-1 C en
+///   tau = J^T (M (xdd_c - Jdot qd) + F_E) + Nbar^T H (phi + Jbar_dot J qd) + C qd + g
+/// \endcode
+/// (exact inverses: the benchmark states stay away from singularities). False if H or J H^-1 J^T
+/// cannot be inverted or J J^T is singular.
+template <int N>
+bool full_law(const ModelQuantities<N>& m, const Eigen::Matrix<double, N, 1>& qd,
+              const LawInput& in, const LawSettings& s, FullLawResult<N>& out) {
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+  using MatrixN2 = Eigen::Matrix<double, N, 2>;
+  using Matrix2N = Eigen::Matrix<double, 2, N>;
+  const Matrix& H = m.mass_matrix;
+  const Matrix& C = m.coriolis_matrix;
+  const Matrix2N& J = m.jacobian;
+  const Matrix2N& Jdot = m.jacobian_dot;
+
+  // Decomposition.
+  const Eigen::LLT<Matrix> llt(H);
+  if (llt.info() != Eigen::Success) return false;
+  const Matrix Hinv = llt.solve(Matrix::Identity());
+  const MatrixN2 HinvJt = Hinv * J.transpose();
+  const Mat2 lambda_inverse = J * HinvJt;
+  if (!(lambda_inverse.determinant() > 0.0)) return false;
+  const Mat2 M = lambda_inverse.inverse();
+  const MatrixN2 Jbar = HinvJt * M;
+  const Matrix Nbar = Matrix::Identity() - Jbar * J;
+  const Matrix Hdot = C + C.transpose();
+  const MatrixN2 Bdot = Hinv * (Jdot.transpose() - Hdot * HinvJt);
+  const Mat2 Adot = Jdot * HinvJt + J * Bdot;
+  const MatrixN2 Jbar_dot = (Bdot - Jbar * Adot) * M;
+  const Matrix Nbar_dot = -(Jbar_dot * J + Jbar * Jdot);
+
+  // Secondary task and its rate (full tensors dJ/dq_k and d/dt dJ/dq_k).
+  const Vec2& F = s.secondary_force;
+  const Vector tau_F = J.transpose() * F;
+  const Vector tau_F_dot = Jdot.transpose() * F;
+  const Mat2 A = J * J.transpose();
+  const double det_A = A.determinant();
+  if (!(det_A > 0.0)) return false;
+  const double w = std::sqrt(det_A);
+  const Mat2 A_inverse = A.inverse();
+  const MatrixN2 Jplus = J.transpose() * A_inverse;
+  const double w_dot = w * (Jplus * Jdot).trace();
+  const Mat2 A_dot = Jdot * J.transpose() + J * Jdot.transpose();
+  const MatrixN2 Jplus_dot = (Jdot.transpose() - Jplus * A_dot) * A_inverse;
+  Vector psi;
+  Vector psi_dot;
+  for (int k = 0; k < N; ++k) {
+    const Matrix2N& dJ = m.jacobian_derivatives[static_cast<std::size_t>(k)];
+    const Matrix2N& dJ_rate = m.jacobian_derivative_rates[static_cast<std::size_t>(k)];
+    const double grad_p = 2.0 * F.dot(dJ * tau_F);
+    const double grad_p_rate = 2.0 * (F.dot(dJ_rate * tau_F) + F.dot(dJ * tau_F_dot));
+    const double trace = (Jplus * dJ).trace();
+    const double grad_w = w * trace;
+    const double grad_w_rate =
+        w_dot * trace + w * ((Jplus_dot * dJ).trace() + (Jplus * dJ_rate).trace());
+    psi(k) = -s.torque_weight * grad_p + s.manipulability_weight * grad_w;
+    psi_dot(k) = -s.torque_weight * grad_p_rate + s.manipulability_weight * grad_w_rate;
+  }
+  const Vector y = Hinv * psi;
+  out.null_space_velocity = s.step * (Nbar * y);
+  out.null_space_acceleration = s.step * (Nbar_dot * y + Nbar * (Hinv * (psi_dot - Hdot * y)));
+
+  // Task space and null space.
+  const Vec2 velocity = J * qd;
+  const Vec2 xdd_c = in.acceleration + s.kv * (in.velocity - velocity) +
+                     s.kp * (in.position - m.tcp_position) + s.kf * (in.force - in.measured_force);
+  const Vector& phid = out.null_space_velocity;
+  const Vector en = Nbar * (phid - qd);
+  const Vector phi =
+      Nbar * out.null_space_acceleration + Nbar_dot * phid + s.kn * en + Hinv * (C * en);
+  out.torque = J.transpose() * (M * (xdd_c - Jdot * qd) + in.measured_force) +
+               Nbar.transpose() * (H * (phi + Jbar_dot * velocity)) + C * qd + m.gravity_torque;
+  return true;
+}
+
+/// A basic operational-space step (the usual OSC with joint damping in the null space):
+/// \code
+///   tau = J^T (M (xdd_c - Jdot qd) + F_E) + b + Nbar^T (-d qd),  b = C qd + g,
+///   M = (J H^-1 J^T)^-1, Nbar^T = I - J^T Jbar^T, xdd_c as in the full law.
+/// \endcode
+/// Both sides of the comparison use this function; only H, b, J, Jdot and x come from each.
+template <int N>
+Eigen::Matrix<double, N, 1> basic_osc_step(const Eigen::Matrix<double, N, N>& H,
+                                           const Eigen::Matrix<double, N, 1>& b,
+                                           const Eigen::Matrix<double, 2, N>& J,
+                                           const Eigen::Matrix<double, 2, N>& Jdot,
+                                           const Vec2& x, const Eigen::Matrix<double, N, 1>& qd,
+                                           const LawInput& in, const LawSettings& s) {
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using MatrixN2 = Eigen::Matrix<double, N, 2>;
+  const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(H);
+  const MatrixN2 HinvJt = llt.solve(J.transpose());
+  const Mat2 M = (J * HinvJt).inverse();
+  const MatrixN2 Jbar = HinvJt * M;
+  const Vec2 xdd_c = in.acceleration + s.kv * (in.velocity - J * qd) + s.kp * (in.position - x) +
+                     s.kf * (in.force - in.measured_force);
+  const Vector tau0 = -s.osc_damping * qd;
+  return J.transpose() * (M * (xdd_c - Jdot * qd) + in.measured_force - Jbar.transpose() * tau0) +
+         b + tau0;
+}
+
+}  // namespace nsforce_bench
