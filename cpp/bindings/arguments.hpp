@@ -13,6 +13,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cstring>
+#include <string>
 
 #include "nsforce/types.hpp"
 
@@ -41,13 +42,6 @@ inline bool read_float64_vector(py::handle value, int size, double* out) {
   return true;
 }
 
-inline bool all_finite(const double* values, int size) {
-  for (int i = 0; i < size; ++i) {
-    if (!std::isfinite(values[i])) return false;
-  }
-  return true;
-}
-
 /// nsforce._validation.as_array (imported once, kept for the life of the process).
 inline py::handle validator() {
   static py::handle function = [] {
@@ -66,7 +60,7 @@ Vector vector_argument(py::handle value, const char* name, Finite finite) {
   constexpr int size = static_cast<int>(Vector::SizeAtCompileTime);
   Vector out;
   if (detail_arguments::read_float64_vector(value, size, out.data()) &&
-      (finite == Finite::allowed || detail_arguments::all_finite(out.data(), size))) {
+      (finite == Finite::allowed || out.allFinite())) {
     return out;
   }
   // Slow path: converts what it can, raises the package's error for everything else.

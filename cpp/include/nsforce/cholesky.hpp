@@ -29,16 +29,17 @@ class Cholesky {
   /// definite or not finite.
   bool compute(const Matrix& matrix) noexcept {
     valid_ = false;
+    Matrix scaled;  // L D below the diagonal (entries are written before they are read)
     for (int j = 0; j < N; ++j) {
       double pivot = matrix(j, j);
-      for (int k = 0; k < j; ++k) pivot -= lower_(j, k) * scaled_(j, k);
+      for (int k = 0; k < j; ++k) pivot -= lower_(j, k) * scaled(j, k);
       if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
       diagonal_(j) = pivot;
       inverse_diagonal_(j) = 1.0 / pivot;
       for (int i = j + 1; i < N; ++i) {
         double entry = matrix(i, j);
-        for (int k = 0; k < j; ++k) entry -= lower_(i, k) * scaled_(j, k);
-        scaled_(i, j) = entry;  // L_ij d_j
+        for (int k = 0; k < j; ++k) entry -= lower_(i, k) * scaled(j, k);
+        scaled(i, j) = entry;  // L_ij d_j
         lower_(i, j) = entry * inverse_diagonal_(j);
       }
     }
@@ -91,7 +92,6 @@ class Cholesky {
 
  private:
   Matrix lower_ = Matrix::Identity();
-  Matrix scaled_ = Matrix::Zero();  ///< L D below the diagonal
   Vector diagonal_ = Vector::Ones();
   Vector inverse_diagonal_ = Vector::Ones();
   bool valid_ = false;

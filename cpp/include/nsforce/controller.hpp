@@ -52,37 +52,43 @@ inline bool positive_definite_2x2(const Matrix2& m) noexcept {
   return unit(0, 0) > 0.0 && unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) > 0.0;
 }
 
-/// Why gains are refused, or nullptr when they are valid (no allocation: static strings).
-inline const char* gains_problem(const ControllerGains& gains) noexcept {
-  if (!gains.kp.allFinite()) return "gains.kp must be finite";
-  if (!gains.kv.allFinite()) return "gains.kv must be finite";
-  if (!gains.kf.allFinite()) return "gains.kf must be finite";
+/// Why gains are refused: the message (a static string: no allocation) and the refused gain
+/// matrix (nullptr when it is kn); `message` is nullptr when the gains are valid.
+struct GainsProblem {
+  const char* message = nullptr;
+  const Matrix2* matrix = nullptr;
+};
+
+inline GainsProblem find_gains_problem(const ControllerGains& gains) noexcept {
+  if (!gains.kp.allFinite()) return {"gains.kp must be finite", &gains.kp};
+  if (!gains.kv.allFinite()) return {"gains.kv must be finite", &gains.kv};
+  if (!gains.kf.allFinite()) return {"gains.kf must be finite", &gains.kf};
   if (!symmetric_2x2(gains.kp) || !positive_semidefinite_2x2(gains.kp))
-    return "gains.kp must be symmetric positive semi-definite";
+    return {"gains.kp must be symmetric positive semi-definite", &gains.kp};
   if (!symmetric_2x2(gains.kv) || !positive_definite_2x2(gains.kv))
-    return "gains.kv must be symmetric positive definite";
+    return {"gains.kv must be symmetric positive definite", &gains.kv};
   if (!symmetric_2x2(gains.kf) || !positive_semidefinite_2x2(gains.kf))
-    return "gains.kf must be symmetric positive semi-definite";
-  if (!std::isfinite(gains.kn) || gains.kn < 0.0) return "gains.kn must be finite and >= 0";
-  return nullptr;
+    return {"gains.kf must be symmetric positive semi-definite", &gains.kf};
+  if (!std::isfinite(gains.kn) || gains.kn < 0.0) return {"gains.kn must be finite and >= 0"};
+  return {};
 }
 
-/// `problem` (from gains_problem) followed by the refused value: ", got [[a, b], [c, d]]" for a
-/// matrix, ", got x" for kn. For construction only (allocates).
-inline std::string gains_message(const ControllerGains& gains, const char* problem) {
-  const std::string text = problem;
+/// Why gains are refused, or nullptr when they are valid (no allocation: static strings).
+inline const char* gains_problem(const ControllerGains& gains) noexcept {
+  return find_gains_problem(gains).message;
+}
+
+/// The problem followed by the refused value: ", got [[a, b], [c, d]]" for a matrix, ", got x"
+/// for kn. For construction only (allocates).
+inline std::string gains_message(const ControllerGains& gains, const GainsProblem& problem) {
   std::ostringstream out;
   out.precision(17);
-  out << text << ", got ";
-  const Matrix2* matrix = text.rfind("gains.kp", 0) == 0   ? &gains.kp
-                          : text.rfind("gains.kv", 0) == 0 ? &gains.kv
-                          : text.rfind("gains.kf", 0) == 0 ? &gains.kf
-                                                           : nullptr;
-  if (matrix == nullptr) {
+  out << problem.message << ", got ";
+  if (problem.matrix == nullptr) {
     out << gains.kn;
   } else {
-    out << "[[" << (*matrix)(0, 0) << ", " << (*matrix)(0, 1) << "], [" << (*matrix)(1, 0) << ", "
-        << (*matrix)(1, 1) << "]]";
+    const Matrix2& m = *problem.matrix;
+    out << "[[" << m(0, 0) << ", " << m(0, 1) << "], [" << m(1, 0) << ", " << m(1, 1) << "]]";
   }
   return out.str();
 }
@@ -220,7 +226,7 @@ class Controller {
   Controller(const PlanarRobot<N>& robot, const ControllerGains& gains,
              const SecondaryTask& secondary, const ControllerOptions<N>& options = {})
       : robot_(robot), gains_(gains), secondary_(secondary), options_(options) {
-    if (const char* problem = detail::gains_problem(gains)) {
+    if (const detail::GainsProblem problem = detail::find_gains_problem(gains); problem.message) {
       throw std::invalid_argument(detail::gains_message(gains, problem));
     }
     secondary.validate();
