@@ -18,18 +18,20 @@ from nsforce.control import (
     manipulability_gradient,
     torque_cost_gradient,
 )
-from nsforce.environment import Contacts, Environment, Obstacle, Plant, Wall
-from nsforce.robot import Decomposition, PlanarRobot, decompose
+from nsforce.decomposition import Decomposition, decompose
+from nsforce.environment import Environment, Obstacle, Wall
+from nsforce.path import Path
+from nsforce.plant import Contacts, Plant
+from nsforce.robot import PlanarRobot
 from nsforce.scenarios import (
     InitialPoseError,
     InitialPoseSettings,
-    Path,
     Scenario,
     StiffContactWarning,
     load_scenario,
     paper_scenario,
 )
-from nsforce.simulate import SimulationResult, load_result, simulate
+from nsforce.simulation import SimulationResult, load_result, simulate
 from nsforce.status import Status
 from nsforce.sweep import (
     Sweep,

@@ -45,10 +45,12 @@ from typing import Any, TextIO
 import numpy as np
 
 from nsforce.control import Controller, ControllerGains, SecondaryTask, TaskReference
-from nsforce.environment import Environment, Plant
-from nsforce.robot import PlanarRobot, decompose
+from nsforce.decomposition import decompose
+from nsforce.environment import Environment
+from nsforce.plant import Plant
+from nsforce.robot import PlanarRobot
 from nsforce.scenarios import Scenario, paper_scenario
-from nsforce.simulate import simulate
+from nsforce.simulation import simulate
 from nsforce.status import Status
 
 SCHEMA = "nsforce-bench-python/1"

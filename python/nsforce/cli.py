@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 if TYPE_CHECKING:
     from nsforce.scenarios import Scenario
-    from nsforce.simulate import SimulationResult
+    from nsforce.simulation import SimulationResult
 
 PROG = "nsforce"
 DEFAULT_RUN_OUT = "./nsforce-paper"
@@ -242,7 +242,7 @@ def run_variants(
 
 def _compare(args: argparse.Namespace) -> int:
     from nsforce import plotting
-    from nsforce.simulate import METRIC_NAMES
+    from nsforce.simulation import METRIC_NAMES
 
     out = FilePath(args.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -11,7 +11,8 @@ from numpy.typing import ArrayLike
 
 from nsforce import _core
 from nsforce._validation import FloatArray, as_array, as_float
-from nsforce.robot import INVERSES, PlanarRobot, check_inverse
+from nsforce.decomposition import INVERSES, check_inverse
+from nsforce.robot import PlanarRobot
 from nsforce.status import Status
 
 NullSpaceLawName = Literal["velocity", "posture", "none"]

@@ -25,7 +25,7 @@ if TYPE_CHECKING:
     from matplotlib.patches import Circle
 
     from nsforce.scenarios import Scenario
-    from nsforce.simulate import SimulationResult
+    from nsforce.simulation import SimulationResult
 
 DPI = 150
 """Resolution of the saved figures (dots per inch)."""

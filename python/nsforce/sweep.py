@@ -41,7 +41,7 @@ from nsforce.scenarios import (
     load_scenario,
     paper_scenario,
 )
-from nsforce.simulate import METRIC_NAMES, METRICS_START_S, SimulationResult, result_from_log
+from nsforce.simulation import METRIC_NAMES, METRICS_START_S, SimulationResult, result_from_log
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -78,7 +78,7 @@ DISTRIBUTIONS: tuple[str, ...] = ("uniform", "normal", "loguniform")
 SCALES: tuple[str, ...] = ("linear", "log")
 
 if tuple(_core.BATCH_METRIC_NAMES) != METRIC_NAMES:  # pragma: no cover - a build mismatch
-    raise ImportError("nsforce._core.BATCH_METRIC_NAMES does not match nsforce.simulate")
+    raise ImportError("nsforce._core.BATCH_METRIC_NAMES does not match nsforce.simulation")
 
 _BATCH_OK, _BATCH_DIVERGED, _BATCH_FAILED = 0, 1, 2
 _AXIS_KEYS: dict[str, tuple[str, ...]] = {
@@ -195,7 +195,7 @@ def simulate_batch_metrics(
     -------
     dict of ndarray, each (K,)
         ``status`` (``"ok"`` or ``"diverged"``), ``t_end_s`` (time of the last sample, s) and
-        one array per name of :data:`nsforce.simulate.METRIC_NAMES` (``stable`` as bool).
+        one array per name of :data:`nsforce.simulation.METRIC_NAMES` (``stable`` as bool).
     """
     scenarios = list(scenarios)
     for index, scenario in enumerate(scenarios):
@@ -564,7 +564,7 @@ class Sweep:
         Sweeping ``robot`` masses leaves the inertias as written in the base (they are explicit
         in the schema).
     metrics : sequence of str, optional
-        Metric columns to keep (names of :data:`nsforce.simulate.METRIC_NAMES`); default all.
+        Metric columns to keep (names of :data:`nsforce.simulation.METRIC_NAMES`); default all.
     combine : {"grid", "zip"}
         ``"grid"``: every combination of the axes (the first axis varies slowest); ``"zip"``: the
         axes advance together and must have the same length.
@@ -868,7 +868,7 @@ def run_chunk(
     Builds each point's scenario and runs the chunk on ``threads`` C++ threads (1 in a Dask
     worker, so a worker process uses one core). Never raises for a bad point: its status says
     what happened. Returns the columns ``status``, ``message``, ``t_end_s`` (K,) and ``metrics``
-    (K, 11) in the order of :data:`nsforce.simulate.METRIC_NAMES`.
+    (K, 11) in the order of :data:`nsforce.simulation.METRIC_NAMES`.
     """
     return _execute(_prepare(base, paths, points), threads)
 

@@ -9,7 +9,6 @@ secondary cost.
 from __future__ import annotations
 
 import math
-import sys
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
@@ -21,13 +20,11 @@ import numpy as np
 from nsforce import _core
 from nsforce._validation import FloatArray, as_array, as_float, vector_length
 from nsforce.control import NULL_SPACE_LAWS, Controller, ControllerGains, SecondaryTask
-from nsforce.environment import Environment, Obstacle, Plant, Wall
-from nsforce.robot import INVERSES, PlanarRobot
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - exercised on Python 3.10 only
-    import tomli as tomllib
+from nsforce.decomposition import INVERSES
+from nsforce.environment import Environment, Obstacle, Wall
+from nsforce.path import Path
+from nsforce.plant import Plant
+from nsforce.robot import PlanarRobot
 
 PAPER_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9)
 _GENERIC_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9, 0.6, -0.6, 0.3)
@@ -39,80 +36,6 @@ class InitialPoseError(ValueError):
 
 class StiffContactWarning(UserWarning):
     """A contact is stiffer than the RK4 step can integrate accurately."""
-
-
-@dataclass(frozen=True)
-class Path:
-    """Rest-to-rest straight path along x at height ``y`` (design section 4).
-
-    Waits ``wait`` s, moves from ``x_start`` to ``x_end`` at ``speed`` with cosine velocity ramps of
-    ``ramp_time`` s at both ends (travel time ``|x_end - x_start| / speed + ramp_time``), then holds
-    ``hold`` s. ``force`` is the desired force ``F_d`` (N) the TCP exerts on the wall.
-    """
-
-    x_start: float = -0.35
-    x_end: float = 0.25
-    y: float = 0.65
-    speed: float = 0.45
-    ramp_time: float = 0.15
-    wait: float = 0.2
-    hold: float = 0.5
-    force: Any = (0.0, 10.0)
-
-    def __post_init__(self) -> None:
-        for name in ("x_start", "x_end", "y"):
-            object.__setattr__(self, name, as_float(f"path.{name}", getattr(self, name)))
-        object.__setattr__(
-            self, "speed", as_float("path.speed", self.speed, minimum=0.0, strict=True)
-        )
-        for name in ("ramp_time", "wait", "hold"):
-            object.__setattr__(
-                self, name, as_float(f"path.{name}", getattr(self, name), minimum=0.0)
-            )
-        force = as_array("path.force", self.force, (2,))
-        force.setflags(write=False)
-        object.__setattr__(self, "force", force)
-        if abs(self.x_end - self.x_start) < self.speed * self.ramp_time:
-            raise ValueError(
-                f"path.ramp_time must be at most |x_end - x_start| / speed = "
-                f"{abs(self.x_end - self.x_start) / self.speed}, got {self.ramp_time}"
-            )
-
-    @property
-    def duration(self) -> float:
-        """Total duration (s)."""
-        return float(self._to_core().duration())
-
-    def reference(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """Desired position, velocity and acceleration at time ``t`` (s)."""
-        ref = self._to_core().reference(float(t))
-        return np.array(ref.position), np.array(ref.velocity), np.array(ref.acceleration)
-
-    def _to_core(self) -> Any:
-        return _core.Path(
-            self.x_start,
-            self.x_end,
-            self.y,
-            self.speed,
-            self.ramp_time,
-            self.wait,
-            self.hold,
-            self.force,
-        )
-
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, Path):
-            return NotImplemented
-        return _fields(self) == _fields(other)
-
-    __hash__ = None  # type: ignore[assignment]
-
-
-def _fields(obj: Any) -> tuple[Any, ...]:
-    return tuple(
-        tuple(np.asarray(v).ravel().tolist()) if isinstance(v, np.ndarray) else v
-        for v in obj.__dict__.values()
-    )
 
 
 @dataclass(frozen=True)
@@ -495,7 +418,9 @@ class Scenario:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Scenario:
         """Build a scenario from the TOML schema; errors name the offending key."""
-        return _scenario_from_dict(data)
+        from nsforce.scenarios.schema import scenario_from_dict
+
+        return scenario_from_dict(data)
 
 
 def _check_type(name: str, value: Any, expected: type) -> None:
@@ -513,246 +438,4 @@ def _robot_dict(robot: PlanarRobot) -> dict[str, Any]:
     }
 
 
-# ---- TOML loading with key-naming errors ----
-
-_SCHEMA: dict[str, dict[str, str]] = {
-    "robot": {
-        "lengths": "vector",
-        "masses": "vector",
-        "com_distances": "vector",
-        "inertias": "vector",
-        "gravity": "vector",
-    },
-    "wall": {
-        "y": "number",
-        "stiffness": "number",
-        "damping": "number",
-        "friction": "number",
-        "v_eps": "number",
-    },
-    "obstacle": {
-        "center": "vector",
-        "radius": "number",
-        "stiffness": "number",
-        "damping": "number",
-    },
-    "path": {
-        "x_start": "number",
-        "x_end": "number",
-        "y": "number",
-        "speed": "number",
-        "ramp_time": "number",
-        "wait": "number",
-        "hold": "number",
-        "force": "vector",
-    },
-    "gains": {"kp": "gain", "kv": "gain", "kf": "gain", "kn": "number"},
-    "secondary": {"w_tau": "number", "w_man": "number", "k_o": "number"},
-    "controller": {
-        "inverse": "string",
-        "null_space_law": "string",
-        "posture_stiffness": "number",
-        "posture_damping": "number",
-        "singularity_warning": "number",
-        "regularization_onset": "number",
-        "max_joint_speed": "number",
-    },
-    "rates": {"control_rate": "number", "plant_dt": "number"},
-    "initial": {
-        "seed": "vector",
-        "q": "vector",
-        "gain": "number",
-        "tolerance": "number",
-        "max_iterations": "integer",
-    },
-}
-_TOP_LEVEL = (
-    "robot",
-    "controller_robot",
-    "wall",
-    "obstacles",
-    "path",
-    "gains",
-    "secondary",
-    "controller",
-    "rates",
-    "initial",
-)
-
-
-def _is_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
-
-
-def _check_value(key: str, kind: str, value: Any) -> Any:
-    if kind == "number":
-        if not _is_number(value):
-            raise TypeError(f"{key} must be a number, got {value!r}")
-        if not math.isfinite(value):
-            raise ValueError(f"{key} must be finite, got {value!r}")
-        return float(value)
-    if kind == "integer":
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise TypeError(f"{key} must be an integer, got {value!r}")
-        return value
-    if kind == "string":
-        if not isinstance(value, str):
-            raise TypeError(f"{key} must be a string, got {value!r}")
-        return value
-    if kind == "vector":
-        if not isinstance(value, list) or not all(_is_number(v) for v in value):
-            raise TypeError(f"{key} must be a list of numbers, got {value!r}")
-        return [float(v) for v in value]
-    if kind == "gain":
-        if _is_number(value):
-            return float(value)
-        if isinstance(value, list) and all(_is_number(v) for v in value):
-            return [float(v) for v in value]
-        if (
-            isinstance(value, list)
-            and all(isinstance(row, list) for row in value)
-            and all(_is_number(v) for row in value for v in row)
-        ):
-            return [[float(v) for v in row] for row in value]
-        raise TypeError(f"{key} must be a number, a list of 2 or a 2x2 nested list, got {value!r}")
-    raise AssertionError(kind)  # pragma: no cover
-
-
-def _table(data: Mapping[str, Any], name: str, schema: str) -> dict[str, Any]:
-    table = data.get(name, {})
-    return _checked_table(table, name, schema)
-
-
-def _checked_table(table: Any, name: str, schema: str) -> dict[str, Any]:
-    if not isinstance(table, Mapping):
-        raise TypeError(f"{name} must be a table, got {table!r}")
-    out: dict[str, Any] = {}
-    for key, value in table.items():
-        if key not in _SCHEMA[schema]:
-            raise ValueError(
-                f"unknown key '{name}.{key}' (known: {', '.join(sorted(_SCHEMA[schema]))})"
-            )
-        out[key] = _check_value(f"{name}.{key}", _SCHEMA[schema][key], value)
-    return out
-
-
-def _named(prefix: str, build: Any) -> Any:
-    """Run ``build()``; re-raise its errors with ``prefix`` when they do not name a key already."""
-    try:
-        return build()
-    except (TypeError, ValueError) as error:
-        message = str(error)
-        if message.startswith(prefix):
-            raise
-        raise type(error)(f"{prefix}: {message}") from error
-
-
-def _robot_from(table: dict[str, Any], name: str) -> PlanarRobot:
-    if "lengths" not in table or "masses" not in table:
-        raise ValueError(f"{name} needs the keys '{name}.lengths' and '{name}.masses'")
-    return _named(
-        name,
-        lambda: PlanarRobot(
-            table["lengths"],
-            table["masses"],
-            table.get("com_distances"),
-            table.get("inertias"),
-            table.get("gravity", (0.0, 0.0)),
-        ),
-    )
-
-
-def _scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
-    if not isinstance(data, Mapping):
-        raise TypeError(f"a scenario must be a table, got {type(data).__name__}")
-    for key in data:
-        if key not in _TOP_LEVEL:
-            raise ValueError(f"unknown key '{key}' (known: {', '.join(_TOP_LEVEL)})")
-    kwargs: dict[str, Any] = {}
-    if "robot" in data:
-        kwargs["robot"] = _robot_from(_table(data, "robot", "robot"), "robot")
-    if "controller_robot" in data:
-        kwargs["controller_robot"] = _robot_from(
-            _table(data, "controller_robot", "robot"), "controller_robot"
-        )
-    if "wall" in data:
-        wall = _table(data, "wall", "wall")
-        kwargs["wall"] = _named("wall", lambda: Wall(**wall))
-    else:
-        kwargs["wall"] = None
-    obstacles = data.get("obstacles", [])
-    if not isinstance(obstacles, list):
-        raise TypeError(f"obstacles must be an array of tables, got {obstacles!r}")
-    bars = []
-    for index, entry in enumerate(obstacles):
-        name = f"obstacles[{index}]"
-        table = _checked_table(entry, name, "obstacle")
-        bars.append(_named(name, lambda table=table: Obstacle(**table)))
-    kwargs["obstacles"] = tuple(bars)
-    if "path" in data:
-        path = _table(data, "path", "path")
-        kwargs["path"] = _named("path", lambda: Path(**path))
-    if "gains" in data:
-        gains = _table(data, "gains", "gains")
-        kwargs["gains"] = _named("gains", lambda: ControllerGains(**gains))
-    if "secondary" in data:
-        secondary = _table(data, "secondary", "secondary")
-        kwargs["secondary"] = _named("secondary", lambda: SecondaryTask(**secondary))
-    controller = _table(data, "controller", "controller")
-    kwargs.update(controller)
-    rates = _table(data, "rates", "rates")
-    kwargs.update(rates)
-    if "initial" in data:
-        initial = _table(data, "initial", "initial")
-        for key in ("seed", "q"):
-            if key in initial:
-                initial[key] = tuple(initial[key])
-        kwargs["initial"] = _named("initial", lambda: InitialPoseSettings(**initial))
-    return Scenario(**kwargs)
-
-
-def load_scenario(path: str | FilePath) -> Scenario:
-    """Read a scenario from a TOML file (schema in the README); errors name the offending key."""
-    file = FilePath(path)
-    try:
-        text = file.read_text(encoding="utf-8")
-    except OSError as error:
-        raise ValueError(f"cannot read scenario file {str(file)!r}: {error}") from error
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise ValueError(f"{file}: not valid TOML: {error}") from error
-    return Scenario.from_dict(data)
-
-
-def paper_scenario(
-    obstacle: bool = True,
-    inverse: str = "dynamically_consistent",
-    kn: float = 5.0,
-    null_space_law: str = "velocity",
-    control_rate: float = 1000.0,
-) -> Scenario:
-    """The experiment of paper section VII with the design's defaults (section 4).
-
-    The 4-link arm presses 10 N on a wall at ``y = 0.65`` m while its TCP moves from
-    ``x = -0.35`` to ``x = 0.25`` m at 0.45 m/s; a bar at ``(-0.085, 0.085)`` m, which the
-    controller does not know, is in the way of its links.
-    """
-    return Scenario(
-        obstacles=(Obstacle(),) if obstacle else (),
-        gains=ControllerGains(kn=kn),
-        inverse=inverse,
-        null_space_law=null_space_law,
-        control_rate=control_rate,
-    )
-
-
-__all__ = [
-    "InitialPoseError",
-    "InitialPoseSettings",
-    "Path",
-    "Scenario",
-    "StiffContactWarning",
-    "load_scenario",
-    "paper_scenario",
-]
+__all__ = ["InitialPoseError", "InitialPoseSettings", "Scenario", "StiffContactWarning"]

@@ -11,7 +11,7 @@ import numpy as np
 
 from nsforce import _core
 from nsforce._validation import FloatArray
-from nsforce.scenarios import Scenario
+from nsforce.scenarios.model import Scenario
 
 METRIC_NAMES: tuple[str, ...] = (
     "tangential_error_rms_mm",
