@@ -35,7 +35,7 @@ from typing import Any
 import nsforce as nf
 import numpy as np
 from nsforce import sweep as sweeps
-from nsforce.simulate import METRIC_NAMES
+from nsforce.simulation import METRIC_NAMES
 
 
 def make_sweep(scenarios: int) -> nf.Sweep:

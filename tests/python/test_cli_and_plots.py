@@ -19,7 +19,7 @@ import nsforce as nf
 import numpy as np
 import pytest
 from nsforce import cli, plotting
-from nsforce.simulate import METRIC_NAMES
+from nsforce.simulation import METRIC_NAMES
 from PIL import Image
 
 PAPER_FILES = (

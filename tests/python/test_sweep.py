@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from nsforce import cli
 from nsforce import sweep as sweeps
-from nsforce.simulate import METRIC_NAMES
+from nsforce.simulation import METRIC_NAMES
 
 pd = pytest.importorskip("pandas")
 
