@@ -1,4 +1,5 @@
 // Bindings of the thread-pool batch runner (batch.hpp): job lists and their results.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -10,27 +11,6 @@
 namespace nsforce::bindings {
 
 namespace {
-
-/// Column order of BatchResults.metrics (the names of nsforce.simulate.METRIC_NAMES).
-constexpr std::array<const char*, 11> kMetricNames = {
-    "tangential_error_rms_mm", "tangential_error_max_mm",       "force_error_rms_n",
-    "force_error_max_n",       "obstacle_force_peak_n",         "obstacle_force_mean_contact_n",
-    "contact_time_s",          "wall_contact_lost_s",           "null_space_error_rms",
-    "min_manipulability",      "stable"};
-
-void metrics_row(const Metrics& m, double* row) {
-  row[0] = m.tangential_error_rms_mm;
-  row[1] = m.tangential_error_max_mm;
-  row[2] = m.force_error_rms_n;
-  row[3] = m.force_error_max_n;
-  row[4] = m.obstacle_force_peak_n;
-  row[5] = m.obstacle_force_mean_contact_n;
-  row[6] = m.contact_time_s;
-  row[7] = m.wall_contact_lost_s;
-  row[8] = m.null_space_error_rms;
-  row[9] = m.min_manipulability;
-  row[10] = m.stable ? 1.0 : 0.0;
-}
 
 template <int N>
 struct BatchJobs {
@@ -67,15 +47,16 @@ void bind_batch_n(py::module_& module) {
           "metrics",
           [](const Results& self) {
             const auto rows = static_cast<py::ssize_t>(self.results.size());
-            const auto columns = static_cast<py::ssize_t>(kMetricNames.size());
+            const auto columns = static_cast<py::ssize_t>(metric_names.size());
             py::array_t<double> out({rows, columns});
             double* data = out.mutable_data();
             for (std::size_t i = 0; i < self.results.size(); ++i) {
-              double* row = data + i * kMetricNames.size();
+              double* row = data + i * metric_names.size();
               if (self.results[i].status == BatchStatus::failed) {
-                for (std::size_t k = 0; k < kMetricNames.size(); ++k) row[k] = std::nan("");
+                for (std::size_t k = 0; k < metric_names.size(); ++k) row[k] = std::nan("");
               } else {
-                metrics_row(self.results[i].metrics, row);
+                const auto values = metric_values(self.results[i].metrics);
+                std::copy(values.begin(), values.end(), row);
               }
             }
             return out;
@@ -139,27 +120,16 @@ void bind_batch_n(py::module_& module) {
       .def("__len__", [](const Jobs& self) { return self.jobs.size(); })
       .def(
           "add",
-          [](Jobs& self, const Controller<N>& controller, const Plant<N>& plant, const Path& path,
-             const Vector& q0, const Vector& dq0, double duration, int decimation,
-             double max_joint_speed, double control_period, double metrics_start) {
-            detail::require(decimation >= 1, "control_decimation", -1, "at least 1", decimation);
-            detail::require(std::isfinite(duration) && duration >= 0.0, "duration", -1,
-                            "finite and non-negative", duration);
-            detail::require(std::isfinite(control_period) && control_period > 0.0,
-                            "control_period", -1, "positive and finite", control_period);
-            detail::require(std::isfinite(metrics_start), "metrics_start", -1, "finite",
-                            metrics_start);
-            SimulationSettings settings;
-            settings.duration = duration;
-            settings.control_decimation = decimation;
-            settings.max_joint_speed = max_joint_speed;
-            self.jobs.push_back(BatchJob<N>{controller, plant, path, q0, dq0, settings,
-                                            control_period, metrics_start});
+          [](Jobs& self, const Controller<N>& controller, const Plant<N>& plant,
+             const TaskPath& path, const Vector& q0, const Vector& dq0,
+             const SimulationSettings& settings) {
+            checked_decimation(path, settings, plant.dt());  // the errors now, not in the run
+            self.jobs.push_back(BatchJob<N>{controller, plant, path, q0, dq0, settings});
           },
           py::arg("controller"), py::arg("plant"), py::arg("path"), py::arg("q0"), py::arg("dq0"),
-          py::arg("duration"), py::arg("control_decimation"), py::arg("max_joint_speed"),
-          py::arg("control_period"), py::arg("metrics_start"),
-          "Appends a job; the controller and the plant are copied (use fresh ones).")
+          py::arg("settings"),
+          "Appends a job (copies of everything); raises ValueError for an invalid path or "
+          "settings.")
       .def(
           "run",
           [](const Jobs& self, unsigned threads, bool keep_logs) {
@@ -182,9 +152,10 @@ void bind_batch_n(py::module_& module) {
 }  // namespace
 
 void bind_batch(py::module_& module) {
-  py::tuple names(kMetricNames.size());
-  for (std::size_t i = 0; i < kMetricNames.size(); ++i) names[i] = py::str(kMetricNames[i]);
-  module.attr("BATCH_METRIC_NAMES") = names;
+  py::enum_<BatchStatus>(module, "BatchStatus", "How a batch job ended (BatchResults.status).")
+      .value("ok", BatchStatus::ok)
+      .value("diverged", BatchStatus::diverged)
+      .value("failed", BatchStatus::failed);
   module.def("batch_thread_count", &batch_thread_count, py::arg("requested"), py::arg("jobs"));
   for_each_joint_count([&module](auto joints) { bind_batch_n<decltype(joints)::value>(module); });
 }

@@ -41,7 +41,9 @@ void bind_robot(py::module_& module);
 void bind_decomposition(py::module_& module);
 void bind_controller(py::module_& module);
 void bind_environment(py::module_& module);
+void bind_task_path(py::module_& module);
 void bind_simulation(py::module_& module);
+void bind_initial_pose(py::module_& module);
 void bind_batch(py::module_& module);
 
 }  // namespace nsforce::bindings

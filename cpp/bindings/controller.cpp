@@ -25,7 +25,7 @@ void bind_controller_n(py::module_& module) {
 
   using Options = ControllerOptions<N>;
   py::class_<Options>(module, suffixed("ControllerOptions", N).c_str(),
-                      "Controller options (compiled); validated by the controller.")
+                      "Controller options (compiled); the controller validates them.")
       .def(py::init<>())
       .def_readwrite("inverse", &Options::inverse)
       .def_readwrite("null_space_law", &Options::null_space_law)
@@ -40,13 +40,17 @@ void bind_controller_n(py::module_& module) {
       .def_readwrite("hold_cycles", &Options::hold_cycles)
       .def_readwrite("input_limits", &Options::input_limits)
       .def_readwrite("torque_limit", &Options::torque_limit)
-      .def_readwrite("torque_rate_limit", &Options::torque_rate_limit);
+      .def_readwrite("torque_rate_limit", &Options::torque_rate_limit)
+      .def("validate", &Options::validate, py::arg("name") = std::string(),
+           "Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.");
 
   py::class_<Ctrl>(module, suffixed("Controller", N).c_str(),
                    "The paper's controller (compiled). Use nsforce.Controller.")
       .def(py::init<const PlanarRobot<N>&, const ControllerGains&, const SecondaryTask&,
                     const ControllerOptions<N>&>(),
-           py::arg("robot"), py::arg("gains"), py::arg("secondary"), py::arg("options"))
+           py::arg("robot"), py::arg("gains"), py::arg("secondary"), py::arg("options"),
+           "Validates the gains ('gains'), the secondary task ('secondary') and the options "
+           "(bare field names).")
       .def(
           "step",
           [](Ctrl& c, py::handle q, py::handle dq, const TaskReference& reference,
@@ -110,8 +114,13 @@ void bind_controller(py::module_& module) {
       .def_readwrite("position", &InputLimits::position)
       .def_readwrite("velocity", &InputLimits::velocity)
       .def_readwrite("acceleration", &InputLimits::acceleration)
-      .def_readwrite("force", &InputLimits::force);
-  py::class_<ControllerGains>(module, "ControllerGains", "Task gains (2x2) and kn (compiled).")
+      .def_readwrite("force", &InputLimits::force)
+      .def("validate", &InputLimits::validate, py::arg("name") = std::string("input_limits"),
+           "Raises ValueError naming the field (`<name>.force`) and the value.");
+  py::class_<ControllerGains>(module, "ControllerGains",
+                              "Task gains (2x2) and kn (compiled). The keyword constructor does "
+                              "not validate: validate() or the controller does.")
+      .def(py::init<>())
       .def(py::init([](const Matrix2& kp, const Matrix2& kv, const Matrix2& kf, double kn) {
              ControllerGains gains;
              gains.kp = kp;
@@ -121,16 +130,26 @@ void bind_controller(py::module_& module) {
              return gains;
            }),
            py::arg("kp"), py::arg("kv"), py::arg("kf"), py::arg("kn"))
-      .def_readonly("kp", &ControllerGains::kp)
-      .def_readonly("kv", &ControllerGains::kv)
-      .def_readonly("kf", &ControllerGains::kf)
-      .def_readonly("kn", &ControllerGains::kn);
-  module.def("gains_problem", [](const ControllerGains& gains) -> py::object {
-    const char* problem = detail::gains_problem(gains);
-    if (problem == nullptr) return py::none();
-    return py::str(problem);
-  });
-  py::class_<SecondaryTask>(module, "SecondaryTask", "Secondary-task weights (compiled).")
+      .def_readwrite("kp", &ControllerGains::kp)
+      .def_readwrite("kv", &ControllerGains::kv)
+      .def_readwrite("kf", &ControllerGains::kf)
+      .def_readwrite("kn", &ControllerGains::kn)
+      .def("validate", &ControllerGains::validate, py::arg("name") = std::string("gains"),
+           "Raises ValueError naming the gain, its value and why it is refused.");
+  module.def(
+      "gains_problem",
+      [](const ControllerGains& gains) -> py::object {
+        const char* problem = detail::gains_problem(gains);
+        if (problem == nullptr) return py::none();
+        return py::str(problem);
+      },
+      py::arg("gains"),
+      "The check of Controller.set_gains (no value in the message), or None for valid gains.");
+  py::class_<SecondaryTask>(module, "SecondaryTask",
+                            "Secondary-task weights (compiled). Default-construct, set the "
+                            "fields, validate(); the keyword constructor validates as "
+                            "'secondary'.")
+      .def(py::init<>())
       .def(py::init([](double w_tau, double w_man, double k_o, const Vector2& force) {
              SecondaryTask task;
              task.torque_weight = w_tau;
@@ -141,11 +160,14 @@ void bind_controller(py::module_& module) {
              return task;
            }),
            py::arg("w_tau"), py::arg("w_man"), py::arg("k_o"), py::arg("force"))
-      .def_readonly("w_tau", &SecondaryTask::torque_weight)
-      .def_readonly("w_man", &SecondaryTask::manipulability_weight)
-      .def_readonly("k_o", &SecondaryTask::step)
-      .def_readonly("force", &SecondaryTask::force);
+      .def_readwrite("w_tau", &SecondaryTask::torque_weight)
+      .def_readwrite("w_man", &SecondaryTask::manipulability_weight)
+      .def_readwrite("k_o", &SecondaryTask::step)
+      .def_readwrite("force", &SecondaryTask::force)
+      .def("validate", &SecondaryTask::validate, py::arg("name") = std::string("secondary"),
+           "Raises ValueError naming the field (`<name>.w_man`) and the value.");
   py::class_<TaskReference>(module, "TaskReference", "Task reference at one instant (compiled).")
+      .def(py::init<>())
       .def(py::init([](const Vector2& position, const Vector2& velocity,
                        const Vector2& acceleration, const Vector2& force) {
              return TaskReference{position, velocity, acceleration, force};

@@ -1,25 +1,11 @@
-// Bindings of the closed loop (simulation.hpp): path, simulate, metrics, initial pose.
+// Bindings of the closed loop (simulation.hpp, simulation_log.hpp, metrics.hpp).
+#include <cstddef>
+
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
 
 namespace {
-
-py::dict metrics_dict(const Metrics& m) {
-  py::dict out;
-  out["tangential_error_rms_mm"] = m.tangential_error_rms_mm;
-  out["tangential_error_max_mm"] = m.tangential_error_max_mm;
-  out["force_error_rms_n"] = m.force_error_rms_n;
-  out["force_error_max_n"] = m.force_error_max_n;
-  out["obstacle_force_peak_n"] = m.obstacle_force_peak_n;
-  out["obstacle_force_mean_contact_n"] = m.obstacle_force_mean_contact_n;
-  out["contact_time_s"] = m.contact_time_s;
-  out["wall_contact_lost_s"] = m.wall_contact_lost_s;
-  out["null_space_error_rms"] = m.null_space_error_rms;
-  out["min_manipulability"] = m.min_manipulability;
-  out["stable"] = m.stable;
-  return out;
-}
 
 template <int N>
 void bind_simulation_n(py::module_& module) {
@@ -42,66 +28,74 @@ void bind_simulation_n(py::module_& module) {
       .def_readonly("diverged", &Log::diverged);
   module.def(
       "simulate",
-      [](Controller<N>& controller, Plant<N>& plant, const Path& path, const Vector& q0,
-         const Vector& dq0, double duration, int decimation, double max_joint_speed) {
-        SimulationSettings settings;
-        settings.duration = duration;
-        settings.control_decimation = decimation;
-        settings.max_joint_speed = max_joint_speed;
+      [](const Controller<N>& controller, const Plant<N>& plant, const TaskPath& path,
+         const Vector& q0, const Vector& dq0, const SimulationSettings& settings) {
         Log log;
         {
           py::gil_scoped_release release;
-          simulate(controller, plant, path, q0, dq0, settings, log);
+          // Copies, as the batch runs them: the caller's prototypes stay as they are.
+          Controller<N> running_controller = controller;
+          Plant<N> running_plant = plant;
+          simulate(running_controller, running_plant, path, q0, dq0, settings, log);
         }
         return log;
       },
       py::arg("controller"), py::arg("plant"), py::arg("path"), py::arg("q0"), py::arg("dq0"),
-      py::arg("duration"), py::arg("control_decimation"), py::arg("max_joint_speed"));
+      py::arg("settings"),
+      "Runs the closed loop on copies of the controller and the plant (GIL released); raises "
+      "ValueError for an invalid path ('path') or settings ('settings').");
   module.def(
       "compute_metrics",
-      [](const Log& log, const Path& path, double control_period, double start) {
-        return metrics_dict(compute_metrics(log, path, control_period, start));
+      [](const Log& log, const TaskPath& path, const SimulationSettings& settings) {
+        return compute_metrics(log, path, settings);
       },
-      py::arg("log"), py::arg("path"), py::arg("control_period"), py::arg("start"));
-  module.def(
-      "initial_pose",
-      [](Controller<N>& controller, const Vector2& target, const Vector& seed, double gain,
-         double tolerance, int max_iterations) {
-        const InitialPose<N> pose =
-            initial_pose(controller, target, seed, gain, tolerance, max_iterations);
-        return py::make_tuple(pose.q, pose.converged, pose.iterations,
-                              pose.null_space_velocity_norm, pose.position_error,
-                              std::string(pose.message));
-      },
-      py::arg("controller"), py::arg("target"), py::arg("seed"), py::arg("gain"),
-      py::arg("tolerance"), py::arg("max_iterations"));
+      py::arg("log"), py::arg("path"), py::arg("settings"),
+      "The metrics of a log over t >= settings.metrics_start.");
 }
 
 }  // namespace
 
 void bind_simulation(py::module_& module) {
-  py::class_<Path>(module, "Path", "Rest-to-rest path along x (compiled).")
-      .def(py::init([](double x_start, double x_end, double y, double speed, double ramp_time,
-                       double wait, double hold, const Vector2& force) {
-             Path path{x_start, x_end, y, speed, ramp_time, wait, hold, force};
-             path.validate();
-             return path;
-           }),
-           py::arg("x_start"), py::arg("x_end"), py::arg("y"), py::arg("speed"),
-           py::arg("ramp_time"), py::arg("wait"), py::arg("hold"), py::arg("force"))
-      .def_readonly("x_start", &Path::x_start)
-      .def_readonly("x_end", &Path::x_end)
-      .def_readonly("y", &Path::y)
-      .def_readonly("speed", &Path::speed)
-      .def_readonly("ramp_time", &Path::ramp_time)
-      .def_readonly("wait", &Path::wait)
-      .def_readonly("hold", &Path::hold)
-      .def_readonly("force", &Path::force)
-      .def("duration", &Path::duration)
-      .def("travel_time", &Path::travel_time)
-      .def("reference", &Path::reference, py::arg("t"));
+  py::class_<SimulationSettings>(module, "SimulationSettings",
+                                 "Closed-loop settings (compiled): default-construct, set the "
+                                 "fields, validate().")
+      .def(py::init<>())
+      .def_readwrite("duration", &SimulationSettings::duration)
+      .def_readwrite("control_period", &SimulationSettings::control_period)
+      .def_readwrite("max_joint_speed", &SimulationSettings::max_joint_speed)
+      .def_readwrite("metrics_start", &SimulationSettings::metrics_start)
+      .def("validate", &SimulationSettings::validate, py::arg("name") = std::string("settings"),
+           "Raises ValueError naming the field (`<name>.duration`) and the value.");
+  py::class_<Metrics>(module, "Metrics", "Closed-loop metrics of a run (compiled, read-only).")
+      .def_readonly("tangential_error_rms_mm", &Metrics::tangential_error_rms_mm)
+      .def_readonly("tangential_error_max_mm", &Metrics::tangential_error_max_mm)
+      .def_readonly("force_error_rms_n", &Metrics::force_error_rms_n)
+      .def_readonly("force_error_max_n", &Metrics::force_error_max_n)
+      .def_readonly("obstacle_force_peak_n", &Metrics::obstacle_force_peak_n)
+      .def_readonly("obstacle_force_mean_contact_n", &Metrics::obstacle_force_mean_contact_n)
+      .def_readonly("contact_time_s", &Metrics::contact_time_s)
+      .def_readonly("wall_contact_lost_s", &Metrics::wall_contact_lost_s)
+      .def_readonly("null_space_error_rms", &Metrics::null_space_error_rms)
+      .def_readonly("min_manipulability", &Metrics::min_manipulability)
+      .def_readonly("stable", &Metrics::stable)
+      .def(
+          "as_dict",
+          [](const Metrics& metrics) {
+            const auto values = metric_values(metrics);
+            py::dict out;
+            for (std::size_t i = 0; i + 1 < metric_names.size(); ++i) {
+              out[py::str(metric_names[i])] = values[i];
+            }
+            out[py::str(metric_names.back())] = metrics.stable;
+            return out;
+          },
+          "The metrics by name in METRIC_NAMES order (floats; `stable` a bool).");
+  py::tuple names(metric_names.size());
+  for (std::size_t i = 0; i < metric_names.size(); ++i) names[i] = py::str(metric_names[i]);
+  module.attr("METRIC_NAMES") = names;
   module.def("plant_step_count", &plant_step_count, py::arg("duration"), py::arg("dt"));
-  module.def("control_decimation", &control_decimation, py::arg("control_period"), py::arg("dt"));
+  module.def("control_decimation", py::overload_cast<double, double>(&control_decimation),
+             py::arg("control_period"), py::arg("dt"));
   for_each_joint_count(
       [&module](auto joints) { bind_simulation_n<decltype(joints)::value>(module); });
 }

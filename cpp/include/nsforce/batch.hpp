@@ -1,4 +1,4 @@
-// nsforce: many closed-loop runs on a pool of threads (parameter sweeps, design section 6).
+// nsforce: many closed-loop runs on a pool of threads (parameter sweeps).
 #pragma once
 
 #include <Eigen/Core>
@@ -12,8 +12,11 @@
 #include <vector>
 
 #include "nsforce/controller.hpp"
+#include "nsforce/metrics.hpp"
 #include "nsforce/plant.hpp"
 #include "nsforce/simulation.hpp"
+#include "nsforce/simulation_log.hpp"
+#include "nsforce/task_path.hpp"
 #include "nsforce/types.hpp"
 
 namespace nsforce {
@@ -25,18 +28,16 @@ template <int N>
 struct BatchJob {
   Controller<N> controller;       ///< copied as is for each run (not reset): give a fresh one
   Plant<N> plant;                 ///< the plant with its environment
-  Path path;                      ///< the reference path
+  TaskPath path;                  ///< the reference path
   VectorN<N> q0 = VectorN<N>::Zero();   ///< initial joint angles (rad)
   VectorN<N> dq0 = VectorN<N>::Zero();  ///< initial joint velocities (rad/s)
-  SimulationSettings settings;    ///< duration, decimation, divergence speed
-  double control_period = 1e-3;   ///< s, for the time-based metrics
-  double metrics_start = 0.2;     ///< s, metrics use the samples with t >= metrics_start
+  SimulationSettings settings;    ///< duration, control period, divergence speed, metrics window
 };
 
 /// How a batch job ended.
 enum class BatchStatus : std::uint8_t {
   ok = 0,        ///< ran to the end
-  diverged = 1,  ///< stopped early (non-finite state or |qd| >= max_joint_speed); metrics partial
+  diverged = 1,  ///< stopped early (non-finite state or |dq| >= max_joint_speed); metrics partial
   failed = 2,    ///< threw before or while running (see BatchResult::error); no metrics
 };
 
@@ -78,7 +79,7 @@ void run_batch_job(const BatchJob<N>& job, BatchResult<N>& result,
     Controller<N> controller = job.controller;
     Plant<N> plant = job.plant;
     simulate(controller, plant, job.path, job.q0, job.dq0, job.settings, log);
-    result.metrics = compute_metrics(log, job.path, job.control_period, job.metrics_start);
+    result.metrics = compute_metrics(log, job.path, job.settings);
     result.samples = log.samples;
     result.plant_steps = log.plant_steps;
     result.end_time = log.samples > 0 ? log.time(static_cast<Eigen::Index>(log.samples) - 1) : 0.0;

@@ -6,191 +6,17 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
-#include <string>
-#include <type_traits>
 
+#include "nsforce/controller_options.hpp"
 #include "nsforce/decomposition.hpp"
+#include "nsforce/null_space_reference.hpp"
 #include "nsforce/objectives.hpp"
 #include "nsforce/planar_robot.hpp"
+#include "nsforce/task_reference.hpp"
 #include "nsforce/types.hpp"
 
 namespace nsforce {
-
-/// Task-space gains of eq. (16) (2 x 2 each, not n x n: design slip 2) and the null-space damping kn
-/// of eq. (17). `Kp`, `Kf` symmetric positive semi-definite, `Kv` symmetric positive definite,
-/// `kn >= 0`. Units: Kp 1/s^2, Kv 1/s, Kf m/(N s^2), kn 1/s.
-struct ControllerGains {
-  Matrix2 kp = (Matrix2() << 2500.0, 0.0, 0.0, 0.0).finished();
-  Matrix2 kv = (Matrix2() << 100.0, 0.0, 0.0, 120.0).finished();
-  Matrix2 kf = (Matrix2() << 0.0, 0.0, 0.0, 1.0).finished();
-  double kn = 5.0;
-};
-
-namespace detail {
-
-inline bool symmetric_2x2(const Matrix2& m) noexcept {
-  return std::abs(m(0, 1) - m(1, 0)) <= 1e-12 * (1.0 + m.cwiseAbs().maxCoeff());
-}
-// Both tests work on m / max|m_ij|, so they are scale-free: neither the determinant's round-off
-// (about 1e-16 max^2 for a rank-one gain k v v^T along a tilted direction) nor its underflow or
-// overflow (1e-300 I, 1e300 I) decides.
-inline bool positive_semidefinite_2x2(const Matrix2& m) noexcept {
-  const double scale = m.cwiseAbs().maxCoeff();
-  if (scale == 0.0) return true;
-  const Matrix2 unit = m / scale;
-  const double tolerance = 1e-12 * (1.0 + scale) / scale;
-  // The diagonal is given, not computed: a negative entry is the user's, refused exactly.
-  return unit(0, 0) >= 0.0 && unit(1, 1) >= 0.0 &&
-         unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) >= -tolerance;
-}
-inline bool positive_definite_2x2(const Matrix2& m) noexcept {
-  const double scale = m.cwiseAbs().maxCoeff();
-  if (!(scale > 0.0)) return false;
-  const Matrix2 unit = m / scale;
-  return unit(0, 0) > 0.0 && unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) > 0.0;
-}
-
-/// Why gains are refused: the message (a static string: no allocation) and the refused gain
-/// matrix (nullptr when it is kn); `message` is nullptr when the gains are valid.
-struct GainsProblem {
-  const char* message = nullptr;
-  const Matrix2* matrix = nullptr;
-};
-
-inline GainsProblem find_gains_problem(const ControllerGains& gains) noexcept {
-  if (!gains.kp.allFinite()) return {"gains.kp must be finite", &gains.kp};
-  if (!gains.kv.allFinite()) return {"gains.kv must be finite", &gains.kv};
-  if (!gains.kf.allFinite()) return {"gains.kf must be finite", &gains.kf};
-  if (!symmetric_2x2(gains.kp) || !positive_semidefinite_2x2(gains.kp))
-    return {"gains.kp must be symmetric positive semi-definite", &gains.kp};
-  if (!symmetric_2x2(gains.kv) || !positive_definite_2x2(gains.kv))
-    return {"gains.kv must be symmetric positive definite", &gains.kv};
-  if (!symmetric_2x2(gains.kf) || !positive_semidefinite_2x2(gains.kf))
-    return {"gains.kf must be symmetric positive semi-definite", &gains.kf};
-  if (!std::isfinite(gains.kn) || gains.kn < 0.0) return {"gains.kn must be finite and >= 0"};
-  return {};
-}
-
-/// Why gains are refused, or nullptr when they are valid (no allocation: static strings).
-inline const char* gains_problem(const ControllerGains& gains) noexcept {
-  return find_gains_problem(gains).message;
-}
-
-/// The problem followed by the refused value: ", got [[a, b], [c, d]]" for a matrix, ", got x"
-/// for kn. For construction only (allocates).
-inline std::string gains_message(const ControllerGains& gains, const GainsProblem& problem) {
-  std::ostringstream out;
-  out.precision(17);
-  out << problem.message << ", got ";
-  if (problem.matrix == nullptr) {
-    out << gains.kn;
-  } else {
-    const Matrix2& m = *problem.matrix;
-    out << "[[" << m(0, 0) << ", " << m(0, 1) << "], [" << m(1, 0) << ", " << m(1, 1) << "]]";
-  }
-  return out.str();
-}
-
-}  // namespace detail
-
-/// The task reference at one instant: desired TCP position (m), velocity (m/s), acceleration
-/// (m/s^2) and the desired force F_d (N) the TCP exerts on the environment.
-struct TaskReference {
-  Vector2 position = Vector2::Zero();
-  Vector2 velocity = Vector2::Zero();
-  Vector2 acceleration = Vector2::Zero();
-  Vector2 force = Vector2::Zero();
-};
-
-/// Null-space law (design section 4): the paper's velocity controller (eq. 17), a joint-posture PD
-/// projected with Nbar^T (what most peer libraries do), or none (phi = 0).
-enum class NullSpaceLaw : std::uint8_t { velocity = 0, posture = 1, none = 2 };
-
-/// What the step returns when it cannot compute the control law (invalid input, failed
-/// factorisation): zero torque; damping `-d qd_last` from the last valid velocity (zero before any
-/// valid cycle); or the last valid torque for at most `hold_cycles` cycles, then damping.
-enum class SafeMode : std::uint8_t { zero = 0, damping = 1, hold = 2 };
-
-/// Magnitudes beyond which an input counts as invalid (documented per field; all > 0).
-struct InputLimits {
-  double joint_angle = 1e3;     ///< |q_i| (rad)
-  double joint_velocity = 1e3;  ///< |qd_i| (rad/s)
-  double position = 1e3;        ///< |x_d| components (m)
-  double velocity = 1e3;        ///< |xd_d| components (m/s)
-  double acceleration = 1e6;    ///< |xdd_d| components (m/s^2)
-  double force = 1e6;           ///< |F_d|, |F_E| components (N)
-};
-
-/// Configuration that is not a gain: variants, rate, posture law, singularity handling, safe mode,
-/// input limits and output limits.
-template <int N>
-struct ControllerOptions {
-  InverseType inverse = InverseType::dynamically_consistent;
-  NullSpaceLaw null_space_law = NullSpaceLaw::velocity;
-  double control_period = 1e-3;  ///< s (used by the torque-rate limit)
-  /// Posture law: tau_0 = posture_stiffness (posture - q) - posture_damping qd, projected by Nbar^T.
-  VectorN<N> posture = VectorN<N>::Zero();
-  double posture_stiffness = 20.0;  ///< N m / rad
-  double posture_damping = 2.0;     ///< N m s / rad
-  /// Status::near_singular is raised when sigma_min / sigma_max of J H^-1 J^T falls below this.
-  double singularity_warning = 5e-2;
-  /// Below this ratio the eigenvalues of J H^-1 J^T are clamped before inversion (0: never). Must
-  /// not exceed singularity_warning, so the warning comes before the regularisation.
-  double regularization_onset = 3e-2;
-  SafeMode safe_mode = SafeMode::zero;
-  double safe_damping = 1.0;  ///< d of the damping safe torque (N m s / rad)
-  int hold_cycles = 10;       ///< cycles the hold mode keeps the last valid torque
-  InputLimits input_limits{};
-  /// Per-joint |tau_i| limit (N m); +inf = off.
-  VectorN<N> torque_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
-  /// Per-joint |tau_i - tau_prev_i| / control_period limit (N m / s); +inf = off.
-  VectorN<N> torque_rate_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
-
-  void validate() const {
-    // Enumerators set by a cast (from a configuration integer, or pybind11 enums, which accept
-    // any integer) must name a case: an unknown one would silently match no branch of the step.
-    detail::require(static_cast<int>(inverse) <= 1, "inverse", -1,
-                    "dynamically_consistent (0) or moore_penrose (1)", static_cast<int>(inverse));
-    detail::require(static_cast<int>(null_space_law) <= 2, "null_space_law", -1,
-                    "velocity (0), posture (1) or none (2)", static_cast<int>(null_space_law));
-    detail::require(static_cast<int>(safe_mode) <= 2, "safe_mode", -1,
-                    "zero (0), damping (1) or hold (2)", static_cast<int>(safe_mode));
-    detail::require(std::isfinite(control_period) && control_period > 0.0, "control_period", -1,
-                    "positive and finite", control_period);
-    for (int i = 0; i < N; ++i) {
-      detail::require(std::isfinite(posture(i)), "posture", i, "finite", posture(i));
-      detail::require(torque_limit(i) > 0.0, "torque_limit", i, "positive (inf = off)",
-                      torque_limit(i));
-      detail::require(torque_rate_limit(i) > 0.0, "torque_rate_limit", i, "positive (inf = off)",
-                      torque_rate_limit(i));
-    }
-    detail::require(std::isfinite(posture_stiffness) && posture_stiffness >= 0.0,
-                    "posture_stiffness", -1, "finite and non-negative", posture_stiffness);
-    detail::require(std::isfinite(posture_damping) && posture_damping >= 0.0, "posture_damping", -1,
-                    "finite and non-negative", posture_damping);
-    detail::require(std::isfinite(singularity_warning) && singularity_warning >= 0.0 &&
-                        singularity_warning < 1.0,
-                    "singularity_warning", -1, "in [0, 1)", singularity_warning);
-    detail::require(std::isfinite(regularization_onset) && regularization_onset >= 0.0 &&
-                        regularization_onset <= singularity_warning,
-                    "regularization_onset", -1, "in [0, singularity_warning]",
-                    regularization_onset);
-    detail::require(std::isfinite(safe_damping) && safe_damping >= 0.0, "safe_damping", -1,
-                    "finite and non-negative", safe_damping);
-    detail::require(hold_cycles >= 0, "hold_cycles", -1, "non-negative", hold_cycles);
-    const InputLimits& l = input_limits;
-    detail::require(l.joint_angle > 0.0, "input_limits.joint_angle", -1, "positive", l.joint_angle);
-    detail::require(l.joint_velocity > 0.0, "input_limits.joint_velocity", -1, "positive",
-                    l.joint_velocity);
-    detail::require(l.position > 0.0, "input_limits.position", -1, "positive", l.position);
-    detail::require(l.velocity > 0.0, "input_limits.velocity", -1, "positive", l.velocity);
-    detail::require(l.acceleration > 0.0, "input_limits.acceleration", -1, "positive",
-                    l.acceleration);
-    detail::require(l.force > 0.0, "input_limits.force", -1, "positive", l.force);
-  }
-};
 
 /// What one controller step produced: the joint torque and diagnostics (all at the step's state).
 template <int N>
@@ -226,11 +52,9 @@ class Controller {
   Controller(const PlanarRobot<N>& robot, const ControllerGains& gains,
              const SecondaryTask& secondary, const ControllerOptions<N>& options = {})
       : robot_(robot), gains_(gains), secondary_(secondary), options_(options) {
-    if (const detail::GainsProblem problem = detail::find_gains_problem(gains); problem.message) {
-      throw std::invalid_argument(detail::gains_message(gains, problem));
-    }
-    secondary.validate();
-    options.validate();
+    gains.validate("gains");
+    secondary.validate("secondary");
+    options.validate("");
   }
 
   const PlanarRobot<N>& robot() const noexcept { return robot_; }
@@ -295,11 +119,7 @@ class Controller {
   /// phid(q) = k_o Nbar H^-1 psi(q) (eq. 27 without its Jbar xdot term), dynamically consistent.
   /// Returns zeros where the decomposition does not exist.
   Vector desired_null_space_velocity(const Vector& q) noexcept {
-    robot_.compute(q, Vector::Zero(), data_);
-    if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
-    ControlCommand<N> scratch;
-    null_space_references(scratch, false);
-    return scratch.null_space_velocity;
+    return nsforce::desired_null_space_velocity(robot_, secondary_, q, data_, consistent_, terms_);
   }
 
   /// phidd = d/dt phid(q(t)) = (d phid / dq) qd, exact.
@@ -456,29 +276,12 @@ class Controller {
     return relative * relative;
   }
 
-  /// Fills phid and (optionally) phidd of `out` from data_ and consistent_.
-  /// phidd = k_o [ Nbar_dot y - H_n^+ (Hdot y) + H_n^+ psi_dot ],  y = H^-1 psi.
+  /// Fills phid and (optionally) phidd of `out` from data_ and consistent_
+  /// (null_space_reference(), with the fade of secondary_fade()).
   void null_space_references(ControlCommand<N>& out, bool with_rate,
                              double gram_onset = 0.0) noexcept {
-    const bool active = secondary_.step != 0.0 &&
-                        (secondary_.torque_weight != 0.0 || secondary_.manipulability_weight != 0.0);
-    if (!active || !secondary_task_terms(data_, secondary_.force, secondary_, with_rate, terms_,
-                                         gram_onset)) {
-      out.null_space_velocity.setZero();
-      out.null_space_acceleration.setZero();
-      return;
-    }
-    const Matrix& projected_inverse = consistent_.null_space_inertia_inverse();  // Nbar H^-1
-    const double k_o = secondary_.step * secondary_fade();
-    out.null_space_velocity.noalias() = k_o * (projected_inverse * terms_.gradient);
-    if (!with_rate) return;
-    const Vector weighted = consistent_.mass_inverse() * terms_.gradient;  // y = H^-1 psi
-    Vector rate = terms_.gradient_rate;
-    rate.noalias() -= consistent_.mass_dot() * weighted;
-    Vector acceleration;
-    acceleration.noalias() = consistent_.nbar_dot() * weighted;
-    acceleration.noalias() += projected_inverse * rate;
-    out.null_space_acceleration = k_o * acceleration;
+    null_space_reference(data_, consistent_, secondary_, secondary_fade(), with_rate, gram_onset,
+                         terms_, out.null_space_velocity, out.null_space_acceleration);
   }
 
  private:

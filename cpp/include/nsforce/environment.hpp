@@ -10,6 +10,7 @@
 
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/types.hpp"
+#include "nsforce/validation.hpp"
 
 namespace nsforce {
 
@@ -22,16 +23,17 @@ struct Wall {
   double friction = 0.0;      ///< mu (dimensionless)
   double v_eps = 1e-3;        ///< m/s, smoothing of the friction sign
 
-  void validate() const {
-    detail::require(std::isfinite(y), "wall.y", -1, "finite", y);
-    detail::require(std::isfinite(stiffness) && stiffness >= 0.0, "wall.stiffness", -1,
-                    "finite and non-negative", stiffness);
-    detail::require(std::isfinite(damping) && damping >= 0.0, "wall.damping", -1,
-                    "finite and non-negative", damping);
-    detail::require(std::isfinite(friction) && friction >= 0.0, "wall.friction", -1,
-                    "finite and non-negative", friction);
-    detail::require(std::isfinite(v_eps) && v_eps > 0.0, "wall.v_eps", -1, "positive and finite",
-                    v_eps);
+  /// Throws std::invalid_argument naming the field (`<name>.stiffness`) and the value.
+  void validate(const std::string& name = "wall") const {
+    detail::require(std::isfinite(y), detail::field_name(name, "y"), -1, "finite", y);
+    detail::require(detail::is_non_negative_finite(stiffness), detail::field_name(name, "stiffness"),
+                    -1, "finite and non-negative", stiffness);
+    detail::require(detail::is_non_negative_finite(damping), detail::field_name(name, "damping"),
+                    -1, "finite and non-negative", damping);
+    detail::require(detail::is_non_negative_finite(friction), detail::field_name(name, "friction"),
+                    -1, "finite and non-negative", friction);
+    detail::require(detail::is_positive_finite(v_eps), detail::field_name(name, "v_eps"), -1,
+                    "positive and finite", v_eps);
   }
 };
 
@@ -44,18 +46,16 @@ struct Obstacle {
   double stiffness = 2e4;                   ///< N/m
   double damping = 20.0;                    ///< N s/m
 
-  void validate(int index) const {
-    for (int k = 0; k < 2; ++k) {
-      detail::require(std::isfinite(center(k)), "obstacles[" + std::to_string(index) + "].center",
-                      k, "finite", center(k));
-    }
-    const std::string name = "obstacles[" + std::to_string(index) + "].";
-    detail::require(std::isfinite(radius) && radius > 0.0, name + "radius", -1,
+  /// Throws std::invalid_argument naming the field (`<name>.radius`, `<name>.center[1]`) and the
+  /// value. The Environment validates bar i as `obstacles[i]`.
+  void validate(const std::string& name = "obstacle") const {
+    detail::require_each(center, detail::is_finite, detail::field_name(name, "center"), "finite");
+    detail::require(detail::is_positive_finite(radius), detail::field_name(name, "radius"), -1,
                     "positive and finite", radius);
-    detail::require(std::isfinite(stiffness) && stiffness >= 0.0, name + "stiffness", -1,
-                    "finite and non-negative", stiffness);
-    detail::require(std::isfinite(damping) && damping >= 0.0, name + "damping", -1,
-                    "finite and non-negative", damping);
+    detail::require(detail::is_non_negative_finite(stiffness), detail::field_name(name, "stiffness"),
+                    -1, "finite and non-negative", stiffness);
+    detail::require(detail::is_non_negative_finite(damping), detail::field_name(name, "damping"),
+                    -1, "finite and non-negative", damping);
   }
 };
 
@@ -81,8 +81,10 @@ class Environment {
   Environment() = default;
   Environment(bool has_wall, const Wall& wall, std::vector<Obstacle> obstacles)
       : has_wall_(has_wall), wall_(wall), obstacles_(std::move(obstacles)) {
-    if (has_wall_) wall_.validate();
-    for (std::size_t i = 0; i < obstacles_.size(); ++i) obstacles_[i].validate(static_cast<int>(i));
+    if (has_wall_) wall_.validate("wall");
+    for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+      obstacles_[i].validate("obstacles[" + std::to_string(i) + "]");
+    }
   }
 
   bool has_wall() const noexcept { return has_wall_; }

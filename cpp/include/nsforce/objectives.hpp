@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "nsforce/decomposition.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/types.hpp"
+#include "nsforce/validation.hpp"
 
 namespace nsforce {
 
@@ -23,17 +25,17 @@ struct SecondaryTask {
   /// function of q alone ("brought to the optimal pose before contact").
   Vector2 force = Vector2(0.0, 10.0);
 
-  /// Throws std::invalid_argument naming the field unless every value is finite and >= 0.
-  void validate() const {
-    detail::require(std::isfinite(torque_weight) && torque_weight >= 0.0, "secondary.w_tau", -1,
-                    "finite and non-negative", torque_weight);
-    detail::require(std::isfinite(manipulability_weight) && manipulability_weight >= 0.0,
-                    "secondary.w_man", -1, "finite and non-negative", manipulability_weight);
-    detail::require(std::isfinite(step) && step >= 0.0, "secondary.k_o", -1,
+  /// Throws std::invalid_argument naming the field (`<name>.w_man`, `<name>.force[1]`) and the
+  /// value unless the weights and the step are finite and >= 0 and the force is finite.
+  void validate(const std::string& name = "secondary") const {
+    detail::require(detail::is_non_negative_finite(torque_weight), detail::field_name(name, "w_tau"),
+                    -1, "finite and non-negative", torque_weight);
+    detail::require(detail::is_non_negative_finite(manipulability_weight),
+                    detail::field_name(name, "w_man"), -1, "finite and non-negative",
+                    manipulability_weight);
+    detail::require(detail::is_non_negative_finite(step), detail::field_name(name, "k_o"), -1,
                     "finite and non-negative", step);
-    for (int k = 0; k < 2; ++k) {
-      detail::require(std::isfinite(force(k)), "secondary.force", k, "finite", force(k));
-    }
+    detail::require_each(force, detail::is_finite, detail::field_name(name, "force"), "finite");
   }
 };
 

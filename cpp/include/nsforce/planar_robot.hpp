@@ -6,35 +6,15 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
 #include "nsforce/cholesky.hpp"
 #include "nsforce/types.hpp"
+#include "nsforce/validation.hpp"
 
 namespace nsforce {
-
-namespace detail {
-
-/// Builds the message "<field>[<index>] must be <what>, got <value>" (construction only, never per step).
-inline std::string field_message(const std::string& field, int index, const std::string& what,
-                                 double value) {
-  std::ostringstream text;
-  text.precision(17);
-  text << field;
-  if (index >= 0) text << '[' << index << ']';
-  text << " must be " << what << ", got " << value;
-  return text.str();
-}
-
-inline void require(bool condition, const std::string& field, int index, const std::string& what,
-                    double value) {
-  if (!condition) throw std::invalid_argument(field_message(field, index, what, value));
-}
-
-}  // namespace detail
 
 /// Per-state workspace of a PlanarRobot: every kinematic and dynamic quantity at one (q, qd).
 /// Filled by PlanarRobot::compute(); reused every step, never reallocated.

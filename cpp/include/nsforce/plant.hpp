@@ -10,8 +10,12 @@
 #include "nsforce/environment.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/types.hpp"
+#include "nsforce/validation.hpp"
 
 namespace nsforce {
+
+/// The default plant step (s): 10 RK4 steps per 1 ms control period.
+inline constexpr double kDefaultPlantStep = 1e-4;
 
 /// `H(q) qdd + C(q, qd) qd + g(q) = tau + tau_E(q, qd)`, integrated by classic fourth-order
 /// Runge-Kutta at a fixed step `dt` (s) with `tau` held over the step and the contacts evaluated in

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 
 namespace nsforce {
@@ -43,6 +44,22 @@ constexpr Status& operator|=(Status& a, Status b) noexcept { return a = a | b; }
 constexpr bool has(Status status, Status flag) noexcept {
   return (static_cast<std::uint32_t>(status) & static_cast<std::uint32_t>(flag)) != 0U;
 }
+
+/// One entry of status_flags: the flag's name (as in Status) and its value.
+struct StatusFlag {
+  const char* name;
+  Status value;
+};
+
+/// Every Status value with its name, `ok` first, in increasing order: the one list the bindings
+/// expose (Python: `nsforce._core.STATUS_FLAGS`, from which `nsforce.Status` is built).
+inline constexpr std::array<StatusFlag, 5> status_flags = {{
+    {"ok", Status::ok},
+    {"invalid_input", Status::invalid_input},
+    {"near_singular", Status::near_singular},
+    {"saturated", Status::saturated},
+    {"factorization_failed", Status::factorization_failed},
+}};
 
 /// Choice of generalized inverse used for the task / null-space split.
 enum class InverseType : std::uint8_t {

@@ -1,0 +1,218 @@
+// nsforce: the controller's configuration: gains (eq. 16, 17), null-space law, safe mode, input
+// and output limits, each with its validate().
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "nsforce/types.hpp"
+#include "nsforce/validation.hpp"
+
+namespace nsforce {
+
+/// Task-space gains of eq. (16) and the null-space damping kn of eq. (17). The task gains are
+/// 2 x 2 (task-space, m x m), not n x n as the paper prints them
+/// (docs/method.md#corrections-to-the-paper, item 2). `Kp`, `Kf` symmetric positive semi-definite,
+/// `Kv` symmetric positive definite, `kn >= 0`. Units: Kp 1/s^2, Kv 1/s, Kf m/(N s^2), kn 1/s.
+struct ControllerGains {
+  Matrix2 kp = (Matrix2() << 2500.0, 0.0, 0.0, 0.0).finished();
+  Matrix2 kv = (Matrix2() << 100.0, 0.0, 0.0, 120.0).finished();
+  Matrix2 kf = (Matrix2() << 0.0, 0.0, 0.0, 1.0).finished();
+  double kn = 5.0;
+
+  /// Throws std::invalid_argument naming the gain and showing its value and why it is refused:
+  /// `gains.kp must be symmetric positive semi-definite, got [[1, 0], [0, -1]] (eigenvalues -1, 1)`.
+  inline void validate(const std::string& name = "gains") const;
+};
+
+namespace detail {
+
+inline bool symmetric_2x2(const Matrix2& m) noexcept {
+  return std::abs(m(0, 1) - m(1, 0)) <= 1e-12 * (1.0 + m.cwiseAbs().maxCoeff());
+}
+// Both tests work on m / max|m_ij|, so they are scale-free: neither the determinant's round-off
+// (about 1e-16 max^2 for a rank-one gain k v v^T along a tilted direction) nor its underflow or
+// overflow (1e-300 I, 1e300 I) decides.
+inline bool positive_semidefinite_2x2(const Matrix2& m) noexcept {
+  const double scale = m.cwiseAbs().maxCoeff();
+  if (scale == 0.0) return true;
+  const Matrix2 unit = m / scale;
+  const double tolerance = 1e-12 * (1.0 + scale) / scale;
+  // The diagonal is given, not computed: a negative entry is the user's, refused exactly.
+  return unit(0, 0) >= 0.0 && unit(1, 1) >= 0.0 &&
+         unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) >= -tolerance;
+}
+inline bool positive_definite_2x2(const Matrix2& m) noexcept {
+  const double scale = m.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return false;
+  const Matrix2 unit = m / scale;
+  return unit(0, 0) > 0.0 && unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) > 0.0;
+}
+
+/// Why gains are refused: `message` is the whole message under the default name (a static
+/// string: no allocation; nullptr when the gains are valid), `field` and `what` its parts, and
+/// `matrix` the refused gain matrix (nullptr when it is kn).
+struct GainsProblem {
+  const char* message = nullptr;
+  const char* field = nullptr;
+  const char* what = nullptr;
+  const Matrix2* matrix = nullptr;
+};
+
+inline GainsProblem find_gains_problem(const ControllerGains& gains) noexcept {
+  if (!gains.kp.allFinite()) return {"gains.kp must be finite", "kp", "finite", &gains.kp};
+  if (!gains.kv.allFinite()) return {"gains.kv must be finite", "kv", "finite", &gains.kv};
+  if (!gains.kf.allFinite()) return {"gains.kf must be finite", "kf", "finite", &gains.kf};
+  if (!symmetric_2x2(gains.kp) || !positive_semidefinite_2x2(gains.kp)) {
+    return {"gains.kp must be symmetric positive semi-definite", "kp",
+            "symmetric positive semi-definite", &gains.kp};
+  }
+  if (!symmetric_2x2(gains.kv) || !positive_definite_2x2(gains.kv)) {
+    return {"gains.kv must be symmetric positive definite", "kv", "symmetric positive definite",
+            &gains.kv};
+  }
+  if (!symmetric_2x2(gains.kf) || !positive_semidefinite_2x2(gains.kf)) {
+    return {"gains.kf must be symmetric positive semi-definite", "kf",
+            "symmetric positive semi-definite", &gains.kf};
+  }
+  if (!std::isfinite(gains.kn) || gains.kn < 0.0) {
+    return {"gains.kn must be finite and >= 0", "kn", "finite and >= 0", nullptr};
+  }
+  return {};
+}
+
+/// Why gains are refused, or nullptr when they are valid (no allocation: static strings).
+inline const char* gains_problem(const ControllerGains& gains) noexcept {
+  return find_gains_problem(gains).message;
+}
+
+/// The whole message of a refused gain under `name`: the problem, the refused value
+/// (`[[a, b], [c, d]]` for a matrix, `x` for kn) and, for a finite matrix, why:
+/// `(not symmetric: b != c)` or `(eigenvalues l1, l2)` (ascending). Construction only (allocates).
+inline std::string gains_message(const ControllerGains& gains, const GainsProblem& problem,
+                                 const std::string& name = "gains") {
+  std::string text = field_name(name, problem.field) + " must be " + problem.what + ", got ";
+  if (problem.matrix == nullptr) return text + format_number(gains.kn);
+  const Matrix2& m = *problem.matrix;
+  text += format_matrix(m);
+  if (!m.allFinite()) return text;
+  if (!symmetric_2x2(m)) {
+    return text + " (not symmetric: " + format_number(m(0, 1)) + " != " + format_number(m(1, 0)) +
+           ")";
+  }
+  // Eigenvalues of the symmetric matrix from its lower triangle, mean -/+ radius.
+  const double mean = 0.5 * (m(0, 0) + m(1, 1));
+  const double radius = std::hypot(0.5 * (m(0, 0) - m(1, 1)), m(1, 0));
+  return text + " (eigenvalues " + format_number(mean - radius) + ", " +
+         format_number(mean + radius) + ")";
+}
+
+}  // namespace detail
+
+inline void ControllerGains::validate(const std::string& name) const {
+  if (const detail::GainsProblem problem = detail::find_gains_problem(*this); problem.message) {
+    throw std::invalid_argument(detail::gains_message(*this, problem, name));
+  }
+}
+
+/// Null-space law: the paper's velocity controller (eq. 17), a joint-posture PD projected with
+/// Nbar^T (what most peer libraries do), or none (phi = 0).
+enum class NullSpaceLaw : std::uint8_t { velocity = 0, posture = 1, none = 2 };
+
+/// What the step returns when it cannot compute the control law (invalid input, failed
+/// factorisation): zero torque; damping `-d dq_last` from the last valid velocity (zero before any
+/// valid cycle); or the last valid torque for at most `hold_cycles` cycles, then damping.
+enum class SafeMode : std::uint8_t { zero = 0, damping = 1, hold = 2 };
+
+/// Magnitudes beyond which an input counts as invalid (documented per field; all > 0).
+struct InputLimits {
+  double joint_angle = 1e3;     ///< |q_i| (rad)
+  double joint_velocity = 1e3;  ///< |dq_i| (rad/s)
+  double position = 1e3;        ///< |x_d| components (m)
+  double velocity = 1e3;        ///< |xd_d| components (m/s)
+  double acceleration = 1e6;    ///< |xdd_d| components (m/s^2)
+  double force = 1e6;           ///< |F_d|, |F_E| components (N)
+
+  /// Throws std::invalid_argument naming the field unless every limit is positive (inf allowed).
+  void validate(const std::string& name = "input_limits") const {
+    const auto positive = [&name](double value, const char* field) {
+      detail::require(value > 0.0, detail::field_name(name, field), -1, "positive", value);
+    };
+    positive(joint_angle, "joint_angle");
+    positive(joint_velocity, "joint_velocity");
+    positive(position, "position");
+    positive(velocity, "velocity");
+    positive(acceleration, "acceleration");
+    positive(force, "force");
+  }
+};
+
+/// Configuration that is not a gain: variants, rate, posture law, singularity handling, safe mode,
+/// input limits and output limits.
+template <int N>
+struct ControllerOptions {
+  InverseType inverse = InverseType::dynamically_consistent;
+  NullSpaceLaw null_space_law = NullSpaceLaw::velocity;
+  double control_period = 1e-3;  ///< s (used by the torque-rate limit)
+  /// Posture law: tau_0 = posture_stiffness (posture - q) - posture_damping dq, projected by Nbar^T.
+  VectorN<N> posture = VectorN<N>::Zero();
+  double posture_stiffness = 20.0;  ///< N m / rad
+  double posture_damping = 2.0;     ///< N m s / rad
+  /// Status::near_singular is raised when sigma_min / sigma_max of J H^-1 J^T falls below this.
+  double singularity_warning = 5e-2;
+  /// Below this ratio the eigenvalues of J H^-1 J^T are clamped before inversion (0: never). Must
+  /// not exceed singularity_warning, so the warning comes before the regularisation.
+  double regularization_onset = 3e-2;
+  SafeMode safe_mode = SafeMode::zero;
+  double safe_damping = 1.0;  ///< d of the damping safe torque (N m s / rad)
+  int hold_cycles = 10;       ///< cycles the hold mode keeps the last valid torque
+  InputLimits input_limits{};
+  /// Per-joint |tau_i| limit (N m); +inf = off.
+  VectorN<N> torque_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
+  /// Per-joint |tau_i - tau_prev_i| / control_period limit (N m / s); +inf = off.
+  VectorN<N> torque_rate_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
+
+  /// Throws std::invalid_argument naming the field (bare names by default: `posture_stiffness`,
+  /// `torque_limit[2]`, `input_limits.force`) and the value.
+  void validate(const std::string& name = "") const {
+    const auto field = [&name](const char* field_name) {
+      return detail::field_name(name, field_name);
+    };
+    // Enumerators set by a cast (from a configuration integer, or pybind11 enums, which accept
+    // any integer) must name a case: an unknown one would silently match no branch of the step.
+    detail::require(static_cast<int>(inverse) <= 1, field("inverse"), -1,
+                    "dynamically_consistent (0) or moore_penrose (1)", static_cast<int>(inverse));
+    detail::require(static_cast<int>(null_space_law) <= 2, field("null_space_law"), -1,
+                    "velocity (0), posture (1) or none (2)", static_cast<int>(null_space_law));
+    detail::require(static_cast<int>(safe_mode) <= 2, field("safe_mode"), -1,
+                    "zero (0), damping (1) or hold (2)", static_cast<int>(safe_mode));
+    detail::require(detail::is_positive_finite(control_period), field("control_period"), -1,
+                    "positive and finite", control_period);
+    detail::require_each(posture, detail::is_finite, field("posture"), "finite");
+    const auto positive = [](double value) { return value > 0.0; };
+    detail::require_each(torque_limit, positive, field("torque_limit"), "positive (inf = off)");
+    detail::require_each(torque_rate_limit, positive, field("torque_rate_limit"),
+                         "positive (inf = off)");
+    detail::require(detail::is_non_negative_finite(posture_stiffness), field("posture_stiffness"),
+                    -1, "finite and non-negative", posture_stiffness);
+    detail::require(detail::is_non_negative_finite(posture_damping), field("posture_damping"), -1,
+                    "finite and non-negative", posture_damping);
+    detail::require(std::isfinite(singularity_warning) && singularity_warning >= 0.0 &&
+                        singularity_warning < 1.0,
+                    field("singularity_warning"), -1, "in [0, 1)", singularity_warning);
+    detail::require(std::isfinite(regularization_onset) && regularization_onset >= 0.0 &&
+                        regularization_onset <= singularity_warning,
+                    field("regularization_onset"), -1, "in [0, singularity_warning]",
+                    regularization_onset);
+    detail::require(detail::is_non_negative_finite(safe_damping), field("safe_damping"), -1,
+                    "finite and non-negative", safe_damping);
+    detail::require(hold_cycles >= 0, field("hold_cycles"), -1, "non-negative", hold_cycles);
+    input_limits.validate(field("input_limits"));
+  }
+};
+
+}  // namespace nsforce
