@@ -7,6 +7,9 @@ its own dynamics. The numeric core is header-only C++17 (Eigen), bound as ``nsfo
 
 from __future__ import annotations
 
+import warnings
+from typing import Any
+
 from nsforce._core import __version__
 from nsforce.control import (
     ControlCommand,
@@ -20,7 +23,7 @@ from nsforce.control import (
 )
 from nsforce.decomposition import Decomposition, decompose
 from nsforce.environment import Environment, Obstacle, Wall
-from nsforce.path import Path
+from nsforce.path import TaskPath
 from nsforce.plant import Contacts, Plant
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios import (
@@ -52,7 +55,6 @@ __all__ = [
     "InitialPoseError",
     "InitialPoseSettings",
     "Obstacle",
-    "Path",
     "PlanarRobot",
     "Plant",
     "Scenario",
@@ -62,6 +64,7 @@ __all__ = [
     "StiffContactWarning",
     "Sweep",
     "SweepAxis",
+    "TaskPath",
     "TaskReference",
     "Wall",
     "__version__",
@@ -78,3 +81,15 @@ __all__ = [
     "simulate_batch_metrics",
     "torque_cost_gradient",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    """``nsforce.Path``: the deprecated name of :class:`TaskPath` (kept for one release)."""
+    if name == "Path":
+        warnings.warn(
+            "nsforce.Path is deprecated; use nsforce.TaskPath (the same class)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return TaskPath
+    raise AttributeError(f"module 'nsforce' has no attribute {name!r}")

@@ -1,6 +1,8 @@
-"""Argument checks shared by the Python layer: every error names the parameter and the value.
+"""Argument conversion shared by the Python layer: types, shapes and dtypes only.
 
-What the boundary accepts (one rule for every entry point, the bindings' slow path included):
+Values (ranges, finiteness of configuration fields, tolerances) are checked once, in C++, by the
+``validate`` of each configuration struct; this module never re-implements such a check. What
+the boundary accepts (one rule for every entry point, the bindings' slow path included):
 
 - arrays: anything numpy turns into a real integer or floating-point array of the exact shape
   (lists, tuples, any memory layout, strided or negative-stride views, Fortran order, other byte
@@ -8,7 +10,8 @@ What the boundary accepts (one rule for every entry point, the bindings' slow pa
   the same results as that copy. Refused with ``TypeError``: strings, ``None``, objects, complex
   and boolean arrays (a boolean array is almost always a mask passed by mistake, and ``True`` is
   no angle). Refused with ``ValueError``: any other shape (no broadcasting: a scalar is not a
-  vector, a ``(1, n)`` matrix is not an ``(n,)`` vector).
+  vector, a ``(1, n)`` matrix is not an ``(n,)`` vector). The conversion itself is the
+  extension's ``_core.as_array``, the same code the bindings run on their slow path.
 - scalars: Python and numpy integers and floats, and 0-d arrays of them; ``bool`` is refused
   (``TypeError``) like boolean arrays.
 """
@@ -21,6 +24,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from nsforce import _core
 
 FloatArray = NDArray[np.float64]
 
@@ -50,57 +55,45 @@ def as_array(
     *,
     finite: bool = True,
 ) -> FloatArray:
-    """Convert ``value`` to a C-contiguous float64 array of ``shape``.
+    """Convert ``value`` to a C-contiguous float64 array of ``shape`` (``_core.as_array``).
 
     Raises ``TypeError`` for values that are not real numeric arrays (strings, objects, complex
     numbers, booleans) and ``ValueError`` for a wrong or ragged shape or, with ``finite``, a
     non-finite entry; each message names ``name``.
     """
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name} must be a numeric array of shape {tuple(shape)}, got {value!r}")
-    try:
-        raw = np.asarray(value)
-    except ValueError as error:  # ragged nested sequences
-        raise ValueError(
-            f"{name} must be a numeric array of shape {tuple(shape)}, got {_describe(value)} "
-            f"({error})"
-        ) from error
-    if raw.dtype.kind not in "iuf":
-        raise TypeError(
-            f"{name} must be a real numeric array of shape {tuple(shape)}, got dtype {raw.dtype}"
-        )
-    if raw.shape != tuple(shape):
-        raise ValueError(
-            f"{name} must have shape {tuple(shape)}, got shape {raw.shape}: {_describe(value)}"
-        )
-    array = np.ascontiguousarray(raw, dtype=np.float64)
-    if finite and not np.all(np.isfinite(array)):
-        bad = np.flatnonzero(~np.isfinite(array))
-        raise ValueError(
-            f"{name} must be finite, got {_describe(value)} (non-finite at flat index "
-            f"{bad.tolist()})"
-        )
-    return array
+    return _core.as_array(name, value, tuple(shape), finite)
 
 
-def as_float(name: str, value: Any, *, minimum: float | None = None, strict: bool = False) -> float:
-    """Convert ``value`` to a finite float, optionally bounded below (``strict``: exclusive).
+def as_float(name: str, value: Any) -> float:
+    """Convert ``value`` to a float: a real number (not ``bool``), or a 0-d array of one.
 
-    Accepts Python and numpy integers and floats and 0-d arrays of them; refuses ``bool``.
+    A type conversion only; the value's range is the C++ ``validate``'s business.
     """
     if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
         value = value.item()
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number, got {value!r}")
-    number = float(value)
-    if not np.isfinite(number):
-        raise ValueError(f"{name} must be finite, got {number!r}")
-    if minimum is not None:
-        if strict and not number > minimum:
-            raise ValueError(f"{name} must be greater than {minimum}, got {number!r}")
-        if not strict and not number >= minimum:
-            raise ValueError(f"{name} must be at least {minimum}, got {number!r}")
-    return number
+    return float(value)
+
+
+def as_int(name: str, value: Any) -> int:
+    """Convert ``value`` to an int: a Python or numpy integer (not ``bool``)."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer, got {value!r}")
+    return int(value)
+
+
+def validated(core_type: Any, name: str, fields: dict[str, Any]) -> Any:
+    """A default-constructed ``core_type`` with ``fields`` set, checked by its C++ ``validate``.
+
+    The one construction idiom of every configuration struct: the C++ ``validate(name)`` raises
+    ``ValueError`` naming the field (``name.field[i]``) and the value.
+    """
+    core = core_type()
+    for key, value in fields.items():
+        setattr(core, key, value)
+    core.validate(name)
+    return core
 
 
 def vector_length(name: str, value: ArrayLike) -> int:

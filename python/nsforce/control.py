@@ -10,13 +10,30 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nsforce import _core
-from nsforce._validation import FloatArray, as_array, as_float
+from nsforce._validation import FloatArray, as_array, as_float, as_int, validated
 from nsforce.decomposition import INVERSES, check_inverse
 from nsforce.robot import PlanarRobot
 from nsforce.status import Status
 
 NullSpaceLawName = Literal["velocity", "posture", "none"]
-NULL_SPACE_LAWS: tuple[str, ...] = ("velocity", "posture", "none")
+NULL_SPACE_LAWS: tuple[str, ...] = tuple(_core.NullSpaceLaw.__members__)  # the C++ enum's names
+SafeModeName = Literal["zero", "damping", "hold"]
+SAFE_MODES: tuple[str, ...] = tuple(_core.SafeMode.__members__)
+INPUT_LIMIT_FIELDS: tuple[str, ...] = (
+    "joint_angle",
+    "joint_velocity",
+    "position",
+    "velocity",
+    "acceleration",
+    "force",
+)
+
+# The defaults, read once from the extension (one place per value: the C++ structs).
+_GAINS = _core.ControllerGains()
+_SECONDARY = _core.SecondaryTask()
+_REFERENCE = _core.TaskReference()
+_OPTIONS = _core.ControllerOptions4()  # the defaults do not depend on the number of joints
+_LIMITS = _core.InputLimits()
 
 
 def _is_scalar(value: Any) -> bool:
@@ -34,72 +51,53 @@ def _gain_matrix(name: str, value: ArrayLike) -> FloatArray:
     if shape == ():
         return as_float(name, value) * np.eye(2)
     if shape == (2,):
-        return np.diag(as_array(name, value, (2,)))
-    return as_array(name, value, (2, 2))
-
-
-def _symmetric_2x2(matrix: FloatArray) -> bool:
-    # The tolerance of C++ detail::symmetric_2x2 (used here for the message only).
-    return abs(matrix[0, 1] - matrix[1, 0]) <= 1e-12 * (1.0 + np.abs(matrix).max())
-
-
-def _check_gains(kp: FloatArray, kv: FloatArray, kf: FloatArray, kn: float) -> None:
-    """Refuse exactly the gains C++ refuses (``detail::gains_problem``), naming the value.
-
-    One criterion for both layers: gains built here are never refused by the C++ ``Controller``
-    or by ``Controller.set_gains``.
-    """
-    problem = _core.gains_problem(_core.ControllerGains(kp, kv, kf, kn))
-    if problem is None:
-        return
-    field_name = str(problem).split(" ", 1)[0]  # "gains.kp"
-    values = {"gains.kp": kp, "gains.kv": kv, "gains.kf": kf}
-    if field_name not in values:
-        raise ValueError(f"{problem}, got {kn!r}")
-    matrix = values[field_name]
-    if not _symmetric_2x2(matrix):
-        detail = f"not symmetric: {matrix[0, 1]!r} != {matrix[1, 0]!r}"
-    else:
-        detail = f"eigenvalues {np.linalg.eigvalsh(matrix).tolist()}"
-    raise ValueError(f"{problem}, got {matrix.tolist()} ({detail})")
+        return np.diag(as_array(name, value, (2,), finite=False))
+    return as_array(name, value, (2, 2), finite=False)
 
 
 @dataclass(frozen=True)
 class ControllerGains:
     """Task-space gains of eq. (16) and the null-space damping of eq. (17).
 
+    The values are checked by the C++ ``ControllerGains::validate`` (``ValueError`` naming
+    ``gains.<field>``, with the matrix and why it is refused). Defaults: the C++ struct's
+    (``docs/method.md#defaults``).
+
     Parameters
     ----------
     kp : array_like, (2, 2) or (2,) or scalar
-        Position gain ``Kp`` (1/s^2), symmetric positive semi-definite. Default ``diag(2500, 0)``:
-        position control along the wall only.
+        Position gain ``Kp`` (1/s^2), symmetric positive semi-definite. Default: position control
+        along the wall only.
     kv : array_like
-        Velocity gain ``Kv`` (1/s), symmetric positive definite. Default ``diag(100, 120)``.
+        Velocity gain ``Kv`` (1/s), symmetric positive definite.
     kf : array_like
-        Force gain ``Kf`` (m / (N s^2)), symmetric positive semi-definite. Default ``diag(0, 1)``:
-        force control normal to the wall.
+        Force gain ``Kf`` (m / (N s^2)), symmetric positive semi-definite. Default: force control
+        normal to the wall.
     kn : float
         Null-space damping ``kn >= 0`` (1/s). Low values make the arm yield to obstacles.
     """
 
-    kp: Any = field(default_factory=lambda: np.diag([2500.0, 0.0]))
-    kv: Any = field(default_factory=lambda: np.diag([100.0, 120.0]))
-    kf: Any = field(default_factory=lambda: np.diag([0.0, 1.0]))
-    kn: float = 5.0
+    kp: Any = field(default_factory=lambda: np.array(_GAINS.kp))
+    kv: Any = field(default_factory=lambda: np.array(_GAINS.kv))
+    kf: Any = field(default_factory=lambda: np.array(_GAINS.kf))
+    kn: float = _GAINS.kn
+    _core: Any = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        kp = _gain_matrix("gains.kp", self.kp)
-        kv = _gain_matrix("gains.kv", self.kv)
-        kf = _gain_matrix("gains.kf", self.kf)
-        kn = as_float("gains.kn", self.kn, minimum=0.0)
-        _check_gains(kp, kv, kf, kn)
-        for name, matrix in (("kp", kp), ("kv", kv), ("kf", kf)):
-            matrix.setflags(write=False)
-            object.__setattr__(self, name, matrix)
-        object.__setattr__(self, "kn", kn)
+        values: dict[str, Any] = {
+            name: _gain_matrix(f"gains.{name}", getattr(self, name)) for name in ("kp", "kv", "kf")
+        }
+        values["kn"] = as_float("gains.kn", self.kn)
+        core = validated(_core.ControllerGains, "gains", values)
+        for name in ("kp", "kv", "kf"):
+            values[name].setflags(write=False)
+            object.__setattr__(self, name, values[name])
+        object.__setattr__(self, "kn", values["kn"])
+        object.__setattr__(self, "_core", core)
 
     def _to_core(self) -> Any:
-        return _core.ControllerGains(self.kp, self.kv, self.kf, self.kn)
+        """The validated C++ gains (built once)."""
+        return self._core
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, ControllerGains):
@@ -116,6 +114,9 @@ class ControllerGains:
 class SecondaryTask:
     """Secondary task of paper section VI: ``psi = -w_tau grad p + w_man grad w``.
 
+    The values are checked by the C++ ``SecondaryTask::validate`` (``ValueError`` naming
+    ``secondary.<field>``).
+
     Parameters
     ----------
     w_tau : float
@@ -128,22 +129,26 @@ class SecondaryTask:
         The TCP force of the torque cost (N); the scenario sets it to ``F_d``.
     """
 
-    w_tau: float = 1.0
-    w_man: float = 1000.0
-    k_o: float = 0.002
-    force: Any = (0.0, 10.0)
+    w_tau: float = _SECONDARY.w_tau
+    w_man: float = _SECONDARY.w_man
+    k_o: float = _SECONDARY.k_o
+    force: Any = tuple(_SECONDARY.force)
+    _core: Any = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
+        values: dict[str, Any] = {}
         for name in ("w_tau", "w_man", "k_o"):
-            object.__setattr__(
-                self, name, as_float(f"secondary.{name}", getattr(self, name), minimum=0.0)
-            )
-        force = as_array("secondary.force", self.force, (2,))
+            values[name] = as_float(f"secondary.{name}", getattr(self, name))
+            object.__setattr__(self, name, values[name])
+        force = as_array("secondary.force", self.force, (2,), finite=False)
         force.setflags(write=False)
         object.__setattr__(self, "force", force)
+        values["force"] = force
+        object.__setattr__(self, "_core", validated(_core.SecondaryTask, "secondary", values))
 
     def _to_core(self) -> Any:
-        return _core.SecondaryTask(self.w_tau, self.w_man, self.k_o, self.force)
+        """The validated C++ secondary task (built once)."""
+        return self._core
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, SecondaryTask):
@@ -169,9 +174,9 @@ class TaskReference:
     def __init__(
         self,
         position: ArrayLike,
-        velocity: ArrayLike = (0.0, 0.0),
-        acceleration: ArrayLike = (0.0, 0.0),
-        force: ArrayLike = (0.0, 0.0),
+        velocity: ArrayLike = tuple(_REFERENCE.velocity),
+        acceleration: ArrayLike = tuple(_REFERENCE.acceleration),
+        force: ArrayLike = tuple(_REFERENCE.force),
     ) -> None:
         self._core = _core.TaskReference(
             as_array("position", position, (2,), finite=False),
@@ -219,7 +224,7 @@ class ControlCommand:
     task_acceleration : ndarray, shape (2,)
         ``xdd_c`` of eq. (16) (m/s^2).
     null_space_velocity, null_space_acceleration, null_space_error : ndarray, shape (n,)
-        ``phid``, ``phidd`` and ``en_dot = Nbar (phid - qd)``.
+        ``phid``, ``phidd`` and ``en_dot = Nbar (phid - dq)``.
     task_conditioning : float
         sigma_min / sigma_max of ``J H^-1 J^T``.
     manipulability : float
@@ -258,7 +263,7 @@ class ControlCommand:
 
     @property
     def null_space_error(self) -> FloatArray:
-        """``en_dot = Nbar (phid - qd)`` (rad/s), shape (n,)."""
+        """``en_dot = Nbar (phid - dq)`` (rad/s), shape (n,)."""
         return self._core.null_space_error
 
     @property
@@ -275,37 +280,78 @@ class ControlCommand:
         return f"ControlCommand(torque={self.torque.tolist()}, status={self.status!r})"
 
 
-SafeModeName = Literal["zero", "damping", "hold"]
-SAFE_MODES: tuple[str, ...] = ("zero", "damping", "hold")
-INPUT_LIMIT_FIELDS: tuple[str, ...] = (
-    "joint_angle",
-    "joint_velocity",
-    "position",
-    "velocity",
-    "acceleration",
-    "force",
-)
-
-
-def _limit_vector(name: str, value: ArrayLike | None, n: int) -> FloatArray:
-    """A per-joint limit from ``None`` (off), a positive number or an (n,) array (inf = off)."""
-    if value is None:
-        return np.full(n, np.inf)
+def _limit_vector(name: str, value: ArrayLike, n: int) -> FloatArray:
+    """A per-joint limit from a number (every joint) or an (n,) array; ``inf`` is off."""
     if _is_scalar(value):
         if isinstance(value, bool) or np.asarray(value).dtype.kind not in "iuf":
             raise TypeError(
                 f"{name} must be a positive number or an array of shape ({n},), got {value!r}"
             )
-        array = np.full(n, float(value))
-    else:
-        array = as_array(name, value, (n,), finite=False)
-    if np.any(np.isnan(array)) or np.any(array <= 0.0):
-        raise ValueError(f"{name} must be positive (inf = off), got {array.tolist()}")
-    return array
+        return np.full(n, float(value))
+    return as_array(name, value, (n,), finite=False)
+
+
+def controller_options(
+    n: int,
+    inverse: str = _OPTIONS.inverse.name,
+    null_space_law: NullSpaceLawName = _OPTIONS.null_space_law.name,  # type: ignore[assignment]
+    control_period: float = _OPTIONS.control_period,
+    *,
+    posture: ArrayLike | None = None,
+    posture_stiffness: float = _OPTIONS.posture_stiffness,
+    posture_damping: float = _OPTIONS.posture_damping,
+    singularity_warning: float = _OPTIONS.singularity_warning,
+    regularization_onset: float = _OPTIONS.regularization_onset,
+    safe_mode: SafeModeName = _OPTIONS.safe_mode.name,  # type: ignore[assignment]
+    safe_damping: float = _OPTIONS.safe_damping,
+    hold_cycles: int = _OPTIONS.hold_cycles,
+    input_limits: dict[str, float] | None = None,
+    torque_limit: ArrayLike | None = None,
+    torque_rate_limit: ArrayLike | None = None,
+) -> Any:
+    """The C++ ``ControllerOptions<n>`` of :class:`Controller`'s arguments (types and names only).
+
+    The values are checked when the C++ controller is built (``ControllerOptions::validate``).
+    """
+    check_inverse(inverse)
+    if null_space_law not in NULL_SPACE_LAWS:
+        raise ValueError(f"null_space_law must be one of {NULL_SPACE_LAWS}, got {null_space_law!r}")
+    if safe_mode not in SAFE_MODES:
+        raise ValueError(f"safe_mode must be one of {SAFE_MODES}, got {safe_mode!r}")
+    options = getattr(_core, f"ControllerOptions{n}")()
+    options.inverse = _core.InverseType.__members__[inverse]
+    options.null_space_law = _core.NullSpaceLaw.__members__[null_space_law]
+    options.control_period = as_float("control_period", control_period)
+    if posture is not None:
+        options.posture = as_array("posture", posture, (n,), finite=False)
+    options.posture_stiffness = as_float("posture_stiffness", posture_stiffness)
+    options.posture_damping = as_float("posture_damping", posture_damping)
+    options.singularity_warning = as_float("singularity_warning", singularity_warning)
+    options.regularization_onset = as_float("regularization_onset", regularization_onset)
+    options.safe_mode = _core.SafeMode.__members__[safe_mode]
+    options.safe_damping = as_float("safe_damping", safe_damping)
+    options.hold_cycles = as_int("hold_cycles", hold_cycles)
+    limits = _core.InputLimits()
+    for key, value in (input_limits or {}).items():
+        if key not in INPUT_LIMIT_FIELDS:
+            raise ValueError(
+                f"unknown input limit {key!r} (known: {', '.join(INPUT_LIMIT_FIELDS)})"
+            )
+        setattr(limits, key, as_float(f"input_limits.{key}", value))
+    options.input_limits = limits
+    if torque_limit is not None:
+        options.torque_limit = _limit_vector("torque_limit", torque_limit, n)
+    if torque_rate_limit is not None:
+        options.torque_rate_limit = _limit_vector("torque_rate_limit", torque_rate_limit, n)
+    return options
 
 
 class Controller:
-    """The paper's force / impedance controller (eq. 11, 16, 17; design section 2).
+    """The paper's force / impedance controller (eq. 11, 16, 17; ``docs/method.md#equations``).
+
+    Every value is checked once, by the C++ controller's constructor (``ValueError`` naming
+    ``gains.<field>``, ``secondary.<field>`` or the option, e.g. ``torque_limit[2]``); the
+    defaults are the C++ ``ControllerOptions``' (``docs/method.md#defaults``).
 
     Parameters
     ----------
@@ -340,9 +386,9 @@ class Controller:
     hold_cycles : int
         Cycles the ``"hold"`` mode keeps the last valid torque.
     input_limits : mapping, optional
-        Magnitudes beyond which an input is invalid: ``joint_angle`` (rad, default 1e3),
-        ``joint_velocity`` (rad/s, 1e3), ``position`` (m, 1e3), ``velocity`` (m/s, 1e3),
-        ``acceleration`` (m/s^2, 1e6), ``force`` (N, 1e6).
+        Magnitudes beyond which an input is invalid: ``joint_angle`` (rad), ``joint_velocity``
+        (rad/s), ``position`` (m), ``velocity`` (m/s), ``acceleration`` (m/s^2), ``force`` (N);
+        the keys not given keep the C++ ``InputLimits`` defaults.
     torque_limit, torque_rate_limit : float or array_like (n,), optional
         Per-joint ``|tau_i|`` (N m) and ``|tau_i - tau_prev_i| / control_period`` (N m/s) limits;
         ``None`` (default) is off. ``Status.SATURATED`` when active.
@@ -353,18 +399,18 @@ class Controller:
         robot: PlanarRobot,
         gains: ControllerGains | None = None,
         secondary: SecondaryTask | None = None,
-        inverse: str = "dynamically_consistent",
-        null_space_law: NullSpaceLawName = "velocity",
-        control_period: float = 1e-3,
+        inverse: str = _OPTIONS.inverse.name,
+        null_space_law: NullSpaceLawName = _OPTIONS.null_space_law.name,  # type: ignore[assignment]
+        control_period: float = _OPTIONS.control_period,
         *,
         posture: ArrayLike | None = None,
-        posture_stiffness: float = 20.0,
-        posture_damping: float = 2.0,
-        singularity_warning: float = 5e-2,
-        regularization_onset: float = 3e-2,
-        safe_mode: SafeModeName = "zero",
-        safe_damping: float = 1.0,
-        hold_cycles: int = 10,
+        posture_stiffness: float = _OPTIONS.posture_stiffness,
+        posture_damping: float = _OPTIONS.posture_damping,
+        singularity_warning: float = _OPTIONS.singularity_warning,
+        regularization_onset: float = _OPTIONS.regularization_onset,
+        safe_mode: SafeModeName = _OPTIONS.safe_mode.name,  # type: ignore[assignment]
+        safe_damping: float = _OPTIONS.safe_damping,
+        hold_cycles: int = _OPTIONS.hold_cycles,
         input_limits: dict[str, float] | None = None,
         torque_limit: ArrayLike | None = None,
         torque_rate_limit: ArrayLike | None = None,
@@ -377,40 +423,24 @@ class Controller:
             raise TypeError(f"gains must be a ControllerGains, got {type(gains).__name__}")
         if not isinstance(secondary, SecondaryTask):
             raise TypeError(f"secondary must be a SecondaryTask, got {type(secondary).__name__}")
-        check_inverse(inverse)
-        if null_space_law not in NULL_SPACE_LAWS:
-            raise ValueError(
-                f"null_space_law must be one of {NULL_SPACE_LAWS}, got {null_space_law!r}"
-            )
-        if safe_mode not in SAFE_MODES:
-            raise ValueError(f"safe_mode must be one of {SAFE_MODES}, got {safe_mode!r}")
-        if isinstance(hold_cycles, bool) or not isinstance(hold_cycles, (int, np.integer)):
-            raise TypeError(f"hold_cycles must be an integer, got {hold_cycles!r}")
         n = robot.dof
-        options = getattr(_core, f"ControllerOptions{n}")()
-        options.inverse = _core.InverseType.__members__[inverse]
-        options.null_space_law = _core.NullSpaceLaw.__members__[null_space_law]
-        options.control_period = as_float(
-            "control_period", control_period, minimum=0.0, strict=True
+        options = controller_options(
+            n,
+            inverse,
+            null_space_law,
+            control_period,
+            posture=posture,
+            posture_stiffness=posture_stiffness,
+            posture_damping=posture_damping,
+            singularity_warning=singularity_warning,
+            regularization_onset=regularization_onset,
+            safe_mode=safe_mode,
+            safe_damping=safe_damping,
+            hold_cycles=hold_cycles,
+            input_limits=input_limits,
+            torque_limit=torque_limit,
+            torque_rate_limit=torque_rate_limit,
         )
-        options.posture = np.zeros(n) if posture is None else as_array("posture", posture, (n,))
-        options.posture_stiffness = as_float("posture_stiffness", posture_stiffness, minimum=0.0)
-        options.posture_damping = as_float("posture_damping", posture_damping, minimum=0.0)
-        options.singularity_warning = as_float("singularity_warning", singularity_warning)
-        options.regularization_onset = as_float("regularization_onset", regularization_onset)
-        options.safe_mode = _core.SafeMode.__members__[safe_mode]
-        options.safe_damping = as_float("safe_damping", safe_damping, minimum=0.0)
-        options.hold_cycles = int(hold_cycles)
-        limits = _core.InputLimits()
-        for key, value in (input_limits or {}).items():
-            if key not in INPUT_LIMIT_FIELDS:
-                raise ValueError(
-                    f"unknown input limit {key!r} (known: {', '.join(INPUT_LIMIT_FIELDS)})"
-                )
-            setattr(limits, key, as_float(f"input_limits.{key}", value, minimum=0, strict=True))
-        options.input_limits = limits
-        options.torque_limit = _limit_vector("torque_limit", torque_limit, n)
-        options.torque_rate_limit = _limit_vector("torque_rate_limit", torque_rate_limit, n)
         self.robot = robot
         self.gains = gains
         self.secondary = secondary
@@ -420,7 +450,7 @@ class Controller:
         self.safe_mode = safe_mode
         self._n = n
         self._core = getattr(_core, f"Controller{n}")(
-            robot._core, gains._to_core(), secondary._to_core(), options
+            robot._core, gains._core, secondary._core, options
         )
 
     def step(
@@ -512,6 +542,7 @@ __all__ = [
     "ControllerGains",
     "SecondaryTask",
     "TaskReference",
+    "controller_options",
     "manipulability",
     "manipulability_gradient",
     "torque_cost_gradient",

@@ -13,7 +13,7 @@ from nsforce.robot import PlanarRobot
 from nsforce.status import Status
 
 InverseName = Literal["dynamically_consistent", "moore_penrose"]
-INVERSES: tuple[str, ...] = ("dynamically_consistent", "moore_penrose")
+INVERSES: tuple[str, ...] = tuple(_core.InverseType.__members__)  # the names of the C++ enum
 
 
 class Decomposition:

@@ -1,20 +1,25 @@
-"""The environment the controller does not know (wall, bars) and the RK4 plant."""
+"""The environment the controller does not know (wall, bars), validated in C++."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import InitVar, dataclass, field
 from typing import Any
 
 import numpy as np
 
 from nsforce import _core
-from nsforce._validation import as_array, as_float
+from nsforce._validation import as_array, as_float, validated
+
+_WALL = _core.Wall()  # the defaults, read once from the extension
+_OBSTACLE = _core.Obstacle()
 
 
 @dataclass(frozen=True)
 class Wall:
     """A wall occupying ``y > y_w``, touched at the TCP (penalty contact).
+
+    The values are checked by the C++ ``Wall::validate`` (``ValueError`` naming ``wall.<field>``).
 
     Parameters
     ----------
@@ -30,28 +35,31 @@ class Wall:
         Velocity scale of the smoothed friction sign (m/s), > 0.
     """
 
-    y: float = 0.65
-    stiffness: float = 1e4
-    damping: float = 20.0
-    friction: float = 0.0
-    v_eps: float = 1e-3
+    y: float = _WALL.y
+    stiffness: float = _WALL.stiffness
+    damping: float = _WALL.damping
+    friction: float = _WALL.friction
+    v_eps: float = _WALL.v_eps
+    _core: Any = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "y", as_float("wall.y", self.y))
-        object.__setattr__(self, "stiffness", as_float("wall.stiffness", self.stiffness, minimum=0))
-        object.__setattr__(self, "damping", as_float("wall.damping", self.damping, minimum=0))
-        object.__setattr__(self, "friction", as_float("wall.friction", self.friction, minimum=0))
-        object.__setattr__(
-            self, "v_eps", as_float("wall.v_eps", self.v_eps, minimum=0.0, strict=True)
-        )
+        values = {}
+        for name in ("y", "stiffness", "damping", "friction", "v_eps"):
+            values[name] = as_float(f"wall.{name}", getattr(self, name))
+            object.__setattr__(self, name, values[name])
+        object.__setattr__(self, "_core", validated(_core.Wall, "wall", values))
 
     def _to_core(self) -> Any:
-        return _core.Wall(self.y, self.stiffness, self.damping, self.friction, self.v_eps)
+        """The validated C++ wall (built once)."""
+        return self._core
 
 
 @dataclass(frozen=True)
 class Obstacle:
     """A circular bar that any link may touch (the controller never sees it).
+
+    The values are checked by the C++ ``Obstacle::validate`` (``ValueError`` naming
+    ``obstacle.<field>``; an :class:`Environment` names bar ``i`` ``obstacles[i]``).
 
     Parameters
     ----------
@@ -65,25 +73,19 @@ class Obstacle:
         Contact damping ``b_b >= 0`` (N s/m).
     """
 
-    center: Any = (-0.085, 0.085)
-    radius: float = 0.02
-    stiffness: float = 2e4
-    damping: float = 20.0
+    center: Any = tuple(_OBSTACLE.center)
+    radius: float = _OBSTACLE.radius
+    stiffness: float = _OBSTACLE.stiffness
+    damping: float = _OBSTACLE.damping
+    _name: InitVar[str] = "obstacle"  # how errors name it (a scenario file: "obstacles[i]")
+    _core: Any = field(init=False, repr=False, compare=False)
 
-    def __post_init__(self) -> None:
-        center = as_array("obstacle.center", self.center, (2,))
-        center.setflags(write=False)
-        object.__setattr__(self, "center", center)
-        object.__setattr__(
-            self, "radius", as_float("obstacle.radius", self.radius, minimum=0.0, strict=True)
-        )
-        object.__setattr__(
-            self, "stiffness", as_float("obstacle.stiffness", self.stiffness, minimum=0.0)
-        )
-        object.__setattr__(self, "damping", as_float("obstacle.damping", self.damping, minimum=0))
+    def __post_init__(self, _name: str) -> None:
+        object.__setattr__(self, "_core", _obstacle_core(self, _name))
 
     def _to_core(self) -> Any:
-        return _core.Obstacle(self.center, self.radius, self.stiffness, self.damping)
+        """The validated C++ bar (built once)."""
+        return self._core
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Obstacle):
@@ -95,6 +97,18 @@ class Obstacle:
         ) == (other.radius, other.stiffness, other.damping)
 
     __hash__ = None  # type: ignore[assignment]
+
+
+def _obstacle_core(obstacle: Obstacle, name: str) -> Any:
+    """Convert the fields of ``obstacle`` (types, shape) and validate them as ``name``."""
+    center = as_array(f"{name}.center", obstacle.center, (2,), finite=False)
+    center.setflags(write=False)
+    object.__setattr__(obstacle, "center", center)
+    values: dict[str, Any] = {"center": center}
+    for key in ("radius", "stiffness", "damping"):
+        values[key] = as_float(f"{name}.{key}", getattr(obstacle, key))
+        object.__setattr__(obstacle, key, values[key])
+    return validated(_core.Obstacle, name, values)
 
 
 class Environment:
@@ -119,8 +133,8 @@ class Environment:
         self.obstacles = obstacles
         self._core = _core.Environment(
             wall is not None,
-            (wall or Wall())._to_core(),
-            [obstacle._to_core() for obstacle in obstacles],
+            wall._core if wall is not None else _WALL,
+            [obstacle._core for obstacle in obstacles],
         )
 
     def __repr__(self) -> str:

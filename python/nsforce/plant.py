@@ -47,7 +47,7 @@ class Plant:
         The true robot (a controller may use another model).
     environment : Environment
     dt : float
-        Integration step (s), > 0.
+        Integration step (s), positive and finite (checked in C++; ``ValueError`` naming ``dt``).
     """
 
     def __init__(self, robot: PlanarRobot, environment: Environment, dt: float) -> None:
@@ -59,7 +59,7 @@ class Plant:
             )
         self.robot = robot
         self.environment = environment
-        self.dt = as_float("dt", dt, minimum=0.0, strict=True)
+        self.dt = as_float("dt", dt)
         self._n = robot.dof
         self._core = getattr(_core, f"Plant{self._n}")(robot._core, environment._core, self.dt)
 

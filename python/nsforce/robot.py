@@ -1,4 +1,4 @@
-"""The planar redundant arm (``nsforce.PlanarRobot``) and its decomposition (``decompose``)."""
+"""The planar redundant arm (``nsforce.PlanarRobot``): kinematics and dynamics, in C++."""
 
 from __future__ import annotations
 
@@ -66,17 +66,14 @@ class PlanarRobot:
         )
         gravity_array = as_array("gravity", gravity, (2,))
         core_class = getattr(_core, f"PlanarRobot{n}")
-        try:
-            self._core = core_class(
-                lengths_array, masses_array, com_array, inertia_array, gravity_array
-            )
-        except ValueError:
-            raise
+        self._core = core_class(
+            lengths_array, masses_array, com_array, inertia_array, gravity_array
+        )
         self._n = n
 
     @classmethod
     def paper(cls) -> PlanarRobot:
-        """The paper's 4-link robot with the design's parameters (section 4).
+        """The paper's 4-link robot with our parameters (``docs/method.md#defaults``).
 
         Links of 0.25 m, masses (1.0, 0.8, 0.6, 0.5) kg, uniform rods, no gravity.
         """

@@ -13,20 +13,10 @@ from nsforce import _core
 from nsforce._validation import FloatArray
 from nsforce.scenarios.model import Scenario
 
-METRIC_NAMES: tuple[str, ...] = (
-    "tangential_error_rms_mm",
-    "tangential_error_max_mm",
-    "force_error_rms_n",
-    "force_error_max_n",
-    "obstacle_force_peak_n",
-    "obstacle_force_mean_contact_n",
-    "contact_time_s",
-    "wall_contact_lost_s",
-    "null_space_error_rms",
-    "min_manipulability",
-    "stable",
-)
-METRICS_START_S = 0.2
+METRIC_NAMES: tuple[str, ...] = tuple(_core.METRIC_NAMES)  # the one list, in column order
+# Start of the metrics window (s), the C++ SimulationSettings default; kept for the batch until it
+# takes its settings from Scenario._core_job().
+METRICS_START_S: float = _core.SimulationSettings().metrics_start
 _ARRAYS = (
     "t",
     "q",
@@ -87,11 +77,9 @@ class SimulationResult:
     plant_steps: int = 0
 
     def metrics(self) -> dict[str, Any]:
-        """Metrics of design section 4 over ``t >= 0.2`` s (errors max unless named RMS).
+        """The run's metrics (keys :data:`METRIC_NAMES`, errors max unless named RMS).
 
-        Keys: ``tangential_error_rms_mm, tangential_error_max_mm, force_error_rms_n,
-        force_error_max_n, obstacle_force_peak_n, obstacle_force_mean_contact_n, contact_time_s,
-        wall_contact_lost_s, null_space_error_rms, min_manipulability, stable``.
+        Over ``t >= metrics_start`` of the C++ ``SimulationSettings`` (``docs/method.md#defaults``).
         """
         return dict(self._metrics)
 
@@ -127,29 +115,20 @@ def load_result(path: str | FilePath) -> SimulationResult:
 def simulate(scenario: Scenario) -> SimulationResult:
     """Run the scenario's closed loop in C++ (one call; the GIL is released).
 
-    The controller runs every ``control_decimation`` plant steps with its torque held in between;
+    Runs the scenario's C++ objects, built and validated when the scenario was
+    (:meth:`Scenario._core_job`). The controller runs every ``control_decimation`` plant steps
+    with its torque held in between;
     ``F_E`` is sampled at the controller instants. A run whose state stops being finite or whose
     joint speed reaches ``scenario.max_joint_speed`` ends with ``status == "diverged"`` and the
     log up to that point.
     """
     if not isinstance(scenario, Scenario):
         raise TypeError(f"scenario must be a nsforce.Scenario, got {type(scenario).__name__}")
-    n = scenario.dof
-    controller = scenario.controller()
-    plant = scenario.plant()
-    path = scenario.path._to_core()
-    log = _core.simulate(
-        controller._core,
-        plant._core,
-        path,
-        scenario.initial_q,
-        np.zeros(n),
-        scenario.duration,
-        scenario.control_decimation,
-        scenario.max_joint_speed,
-    )
-    metrics = _core.compute_metrics(log, path, scenario.control_period, METRICS_START_S)
-    return result_from_log(scenario, log, dict(metrics))
+    job = scenario._core_job()
+    log = _core.simulate(*job)
+    _, _, path, _, _, settings = job
+    metrics = _core.compute_metrics(log, path, settings)
+    return result_from_log(scenario, log, metrics.as_dict())
 
 
 def result_from_log(scenario: Scenario, log: Any, metrics: dict[str, Any]) -> SimulationResult:

@@ -1,4 +1,4 @@
-"""The Python boundary, example by example (README "Real-time use"; design section 6).
+"""The Python boundary, example by example (README "Real-time use"; docs/realtime.md).
 
 Promise 8, the per-call entry points: ``Controller.step`` (``q``, ``dq``, ``measured_force`` and the
 ``TaskReference`` fields), the controller's other per-state calls, ``Plant.step`` /

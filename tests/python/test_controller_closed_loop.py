@@ -1,4 +1,5 @@
-"""The closed loop of the controller with the exact model, at one instant (design section 2).
+"""The closed loop of the controller with the exact model, at one instant
+(docs/method.md#equations).
 
 Controller robot == plant robot; ``qdd`` comes from ``robot.forward_dynamics(q, dq, tau + tau_E)``
 with ``tau_E = -J^T F_E + tau_obs``. Every expected value is computed here with numpy from ``H``,
@@ -76,8 +77,8 @@ def _cases(rng, n, draw_params, draw_state, count=STATES):
         params = draw_params(rng, n)
         robot = params.robot()
         q, dq = draw_state(rng, n)
-        # Away from singularities (design section 4): there the controller is the exact law of
-        # section 2; nearer, it flags NEAR_SINGULAR and may regularise the task inertia.
+        # Away from singularities (docs/method.md#defaults): there the controller is the exact law
+        # (eq. 11 with 16 and 17); nearer, it flags NEAR_SINGULAR and may regularise the task inertia.
         if _task_conditioning(robot, q) < MIN_CONDITIONING:
             continue
         drawn += 1
@@ -126,7 +127,7 @@ def _task_acceleration(case: Case, qdd) -> np.ndarray:
 
 
 def _reference_torque(case: Case, controller: nf.Controller, inverse: str, law: str):
-    """The control law of design section 2, in numpy (eq. 11 with 16 and 17)."""
+    """The control law of docs/method.md#equations, in numpy (eq. 11 with 16 and 17)."""
     robot, q, dq = case.robot, case.q, case.dq
     n = case.n
     mass = robot.mass_matrix(q)

@@ -1,4 +1,5 @@
-"""Identities of the task / null-space decomposition (design section 2, paper eq. 7, 8, 10).
+"""Identities of the task / null-space decomposition (paper eq. 7, 8, 10;
+docs/method.md#equations).
 
 Every reference is computed here with numpy from ``H``, ``J`` (both checked against Pinocchio and
 finite differences elsewhere) and ``inv`` / ``pinv`` / ``svd``. Random arms reach cond(H) ~ 1e5 and

@@ -1,8 +1,9 @@
-"""The sampled closed loop: the force loop settling, and the paper's experiment (design section 4).
+"""The sampled closed loop: the force loop settling, and the paper's experiment
+(docs/method.md#defaults).
 
 These are end-to-end runs (controller at 1 kHz with zero-order hold, RK4 plant at 0.1 ms). The
-limits are the design's ("error" means the max unless named RMS); the docstrings give the values
-observed, so the margin is visible.
+limits are ours (docs/method.md#defaults; "error" means the max unless named RMS); the docstrings
+give the values observed, so the margin is visible.
 """
 
 from __future__ import annotations

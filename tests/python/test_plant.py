@@ -1,4 +1,5 @@
-"""The plant (eq. 9, classic RK4) and the penalty contacts of the environment (design section 2).
+"""The plant (eq. 9, classic RK4) and the penalty contacts of the environment
+(docs/method.md#equations).
 
 References: energy (``kinetic_energy + potential_energy``) for the free arm, a run with a step 20 to
 80 times smaller for the order of RK4, and the contact laws written out here in numpy with the

@@ -1,4 +1,5 @@
-"""Input checks of PlanarRobot and decompose; defaults and the paper's robot (design section 4)."""
+"""Input checks of PlanarRobot and decompose; defaults and the paper's robot
+(docs/method.md#defaults)."""
 
 from __future__ import annotations
 

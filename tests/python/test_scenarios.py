@@ -1,4 +1,4 @@
-"""Scenarios: the paper's defaults (design section 4), TOML files, bad input, stiffness and
+"""Scenarios: the paper's defaults (docs/method.md#defaults), TOML files, bad input, stiffness and
 divergence handling."""
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ def paper_result(paper):
 
 
 # ---------------------------------------------------------------------------------------------
-# The defaults of design section 4.
+# The defaults (docs/method.md#defaults).
 
 
 def test_paper_scenario_defaults(paper):

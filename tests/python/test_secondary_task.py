@@ -1,4 +1,4 @@
-"""The secondary task (paper eq. 25-28, design section 2): gradients, phid and phidd.
+"""The secondary task (paper eq. 25-28; docs/method.md#equations): gradients, phid and phidd.
 
 References are computed here in numpy: finite differences of ``|J(q)^T F|^2`` and
 ``sqrt(det(J J^T))`` built from ``robot.jacobian`` (checked against Pinocchio elsewhere), the
@@ -182,7 +182,7 @@ def test_phidd_is_zero_at_rest(rng, draw_params, draw_state):
 
 
 def test_paper_robot_phid_against_numpy(assert_rel):
-    # The paper's arm and task at the seed of the initial-pose search (design section 4).
+    # The paper's arm and task at the seed of the initial-pose search (docs/method.md#defaults).
     robot = nf.PlanarRobot.paper()
     task = nf.SecondaryTask()
     q = np.array([1.2, 0.9, -0.6, -0.9])

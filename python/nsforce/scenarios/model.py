@@ -2,8 +2,9 @@
 
 A scenario holds the plant's robot, the controller's own model of it (default: the same), the
 environment, the path, the gains, the secondary task, the rates and the variants. Building one
-finds the initial pose (design section 4): the arm starts on the wall at the optimum of the
-secondary cost.
+validates every value (in C++, once), finds the initial pose (the arm starts on the wall at the
+optimum of the secondary cost; ``docs/method.md#defaults``) and keeps the C++ objects of the run
+(:meth:`Scenario._core_job`), so that a simulation never builds or checks them again.
 """
 
 from __future__ import annotations
@@ -16,22 +17,24 @@ from pathlib import Path as FilePath
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from nsforce import _core
-from nsforce._validation import FloatArray, as_array, as_float, vector_length
-from nsforce.control import NULL_SPACE_LAWS, Controller, ControllerGains, SecondaryTask
-from nsforce.decomposition import INVERSES
+from nsforce._core import InitialPoseError
+from nsforce._validation import FloatArray, as_array, as_float, as_int, validated, vector_length
+from nsforce.control import Controller, ControllerGains, SecondaryTask, controller_options
 from nsforce.environment import Environment, Obstacle, Wall
-from nsforce.path import Path
+from nsforce.path import TaskPath
 from nsforce.plant import Plant
 from nsforce.robot import PlanarRobot
 
 PAPER_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9)
 _GENERIC_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9, 0.6, -0.6, 0.3)
 
-
-class InitialPoseError(ValueError):
-    """The initial pose could not be found (unreachable start, or no convergence)."""
+# The defaults, read once from the extension (one place per value: the C++ structs).
+_SETTINGS = _core.SimulationSettings()
+_INITIAL = _core.InitialPoseSettings()
+_OPTIONS = _core.ControllerOptions4()  # the defaults do not depend on the number of joints
 
 
 class StiffContactWarning(UserWarning):
@@ -40,18 +43,20 @@ class StiffContactWarning(UserWarning):
 
 @dataclass(frozen=True)
 class InitialPoseSettings:
-    """How the initial pose is found (design section 4).
+    """How the initial pose is found (``docs/method.md#defaults``).
 
     From ``seed`` alternate an IK correction onto the start point with steps ``q += gain phid(q)``
     until ``|phid| < tolerance`` (at most ``max_iterations``), then polish the IK. An explicit ``q``
-    skips the search (it must then be finite; it is used as given).
+    skips the search (it must then be finite; it is used as given). The values are checked by the
+    C++ ``InitialPoseSettings::validate`` (``ValueError`` naming ``initial.<field>``).
     """
 
     seed: tuple[float, ...] | None = None
-    gain: float = 0.02
-    tolerance: float = 1e-7
-    max_iterations: int = 20000
+    gain: float = _INITIAL.gain
+    tolerance: float = _INITIAL.tolerance
+    max_iterations: int = _INITIAL.max_iterations
     q: tuple[float, ...] | None = None
+    _core: Any = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if self.seed is not None:
@@ -60,22 +65,14 @@ class InitialPoseSettings:
         if self.q is not None:
             q = as_array("initial.q", self.q, (vector_length("initial.q", self.q),))
             object.__setattr__(self, "q", tuple(q.tolist()))
-        object.__setattr__(
-            self, "gain", as_float("initial.gain", self.gain, minimum=0.0, strict=True)
-        )
-        object.__setattr__(
-            self,
-            "tolerance",
-            as_float("initial.tolerance", self.tolerance, minimum=0.0, strict=True),
-        )
-        if (
-            isinstance(self.max_iterations, bool)
-            or not isinstance(self.max_iterations, (int, np.integer))
-            or self.max_iterations < 1
-        ):
-            raise ValueError(
-                f"initial.max_iterations must be a positive integer, got {self.max_iterations!r}"
-            )
+        values = {
+            "gain": as_float("initial.gain", self.gain),
+            "tolerance": as_float("initial.tolerance", self.tolerance),
+            "max_iterations": as_int("initial.max_iterations", self.max_iterations),
+        }
+        for name, value in values.items():
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "_core", validated(_core.InitialPoseSettings, "initial", values))
 
 
 @dataclass(frozen=True)
@@ -90,7 +87,7 @@ class Scenario:
         The controller's model of the robot; ``None`` means the plant's (exact model).
     wall : Wall or None
     obstacles : tuple of Obstacle
-    path : Path
+    path : TaskPath
     gains : ControllerGains
     secondary : SecondaryTask
         Weights ``w_tau``, ``w_man`` and step ``k_o``; its force is set to ``path.force``.
@@ -108,30 +105,34 @@ class Scenario:
     max_joint_speed : float
         A run whose joint speed reaches it is ``diverged`` (rad/s).
 
-    Building a scenario validates it, finds the initial pose (``initial_q``; raises
-    :class:`InitialPoseError`) and warns with :class:`StiffContactWarning` when a contact is
-    stiffer than the RK4 step can carry.
+    Building a scenario validates it (every value in C++: ``ValueError`` naming the field and the
+    value), finds the initial pose (``initial_q``; raises :class:`InitialPoseError`), builds the
+    C++ controller, plant, path and settings of the run once (:meth:`_core_job`) and warns with
+    :class:`StiffContactWarning` when a contact is stiffer than the RK4 step can carry. The
+    defaults are the C++ structs' (``docs/method.md#defaults``).
     """
 
     robot: PlanarRobot = field(default_factory=PlanarRobot.paper)
     controller_robot: PlanarRobot | None = None
     wall: Wall | None = field(default_factory=Wall)
     obstacles: tuple[Obstacle, ...] = (Obstacle(),)
-    path: Path = field(default_factory=Path)
+    path: TaskPath = field(default_factory=TaskPath)
     gains: ControllerGains = field(default_factory=ControllerGains)
     secondary: SecondaryTask = field(default_factory=SecondaryTask)
-    inverse: str = "dynamically_consistent"
-    null_space_law: str = "velocity"
-    control_rate: float = 1000.0
-    plant_dt: float = 1e-4
-    posture_stiffness: float = 20.0
-    posture_damping: float = 2.0
-    singularity_warning: float = 5e-2
-    regularization_onset: float = 3e-2
+    inverse: str = _OPTIONS.inverse.name
+    null_space_law: str = _OPTIONS.null_space_law.name
+    control_rate: float = 1.0 / _SETTINGS.control_period
+    plant_dt: float = _core.DEFAULT_PLANT_STEP
+    posture_stiffness: float = _OPTIONS.posture_stiffness
+    posture_damping: float = _OPTIONS.posture_damping
+    singularity_warning: float = _OPTIONS.singularity_warning
+    regularization_onset: float = _OPTIONS.regularization_onset
     initial: InitialPoseSettings = field(default_factory=InitialPoseSettings)
-    max_joint_speed: float = 200.0
+    max_joint_speed: float = _SETTINGS.max_joint_speed
     initial_q: FloatArray = field(init=False, repr=False, compare=False)
     initial_pose_iterations: int = field(init=False, repr=False, compare=False)
+    _job: tuple[Any, ...] = field(init=False, repr=False, compare=False)
+    _plant: Plant = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         _check_type("robot", self.robot, PlanarRobot)
@@ -147,66 +148,61 @@ class Scenario:
         object.__setattr__(self, "obstacles", tuple(self.obstacles))
         for index, obstacle in enumerate(self.obstacles):
             _check_type(f"obstacles[{index}]", obstacle, Obstacle)
-        _check_type("path", self.path, Path)
+        _check_type("path", self.path, TaskPath)
         _check_type("gains", self.gains, ControllerGains)
         _check_type("secondary", self.secondary, SecondaryTask)
         _check_type("initial", self.initial, InitialPoseSettings)
-        if self.inverse not in INVERSES:
-            raise ValueError(f"inverse must be one of {INVERSES}, got {self.inverse!r}")
-        if self.null_space_law not in NULL_SPACE_LAWS:
-            raise ValueError(
-                f"null_space_law must be one of {NULL_SPACE_LAWS}, got {self.null_space_law!r}"
-            )
-        object.__setattr__(
-            self,
+        for name in (
             "control_rate",
-            as_float("rates.control_rate", self.control_rate, minimum=0.0, strict=True),
-        )
-        object.__setattr__(
-            self, "plant_dt", as_float("rates.plant_dt", self.plant_dt, minimum=0.0, strict=True)
-        )
-        for name in ("posture_stiffness", "posture_damping"):
-            object.__setattr__(
-                self, name, as_float(f"controller.{name}", getattr(self, name), minimum=0.0)
-            )
-        object.__setattr__(
-            self,
+            "plant_dt",
+            "posture_stiffness",
+            "posture_damping",
             "singularity_warning",
-            as_float("controller.singularity_warning", self.singularity_warning, minimum=0.0),
-        )
-        object.__setattr__(
-            self,
             "regularization_onset",
-            as_float("controller.regularization_onset", self.regularization_onset, minimum=0.0),
-        )
-        if self.regularization_onset > self.singularity_warning:
-            raise ValueError(
-                "controller.regularization_onset must not exceed controller.singularity_warning "
-                f"({self.singularity_warning}), got {self.regularization_onset}"
-            )
-        object.__setattr__(
-            self,
             "max_joint_speed",
-            as_float("max_joint_speed", self.max_joint_speed, minimum=0.0, strict=True),
-        )
-        # The torque cost uses the desired force (design section 2).
+        ):
+            object.__setattr__(self, name, as_float(name, getattr(self, name)))
+        # The torque cost uses the desired force (docs/method.md#equations, eq. 25).
         if not np.array_equal(self.secondary.force, self.path.force):
             object.__setattr__(self, "secondary", replace(self.secondary, force=self.path.force))
+        # Every value is checked here, in C++, before the (longer) initial-pose search.
+        options = self._options(posture=None)
+        options.validate("controller")
+        settings = validated(
+            _core.SimulationSettings,
+            "settings",
+            {
+                "duration": self.path.duration,
+                "control_period": self.control_period,
+                "max_joint_speed": self.max_joint_speed,
+            },
+        )
+        plant = Plant(self.robot, self.environment(), self.plant_dt)
         try:
             _core.control_decimation(self.control_period, self.plant_dt)
         except ValueError as error:
             raise ValueError(
                 f"rates.control_rate: the control period 1/{self.control_rate} s must be a whole "
-                f"multiple of rates.plant_dt = {self.plant_dt} s"
+                f"multiple of rates.plant_dt = {self.plant_dt} s ({error})"
             ) from error
         if self.initial.q is not None and len(self.initial.q) != self.dof:
             raise ValueError(f"initial.q must have {self.dof} entries, got {len(self.initial.q)}")
-        self._seed()  # validates initial.seed
+        self._seed()  # checks the length of initial.seed
         self._check_stiffness()
         q0, iterations = self._find_initial_pose()
         q0.setflags(write=False)
         object.__setattr__(self, "initial_q", q0)
         object.__setattr__(self, "initial_pose_iterations", iterations)
+        options.posture = q0
+        controller = getattr(_core, f"Controller{self.dof}")(
+            self.model._core, self.gains._core, self.secondary._core, options
+        )
+        dq0 = np.zeros(self.dof)
+        dq0.setflags(write=False)
+        object.__setattr__(self, "_plant", plant)
+        object.__setattr__(
+            self, "_job", (controller, plant._core, self.path._core, q0, dq0, settings)
+        )
 
     # ---- derived quantities ----
     @property
@@ -217,7 +213,7 @@ class Scenario:
     @property
     def control_period(self) -> float:
         """Controller period (s)."""
-        return 1.0 / self.control_rate
+        return 1.0 / self.control_rate if self.control_rate != 0.0 else math.inf
 
     @property
     def control_decimation(self) -> int:
@@ -246,8 +242,22 @@ class Scenario:
         """The scenario's environment."""
         return Environment(self.wall, self.obstacles)
 
+    def _options(self, posture: ArrayLike | None, inverse: str | None = None) -> Any:
+        """The C++ controller options of this scenario (not yet validated)."""
+        return controller_options(
+            self.dof,
+            self.inverse if inverse is None else inverse,
+            self.null_space_law,  # type: ignore[arg-type]
+            self.control_period,
+            posture=posture,
+            posture_stiffness=self.posture_stiffness,
+            posture_damping=self.posture_damping,
+            singularity_warning=self.singularity_warning,
+            regularization_onset=self.regularization_onset,
+        )
+
     def controller(self, inverse: str | None = None) -> Controller:
-        """A controller for this scenario (``inverse`` overrides the scenario's)."""
+        """A new controller for this scenario (``inverse`` overrides the scenario's)."""
         return Controller(
             self.model,
             self.gains,
@@ -255,7 +265,7 @@ class Scenario:
             inverse=self.inverse if inverse is None else inverse,
             null_space_law=self.null_space_law,  # type: ignore[arg-type]
             control_period=self.control_period,
-            posture=self.initial_q if hasattr(self, "initial_q") else None,
+            posture=self.initial_q,
             posture_stiffness=self.posture_stiffness,
             posture_damping=self.posture_damping,
             singularity_warning=self.singularity_warning,
@@ -263,11 +273,20 @@ class Scenario:
         )
 
     def plant(self) -> Plant:
-        """The scenario's plant."""
-        return Plant(self.robot, self.environment(), self.plant_dt)
+        """The scenario's plant (built once; a plant keeps no state between steps)."""
+        return self._plant
+
+    def _core_job(self) -> tuple[Any, Any, Any, FloatArray, FloatArray, Any]:
+        """The run as C++ objects: ``(controller, plant, path, q0, dq0, settings)``.
+
+        Built and validated once, when the scenario is; ``_core.simulate(*job)`` and
+        ``BatchJobs.add(*job)`` run on copies of the controller and the plant, so the same tuple
+        serves every run of the scenario.
+        """
+        return self._job  # type: ignore[return-value]
 
     def with_changes(self, **changes: Any) -> Scenario:
-        """A copy with some fields replaced (the initial pose is found again)."""
+        """A copy with some fields replaced (validated and its initial pose found again)."""
         return replace(self, **changes)
 
     # ---- checks ----
@@ -317,29 +336,18 @@ class Scenario:
 
     def _find_initial_pose(self) -> tuple[FloatArray, int]:
         if self.initial.q is not None:
-            if len(self.initial.q) != self.dof:
-                raise ValueError(
-                    f"initial.q must have {self.dof} entries, got {len(self.initial.q)}"
-                )
             return np.array(self.initial.q, dtype=float), 0
-        seed = np.array(self._seed(), dtype=float)
         # The pose optimises the dynamically consistent phid of the controller's model.
-        finder = Controller(self.model, self.gains, self.secondary, control_period=1.0)
-        q, converged, iterations, phid_norm, position_error, message = _core.initial_pose(
-            finder._core,
+        pose = _core.initial_pose(
+            self.model._core,
+            self.secondary._core,
             self.start_point,
-            seed,
-            self.initial.gain,
-            self.initial.tolerance,
-            int(self.initial.max_iterations),
+            np.array(self._seed(), dtype=float),
+            self.initial._core,
         )
-        if not converged:
-            raise InitialPoseError(
-                f"initial pose: {message} (start point {self.start_point.tolist()}, seed "
-                f"{seed.tolist()}, {iterations} iterations, |phid| = {phid_norm:.3g} rad/s, "
-                f"position error {position_error:.3g} m)"
-            )
-        return np.array(q), int(iterations)
+        if not pose.converged:
+            raise InitialPoseError(pose.message)
+        return np.array(pose.q), int(pose.iterations)
 
     # ---- files ----
     def to_dict(self) -> dict[str, Any]:
@@ -438,4 +446,9 @@ def _robot_dict(robot: PlanarRobot) -> dict[str, Any]:
     }
 
 
-__all__ = ["InitialPoseError", "InitialPoseSettings", "Scenario", "StiffContactWarning"]
+__all__ = [
+    "InitialPoseError",
+    "InitialPoseSettings",
+    "Scenario",
+    "StiffContactWarning",
+]

@@ -2,23 +2,25 @@
 
 from __future__ import annotations
 
+from nsforce import _core
 from nsforce.control import ControllerGains
 from nsforce.environment import Obstacle
 from nsforce.scenarios.model import Scenario
 
+_OPTIONS = _core.ControllerOptions4()  # the defaults, read once from the extension
+
 
 def paper_scenario(
     obstacle: bool = True,
-    inverse: str = "dynamically_consistent",
-    kn: float = 5.0,
-    null_space_law: str = "velocity",
-    control_rate: float = 1000.0,
+    inverse: str = _OPTIONS.inverse.name,
+    kn: float = _core.ControllerGains().kn,
+    null_space_law: str = _OPTIONS.null_space_law.name,
+    control_rate: float = 1.0 / _core.SimulationSettings().control_period,
 ) -> Scenario:
-    """The experiment of paper section VII with the design's defaults (section 4).
+    """The experiment of paper section VII with our defaults (``docs/method.md#defaults``).
 
-    The 4-link arm presses 10 N on a wall at ``y = 0.65`` m while its TCP moves from
-    ``x = -0.35`` to ``x = 0.25`` m at 0.45 m/s; a bar at ``(-0.085, 0.085)`` m, which the
-    controller does not know, is in the way of its links.
+    The 4-link arm presses on a wall while its TCP moves along it; a bar, which the controller does
+    not know, is in the way of its links (the defaults of ``Wall``, ``TaskPath``, ``Obstacle``).
     """
     return Scenario(
         obstacles=(Obstacle(),) if obstacle else (),

@@ -1,8 +1,11 @@
-"""The scenario TOML schema: reading a file, with errors that name the offending key."""
+"""The scenario TOML schema (``docs/scenarios.md``): reading a file, errors naming the key.
+
+Python checks the keys and the types of the values; the values themselves are checked by the C++
+``validate`` of each struct, under the table's name (``wall.stiffness``, ``obstacles[1].radius``).
+"""
 
 from __future__ import annotations
 
-import math
 import sys
 from collections.abc import Mapping
 from pathlib import Path as FilePath
@@ -10,7 +13,7 @@ from typing import Any
 
 from nsforce.control import ControllerGains, SecondaryTask
 from nsforce.environment import Obstacle, Wall
-from nsforce.path import Path
+from nsforce.path import TaskPath
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios.model import InitialPoseSettings, Scenario
 
@@ -94,9 +97,7 @@ def _check_value(key: str, kind: str, value: Any) -> Any:
     if kind == "number":
         if not _is_number(value):
             raise TypeError(f"{key} must be a number, got {value!r}")
-        if not math.isfinite(value):
-            raise ValueError(f"{key} must be finite, got {value!r}")
-        return float(value)
+        return float(value)  # its range is checked in C++, by the struct's validate
     if kind == "integer":
         if isinstance(value, bool) or not isinstance(value, int):
             raise TypeError(f"{key} must be an integer, got {value!r}")
@@ -194,11 +195,11 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
     for index, entry in enumerate(obstacles):
         name = f"obstacles[{index}]"
         table = _checked_table(entry, name, "obstacle")
-        bars.append(_named(name, lambda table=table: Obstacle(**table)))
+        bars.append(_named(name, lambda table=table, name=name: Obstacle(**table, _name=name)))
     kwargs["obstacles"] = tuple(bars)
     if "path" in data:
         path = _table(data, "path", "path")
-        kwargs["path"] = _named("path", lambda: Path(**path))
+        kwargs["path"] = _named("path", lambda: TaskPath(**path))
     if "gains" in data:
         gains = _table(data, "gains", "gains")
         kwargs["gains"] = _named("gains", lambda: ControllerGains(**gains))
