@@ -78,7 +78,8 @@ def _cases(rng, n, draw_params, draw_state, count=STATES):
         robot = params.robot()
         q, dq = draw_state(rng, n)
         # Away from singularities (docs/method.md#defaults): there the controller is the exact law
-        # (eq. 11 with 16 and 17); nearer, it flags NEAR_SINGULAR and may regularise the task inertia.
+        # (eq. 11 with 16 and 17); nearer, it flags NEAR_SINGULAR and may regularise the task
+        # inertia.
         if _task_conditioning(robot, q) < MIN_CONDITIONING:
             continue
         drawn += 1
