@@ -20,7 +20,9 @@ Examples are derandomised with a fixed count (the ``ci`` profile of conftest.py)
 
 from __future__ import annotations
 
+import math
 import re
+from decimal import Decimal
 
 import nsforce as nf
 import numpy as np
@@ -313,16 +315,19 @@ def matrices(draw):
     return np.array([[entries[0], entries[1]], [off, entries[2]]])
 
 
+_CORE_CONTROLLER = nf.Controller(nf.PlanarRobot.paper())._core
+
+
 @given(name=st.sampled_from(["kp", "kv", "kf"]), matrix=matrices())
 def test_gains_accepted_exactly_when_the_controller_accepts_them(name, matrix):
-    core = dict(kp=np.diag([2500.0, 0.0]), kv=np.diag([100.0, 120.0]), kf=np.diag([0.0, 1.0]))
-    core[name] = matrix
+    core = nf._core.ControllerGains()
+    setattr(core, name, matrix)
+    # The real-time check (set_gains, no message) and the construction check (validate) agree.
+    _CORE_CONTROLLER.set_gains(nf._core.ControllerGains())
+    accepted_in_real_time = _CORE_CONTROLLER.set_gains(core) == nf.Status.OK
+    _, problem = _outcome(core.validate)
+    assert accepted_in_real_time == (problem is None), problem
     finite = bool(np.all(np.isfinite(matrix)))
-    problem = (
-        nf._core.gains_problem(nf._core.ControllerGains(core["kp"], core["kv"], core["kf"], 5.0))
-        if finite
-        else "non-finite"
-    )
     gains, error = _outcome(lambda: nf.ControllerGains(**{name: matrix}))
     if error is None:
         assert problem is None
@@ -330,9 +335,10 @@ def test_gains_accepted_exactly_when_the_controller_accepts_them(name, matrix):
     else:
         message = str(error)
         assert problem is not None, message
+        assert message == str(problem)
         assert message.startswith(f"gains.{name} must be ")
-        shown = str(matrix.tolist()) if finite else "nan" if np.isnan(matrix).any() else "inf"
-        assert shown in message, message
+        shown = "[[{}, {}], [{}, {}]]".format(*map(_cpp_number, matrix.ravel()))
+        assert f", got {shown}" in message, message
     # Independent of either implementation, away from the boundary: the tolerance 1e-12 (1 + |m|)
     # is absolute below |m| ~ 1, and the unscaled determinant of C++ under/overflows far out.
     scale = np.abs(matrix).max() if finite else np.nan
@@ -342,6 +348,30 @@ def test_gains_accepted_exactly_when_the_controller_accepts_them(name, matrix):
             assert problem is None
         if smallest < -1e-6 * scale:
             assert problem is not None
+
+
+def _cpp_number(value):
+    """``value`` as C++ ``std::to_chars`` prints it: the shortest round-trip digits, in fixed or
+    scientific notation (two exponent digits at least), whichever is shorter (fixed on a tie).
+    """
+    value = float(value)
+    if not np.isfinite(value):
+        return str(value)
+    sign = "-" if math.copysign(1.0, value) < 0 else ""
+    if value == 0.0:
+        return sign + "0"
+    decimal = Decimal(repr(abs(value))).normalize().as_tuple()  # repr: the shortest digits
+    digits = "".join(map(str, decimal.digits))
+    power = len(digits) - 1 + decimal.exponent  # decimal exponent of the leading digit
+    scientific = digits[0] + ("." + digits[1:] if len(digits) > 1 else "")
+    scientific += f"e{'-' if power < 0 else '+'}{abs(power):02d}"
+    if power >= len(digits) - 1:
+        fixed = digits + "0" * (power - len(digits) + 1)
+    elif power >= 0:
+        fixed = digits[: power + 1] + "." + digits[power + 1 :]
+    else:
+        fixed = "0." + "0" * (-power - 1) + digits
+    return sign + (fixed if len(fixed) <= len(scientific) else scientific)
 
 
 POSITIVE = ("lengths", "masses", "inertias")
@@ -372,8 +402,8 @@ def test_robot_accepts_exactly_valid_parameters(data, n, robot_params_strategy):
     message = str(error)
     assert isinstance(error, ValueError), message
     assert invalid, message
-    # C++: "<field>[i] must be positive and finite, got <value>" (finite values: Python refuses
-    # the non-finite ones first, as "<field> must be finite, got [...]").
+    # C++: "<field>[i] must be positive and finite, got <value>" (finite values: the argument
+    # conversion refuses the non-finite ones first, as "<field> must be finite, got [...]").
     match = re.match(r"^(\w+)(?:\[(\d)\])? must be ", message)
     assert match, message
     name = match.group(1)
@@ -382,7 +412,7 @@ def test_robot_accepts_exactly_valid_parameters(data, n, robot_params_strategy):
     else:
         index = int(match.group(2))
         assert (name, index) in invalid, message
-        assert message.endswith(f", got {values[name][index]:.17g}"), message
+        assert message.endswith(f", got {_cpp_number(values[name][index])}"), message
 
 
 @given(data=st.data(), n=NS)

@@ -307,7 +307,7 @@ def test_gain_layouts_give_the_same_gains(robot, layout):
     asymmetric = _matrix_layouts(np.array([[900.0, 30.0], [0.0, 400.0]]))[layout]
     with pytest.raises(
         ValueError,
-        match=r"^gains\.kp must be symmetric.*got \[\[900\.0, 30\.0\], \[0\.0, 400\.0\]\]",
+        match=r"^gains\.kp must be symmetric.*got \[\[900, 30\], \[0, 400\]\] \(not symmetric",
     ):
         nf.ControllerGains(kp=asymmetric)
 
@@ -501,28 +501,51 @@ def test_plant_step_reports_a_non_finite_result(robot):
 
 
 def _shown(value):
-    """How the value appears in a message (Python repr, or the C++ stream's 17 digits)."""
-    return re.escape(repr(float(value))) if np.isfinite(value) else re.escape(str(float(value)))
+    """How the value appears in a C++ message (shortest round-trip form: ``-1``, ``0.5``)."""
+    number = float(value)
+    if not np.isfinite(number):
+        return re.escape(str(number))
+    return re.escape(repr(number).removesuffix(".0").replace("e-0", "e-").replace("e+0", "e+"))
 
 
 GAIN_CASES = {
-    "kp_asymmetric": ("kp", [[100.0, 5.0], [0.0, 100.0]], r"symmetric.*\[\[100\.0, 5\.0\], \[0\.0"),
-    "kp_negative": ("kp", [[-1.0, 0.0], [0.0, 100.0]], r"semi-definite, got \[\[-1\.0, 0\.0\]"),
-    "kp_tiny_negative": ("kp", [[-1e-13, 0.0], [0.0, 1.0]], r"semi-definite, got \[\[-1e-13,"),
-    "kf_indefinite": ("kf", [[1.0, 2.0], [2.0, 1.0]], r"semi-definite, got \[\[1\.0, 2\.0\], "),
+    "kp_asymmetric": (
+        "kp",
+        [[100.0, 5.0], [0.0, 100.0]],
+        r"symmetric.*\[\[100, 5\], \[0, 100\]\] \(not symmetric: 5 != 0\)$",
+    ),
+    "kp_negative": (
+        "kp",
+        [[-1.0, 0.0], [0.0, 100.0]],
+        r"semi-definite, got \[\[-1, 0\], \[0, 100\]\] \(eigenvalues -1, 100\)$",
+    ),
+    "kp_tiny_negative": ("kp", [[-1e-13, 0.0], [0.0, 1.0]], r"semi-definite, got \[\[-1e-13, 0\]"),
+    "kf_indefinite": (
+        "kf",
+        [[1.0, 2.0], [2.0, 1.0]],
+        r"semi-definite, got \[\[1, 2\], \[2, 1\]\] \(eigenvalues -1, 3\)$",
+    ),
     "kf_negative_diagonal": (
         "kf",
         [0.0, -0.5],
-        r"semi-definite, got \[\[0\.0, 0\.0\], \[0\.0, -0\.5",
+        r"semi-definite, got \[\[0, 0\], \[0, -0\.5\]\]",
     ),
-    "kv_semidefinite": ("kv", [[100.0, 0.0], [0.0, 0.0]], r" definite, got \[\[100\.0, 0\.0\], "),
-    "kv_indefinite": ("kv", [[10.0, 20.0], [20.0, 10.0]], r" definite, got \[\[10\.0, 20\.0\]"),
-    "kv_negative_scalar": ("kv", -3.0, r" definite, got \[\[-3\.0, -?0\.0\], \[-?0\.0, -3\.0\]\]"),
-    "kv_zero": ("kv", 0.0, r" definite, got \[\[0\.0, 0\.0\], \[0\.0, 0\.0\]\]"),
-    "kn_negative": ("kn", -1.0, r"at least 0\.0, got -1\.0$"),
-    "kn_tiny_negative": ("kn", -1e-300, r"at least 0\.0, got -1e-300$"),
-    "kn_nan": ("kn", np.nan, r"finite, got nan$"),
-    "kn_inf": ("kn", np.inf, r"finite, got inf$"),
+    "kv_semidefinite": (
+        "kv",
+        [[100.0, 0.0], [0.0, 0.0]],
+        r" definite, got \[\[100, 0\], \[0, 0\]\] \(eigenvalues 0, 100\)$",
+    ),
+    "kv_indefinite": (
+        "kv",
+        [[10.0, 20.0], [20.0, 10.0]],
+        r" definite, got \[\[10, 20\], \[20, 10\]\]",
+    ),
+    "kv_negative_scalar": ("kv", -3.0, r" definite, got \[\[-3, -?0\], \[-?0, -3\]\]"),
+    "kv_zero": ("kv", 0.0, r" definite, got \[\[0, 0\], \[0, 0\]\] \(eigenvalues 0, 0\)$"),
+    "kn_negative": ("kn", -1.0, r"finite and >= 0, got -1$"),
+    "kn_tiny_negative": ("kn", -1e-300, r"finite and >= 0, got -1e-300$"),
+    "kn_nan": ("kn", np.nan, r"finite and >= 0, got nan$"),
+    "kn_inf": ("kn", np.inf, r"finite and >= 0, got inf$"),
 }
 
 
@@ -539,7 +562,9 @@ def test_invalid_gains_name_field_and_value(case):
 def test_non_finite_gain_entry_is_named(name, value, entry):
     matrix = np.array(getattr(nf.ControllerGains(), name))
     matrix[entry] = value
-    with pytest.raises(ValueError, match=rf"^gains\.{name} must be finite, got .*{_shown(value)}"):
+    with pytest.raises(
+        ValueError, match=rf"^gains\.{name} must be finite, got .*{_shown(value)}\b"
+    ):
         nf.ControllerGains(**{name: matrix})
 
 
@@ -564,10 +589,10 @@ def test_gain_of_wrong_type_or_shape_is_named(name, value, error, message):
 
 
 def test_gains_accepted_in_python_are_accepted_by_the_controller(robot):
-    # One criterion (C++ detail::gains_problem): Python refuses exactly what C++ refuses, so a
+    # One check (C++ ControllerGains::validate, the one set_gains uses without its message): a
     # ControllerGains never fails later in Controller() or in set_gains.
     edge = nf.ControllerGains(kp=[[0.0, 1e-13], [1e-13, 0.0]], kf=[[1e-300, 0.0], [0.0, 0.0]])
-    assert _core.gains_problem(edge._to_core()) is None
+    edge._core.validate()
     controller = nf.Controller(robot, edge)
     assert controller.set_gains(edge) == nf.Status.OK
     with pytest.raises(ValueError, match=r"^gains\.kp must be symmetric positive semi-definite"):
@@ -592,16 +617,16 @@ def test_rank_one_gain_along_a_tilted_direction_is_accepted(name):
 
 
 SECONDARY_CASES = {
-    "w_tau_negative": ("w_tau", -0.5, ValueError, r"must be at least 0\.0, got -0\.5$"),
-    "w_man_negative": ("w_man", -1e3, ValueError, r"must be at least 0\.0, got -1000\.0$"),
-    "k_o_negative": ("k_o", -2e-3, ValueError, r"must be at least 0\.0, got -0\.002$"),
-    "w_tau_nan": ("w_tau", np.nan, ValueError, r"must be finite, got nan$"),
-    "w_man_inf": ("w_man", np.inf, ValueError, r"must be finite, got inf$"),
-    "k_o_minus_inf": ("k_o", -np.inf, ValueError, r"must be finite, got -inf$"),
+    "w_tau_negative": ("w_tau", -0.5, ValueError, r"must be finite and non-negative, got -0\.5$"),
+    "w_man_negative": ("w_man", -1e3, ValueError, r"must be finite and non-negative, got -1000$"),
+    "k_o_negative": ("k_o", -2e-3, ValueError, r"must be finite and non-negative, got -0\.002$"),
+    "w_tau_nan": ("w_tau", np.nan, ValueError, r"must be finite and non-negative, got nan$"),
+    "w_man_inf": ("w_man", np.inf, ValueError, r"must be finite and non-negative, got inf$"),
+    "k_o_minus_inf": ("k_o", -np.inf, ValueError, r"must be finite and non-negative, got -inf$"),
     "k_o_string": ("k_o", "0.002", TypeError, r"must be a real number, got '0\.002'$"),
     "w_tau_bool": ("w_tau", True, TypeError, r"must be a real number, got True$"),
-    "force_nan": ("force", [np.nan, 10.0], ValueError, r"must be finite, got \[nan 10\.\]"),
-    "force_inf": ("force", [0.0, -np.inf], ValueError, r"must be finite, got \[ 0\. -inf\]"),
+    "force_nan": ("force", [np.nan, 10.0], ValueError, r"\[0\] must be finite, got nan$"),
+    "force_inf": ("force", [0.0, -np.inf], ValueError, r"\[1\] must be finite, got -inf$"),
     "force_shape": ("force", [0.0, 10.0, 0.0], ValueError, r"must have shape \(2,\), got shape"),
     "force_bool": ("force", [False, True], TypeError, r"must be a real numeric array"),
 }
@@ -610,36 +635,48 @@ SECONDARY_CASES = {
 @pytest.mark.parametrize("case", list(SECONDARY_CASES))
 def test_invalid_secondary_task_names_field_and_value(case):
     name, value, error, message = SECONDARY_CASES[case]
-    with pytest.raises(error, match=rf"^secondary\.{name} {message}"):
+    with pytest.raises(error, match=rf"^secondary\.{name} ?{message}"):
         nf.SecondaryTask(**{name: value})
 
 
 OPTION_CASES = {
-    "control_period_zero": ({"control_period": 0.0}, r"^control_period must be .*, got 0\.0$"),
+    "control_period_zero": ({"control_period": 0.0}, r"^control_period must be .*, got 0$"),
     "control_period_negative": ({"control_period": -1e-3}, r"^control_period .*got -0\.001$"),
-    "control_period_nan": ({"control_period": np.nan}, r"^control_period must be finite, got nan"),
-    "control_period_inf": ({"control_period": np.inf}, r"^control_period must be finite, got inf"),
-    "torque_limit_zero": ({"torque_limit": 0.0}, r"^torque_limit must be positive.*got \[0\.0, "),
+    "control_period_nan": (
+        {"control_period": np.nan},
+        r"^control_period must be positive and finite, got nan$",
+    ),
+    "control_period_inf": (
+        {"control_period": np.inf},
+        r"^control_period must be positive and finite, got inf$",
+    ),
+    "torque_limit_zero": (
+        {"torque_limit": 0.0},
+        r"^torque_limit\[0\] must be positive \(inf = off\), got 0$",
+    ),
     "torque_limit_negative_entry": (
         {"torque_limit": [10.0, -1.0, 10.0, 10.0]},
-        r"^torque_limit must be positive .*got \[10\.0, -1\.0, 10\.0, 10\.0\]$",
+        r"^torque_limit\[1\] must be positive \(inf = off\), got -1$",
     ),
-    "torque_limit_nan": ({"torque_limit": np.nan}, r"^torque_limit must be positive.*got \[nan, "),
+    "torque_limit_nan": (
+        {"torque_limit": np.nan},
+        r"^torque_limit\[0\] must be positive.*got nan$",
+    ),
     "torque_rate_limit_negative": (
         {"torque_rate_limit": -5.0},
-        r"^torque_rate_limit must be positive .*got \[-5\.0, ",
+        r"^torque_rate_limit\[0\] must be positive .*got -5$",
     ),
     "torque_rate_limit_nan_entry": (
         {"torque_rate_limit": [1.0, 1.0, np.nan, 1.0]},
-        r"^torque_rate_limit must be positive .*got \[1\.0, 1\.0, nan, 1\.0\]$",
+        r"^torque_rate_limit\[2\] must be positive \(inf = off\), got nan$",
     ),
     "regularization_above_warning": (
         {"singularity_warning": 0.05, "regularization_onset": 0.1},
-        r"^regularization_onset must be in \[0, singularity_warning\], got 0\.1",
+        r"^regularization_onset must be in \[0, singularity_warning\], got 0\.1$",
     ),
     "regularization_negative": (
         {"regularization_onset": -0.01},
-        r"^regularization_onset must be in \[0, singularity_warning\], got -0\.01",
+        r"^regularization_onset must be in \[0, singularity_warning\], got -0\.01$",
     ),
     "regularization_nan": ({"regularization_onset": np.nan}, r"^regularization_onset .* nan$"),
     "warning_one": (
@@ -652,28 +689,37 @@ OPTION_CASES = {
     ),
     "posture_stiffness_negative": (
         {"posture_stiffness": -20.0},
-        r"^posture_stiffness must be at least 0\.0, got -20\.0$",
+        r"^posture_stiffness must be finite and non-negative, got -20$",
     ),
     "posture_damping_inf": (
         {"posture_damping": np.inf},
-        r"^posture_damping must be finite, got inf",
+        r"^posture_damping must be finite and non-negative, got inf$",
     ),
     "safe_damping_negative": (
         {"safe_damping": -1.0},
-        r"^safe_damping must be at least 0\.0, got -1\.0$",
+        r"^safe_damping must be finite and non-negative, got -1$",
     ),
     "hold_cycles_negative": ({"hold_cycles": -1}, r"^hold_cycles must be non-negative, got -1$"),
-    "posture_nan": ({"posture": [0.0, np.nan, 0.0, 0.0]}, r"^posture must be finite, got .*nan"),
+    "posture_nan": (
+        {"posture": [0.0, np.nan, 0.0, 0.0]},
+        r"^posture\[1\] must be finite, got nan$",
+    ),
     "posture_shape": (
         {"posture": [0.0, 0.0]},
         r"^posture must have shape \(4,\), got shape \(2,\)",
     ),
-    "input_limit_zero": ({"input_limits": {"force": 0.0}}, r"^input_limits\.force .*, got 0\.0$"),
+    "input_limit_zero": (
+        {"input_limits": {"force": 0.0}},
+        r"^input_limits\.force must be positive, got 0$",
+    ),
     "input_limit_negative": (
         {"input_limits": {"joint_angle": -3.0}},
-        r"^input_limits\.joint_angle must be greater than 0, got -3\.0$",
+        r"^input_limits\.joint_angle must be positive, got -3$",
     ),
-    "input_limit_nan": ({"input_limits": {"velocity": np.nan}}, r"^input_limits\.velocity .*nan$"),
+    "input_limit_nan": (
+        {"input_limits": {"velocity": np.nan}},
+        r"^input_limits\.velocity must be positive, got nan$",
+    ),
     "input_limit_unknown": (
         {"input_limits": {"torque": 1.0}},
         r"^unknown input limit 'torque' \(known: joint_angle, ",
@@ -732,26 +778,26 @@ def test_numpy_scalars_and_zero_dimensional_arrays_are_numbers(robot):
 
 
 WALL_CASES = {
-    "stiffness_negative": ("stiffness", -1e4, r"must be at least 0, got -10000\.0$"),
-    "damping_negative": ("damping", -20.0, r"must be at least 0, got -20\.0$"),
-    "friction_negative": ("friction", -0.1, r"must be at least 0, got -0\.1$"),
-    "v_eps_zero": ("v_eps", 0.0, r"must be greater than 0\.0, got 0\.0$"),
-    "v_eps_negative": ("v_eps", -1e-3, r"must be greater than 0\.0, got -0\.001$"),
+    "stiffness_negative": ("stiffness", -1e4, r"must be finite and non-negative, got -10000$"),
+    "damping_negative": ("damping", -20.0, r"must be finite and non-negative, got -20$"),
+    "friction_negative": ("friction", -0.1, r"must be finite and non-negative, got -0\.1$"),
+    "v_eps_zero": ("v_eps", 0.0, r"must be positive and finite, got 0$"),
+    "v_eps_negative": ("v_eps", -1e-3, r"must be positive and finite, got -0\.001$"),
     "y_nan": ("y", np.nan, r"must be finite, got nan$"),
-    "stiffness_inf": ("stiffness", np.inf, r"must be finite, got inf$"),
-    "damping_nan": ("damping", np.nan, r"must be finite, got nan$"),
-    "friction_inf": ("friction", np.inf, r"must be finite, got inf$"),
+    "stiffness_inf": ("stiffness", np.inf, r"must be finite and non-negative, got inf$"),
+    "damping_nan": ("damping", np.nan, r"must be finite and non-negative, got nan$"),
+    "friction_inf": ("friction", np.inf, r"must be finite and non-negative, got inf$"),
 }
 OBSTACLE_CASES = {
-    "stiffness_negative": ("stiffness", -2e4, r"must be at least 0\.0, got -20000\.0$"),
-    "damping_negative": ("damping", -2.5, r"must be at least 0, got -2\.5$"),
-    "radius_zero": ("radius", 0.0, r"must be greater than 0\.0, got 0\.0$"),
-    "radius_negative": ("radius", -0.02, r"must be greater than 0\.0, got -0\.02$"),
-    "stiffness_nan": ("stiffness", np.nan, r"must be finite, got nan$"),
-    "damping_inf": ("damping", np.inf, r"must be finite, got inf$"),
-    "radius_inf": ("radius", np.inf, r"must be finite, got inf$"),
-    "center_nan": ("center", [np.nan, 0.1], r"must be finite, got \[nan 0\.1\]"),
-    "center_shape": ("center", [0.1, 0.2, 0.3], r"must have shape \(2,\), got shape \(3,\)"),
+    "stiffness_negative": ("stiffness", -2e4, r"must be finite and non-negative, got -20000$"),
+    "damping_negative": ("damping", -2.5, r"must be finite and non-negative, got -2\.5$"),
+    "radius_zero": ("radius", 0.0, r"must be positive and finite, got 0$"),
+    "radius_negative": ("radius", -0.02, r"must be positive and finite, got -0\.02$"),
+    "stiffness_nan": ("stiffness", np.nan, r"must be finite and non-negative, got nan$"),
+    "damping_inf": ("damping", np.inf, r"must be finite and non-negative, got inf$"),
+    "radius_inf": ("radius", np.inf, r"must be positive and finite, got inf$"),
+    "center_nan": ("center", [np.nan, 0.1], r"\[0\] must be finite, got nan$"),
+    "center_shape": ("center", [0.1, 0.2, 0.3], r" must have shape \(2,\), got shape \(3,\)"),
 }
 
 
@@ -765,7 +811,7 @@ def test_invalid_wall_names_field_and_value(case):
 @pytest.mark.parametrize("case", list(OBSTACLE_CASES))
 def test_invalid_obstacle_names_field_and_value(case):
     name, value, message = OBSTACLE_CASES[case]
-    with pytest.raises(ValueError, match=rf"^obstacle\.{name} {message}"):
+    with pytest.raises(ValueError, match=rf"^obstacle\.{name} ?{message}"):
         nf.Obstacle(**{name: value})
 
 
@@ -788,10 +834,10 @@ def test_environment_parameters_of_the_wrong_type_are_named(build, prefix, value
 @pytest.mark.parametrize(
     ("dt", "message"),
     [
-        (0.0, r"^dt must be greater than 0\.0, got 0\.0$"),
-        (-1e-4, r"^dt must be greater than 0\.0, got -0\.0001$"),
-        (np.nan, r"^dt must be finite, got nan$"),
-        (np.inf, r"^dt must be finite, got inf$"),
+        (0.0, r"^dt must be positive and finite, got 0$"),
+        (-1e-4, r"^dt must be positive and finite, got -1e-04$"),
+        (np.nan, r"^dt must be positive and finite, got nan$"),
+        (np.inf, r"^dt must be positive and finite, got inf$"),
     ],
 )
 def test_invalid_plant_step_size_is_named(robot, dt, message):
@@ -838,14 +884,26 @@ def _core_controller(gains=None, **options):
             core_options.input_limits = limits
         else:
             setattr(core_options, name, value)
-    gains = nf.ControllerGains()._to_core() if gains is None else gains
-    return _core.Controller4(_core_robot(), gains, nf.SecondaryTask()._to_core(), core_options)
+    gains = _core.ControllerGains() if gains is None else gains
+    return _core.Controller4(_core_robot(), gains, _core.SecondaryTask(), core_options)
+
+
+def _core_struct(struct, **changes):
+    """A default-constructed ``_core`` struct with some fields changed (not yet validated)."""
+    core = struct()
+    for name, value in changes.items():
+        setattr(core, name, np.asarray(value, dtype=float) if isinstance(value, list) else value)
+    return core
 
 
 def _core_gains(**changes):
-    values = {"kp": np.diag([2500.0, 0.0]), "kv": np.diag([100.0, 120.0]), "kf": np.diag([0, 1.0])}
-    values.update({k: np.asarray(v, dtype=float) for k, v in changes.items() if k != "kn"})
-    return _core.ControllerGains(values["kp"], values["kv"], values["kf"], changes.get("kn", 5.0))
+    return _core_struct(_core.ControllerGains, **changes)
+
+
+def _validate(struct, name=None, **changes):
+    """Build a ``_core`` struct with ``changes`` and run its validate (default or given name)."""
+    core = _core_struct(struct, **changes)
+    return lambda: core.validate() if name is None else core.validate(name)
 
 
 CORE_CASES = {
@@ -855,24 +913,50 @@ CORE_CASES = {
     "robot_com": (lambda: _core_robot(com_distances=(2, np.inf)), r"^com_distances\[2\] .*inf$"),
     "robot_gravity": (lambda: _core_robot(gravity=(1, np.nan)), r"^gravity\[1\] .*, got nan$"),
     "secondary": (
-        lambda: _core.SecondaryTask(1.0, -3.0, 0.002, np.zeros(2)),
+        _validate(_core.SecondaryTask, w_man=-3.0),
         r"^secondary\.w_man must be finite and non-negative, got -3$",
     ),
     "secondary_force": (
-        lambda: _core.SecondaryTask(1.0, 1.0, 0.002, np.array([0.0, np.inf])),
+        _validate(_core.SecondaryTask, force=[0.0, np.inf]),
         r"^secondary\.force\[1\] must be finite, got inf$",
     ),
     "wall": (
-        lambda: _core.Wall(0.65, 1e4, -20.0, 0.0, 1e-3),
+        _validate(_core.Wall, damping=-20.0),
         r"^wall\.damping must be finite and non-negative, got -20$",
     ),
+    "wall_named": (
+        _validate(_core.Wall, "left_wall", v_eps=0.0),
+        r"^left_wall\.v_eps must be positive and finite, got 0$",
+    ),
     "obstacle": (
-        lambda: _core.Obstacle(np.zeros(2), 0.02, -2e4, 20.0),
-        r"^obstacles\[0\]\.stiffness must be finite and non-negative, got -20000$",
+        _validate(_core.Obstacle, stiffness=-2e4),
+        r"^obstacle\.stiffness must be finite and non-negative, got -20000$",
+    ),
+    "environment_bar_1": (
+        lambda: _core.Environment(
+            False, _core.Wall(), [_core.Obstacle(), _core_struct(_core.Obstacle, stiffness=-2e4)]
+        ),
+        r"^obstacles\[1\]\.stiffness must be finite and non-negative, got -20000$",
+    ),
+    "path": (
+        _validate(_core.TaskPath, speed=-0.45),
+        r"^path\.speed must be positive and finite, got -0\.45$",
+    ),
+    "settings": (
+        _validate(_core.SimulationSettings, metrics_start=np.inf),
+        r"^settings\.metrics_start must be finite, got inf$",
+    ),
+    "initial": (
+        _validate(_core.InitialPoseSettings, max_iterations=-5),
+        r"^initial\.max_iterations must be at least 1, got -5$",
+    ),
+    "gains": (
+        _validate(_core.ControllerGains, kn=-1e300),
+        r"^gains\.kn must be finite and >= 0, got -1e\+300$",
     ),
     "plant_dt": (
         lambda: _core.Plant4(_core_robot(), nf.Environment()._core, -1e-4),
-        r"^dt must be positive and finite, got -0\.0001$",
+        r"^dt must be positive and finite, got -1e-04$",
     ),
     "control_period": (
         lambda: _core_controller(control_period=0.0),
@@ -961,6 +1045,8 @@ def test_decompose_says_why_it_fails(robot, q, dq, message):
         ({"seed": "abcd"}, TypeError, r"^initial\.seed must be a 1-D numeric array, got 'abcd'$"),
         ({"q": [True] * 4}, TypeError, r"^initial\.q must be a real numeric array .*dtype bool$"),
         ({"seed": [0.1, np.nan, 0.1, 0.1]}, ValueError, r"^initial\.seed must be finite, got "),
+        ({"gain": "0.02"}, TypeError, r"^initial\.gain must be a real number, got '0\.02'$"),
+        ({"max_iterations": 2.0}, TypeError, r"^initial\.max_iterations must be an integer"),
     ],
 )
 def test_initial_pose_vectors_are_named(settings, error, message):

@@ -54,7 +54,7 @@ def test_force_settles_to_the_desired_force(penetration):
     target = np.array([-0.35, 0.65 + penetration])
     q0 = _ik(base.robot, base.initial_q, target)
     # A path that does not move (x_end == x_start needs ramp_time = 0): 0.5 s of holding still.
-    path = nf.Path(x_start=-0.35, x_end=-0.35, ramp_time=0.0, wait=0.0, hold=0.5)
+    path = nf.TaskPath(x_start=-0.35, x_end=-0.35, ramp_time=0.0, wait=0.0, hold=0.5)
     scenario = base.with_changes(path=path, initial=nf.InitialPoseSettings(q=tuple(q0)))
     np.testing.assert_array_equal(scenario.initial_q, q0)
     result = nf.simulate(scenario)

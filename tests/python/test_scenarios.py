@@ -210,24 +210,76 @@ BAD_FILES = [
         "negative_wall_stiffness",
         _set("wall", "stiffness", value=-1e4),
         ValueError,
-        r"wall\.stiffness",
+        r"^wall\.stiffness must be finite and non-negative, got -10000$",
     ),
     (
         "negative_obstacle_stiffness",
         _set("obstacles", 0, "stiffness", value=-2e4),
         ValueError,
-        r"obstacles\[0\].*stiffness",
+        r"^obstacles\[0\]\.stiffness must be finite and non-negative, got -20000$",
     ),
-    ("zero_control_rate", _set("rates", "control_rate", value=0.0), ValueError, r"control_rate"),
+    (
+        "second_obstacle_radius",
+        _set("obstacles", value=[{"radius": 0.02}, {"radius": -1.0}]),
+        ValueError,
+        r"^obstacles\[1\]\.radius must be positive and finite, got -1$",
+    ),
+    (
+        "nan_path_speed",
+        _set("path", "speed", value=math.nan),
+        ValueError,
+        r"^path\.speed must be positive and finite, got nan$",
+    ),
+    (
+        "inf_wall_y",
+        _set("wall", "y", value=math.inf),
+        ValueError,
+        r"^wall\.y must be finite, got inf$",
+    ),
+    # The rates are checked in C++, by the controller's period and the plant's step: the messages
+    # name those (control_period = 1 / rates.control_rate, dt = rates.plant_dt).
+    (
+        "zero_control_rate",
+        _set("rates", "control_rate", value=0.0),
+        ValueError,
+        r"^controller\.control_period must be positive and finite, got inf$",
+    ),
     (
         "negative_control_rate",
         _set("rates", "control_rate", value=-1000.0),
         ValueError,
-        r"control_rate",
+        r"^controller\.control_period must be positive and finite, got -0\.001$",
     ),
-    ("zero_plant_dt", _set("rates", "plant_dt", value=0.0), ValueError, r"plant_dt"),
-    ("negative_plant_dt", _set("rates", "plant_dt", value=-1e-4), ValueError, r"plant_dt"),
-    ("inf_plant_dt", _set("rates", "plant_dt", value=math.inf), ValueError, r"plant_dt"),
+    (
+        "zero_plant_dt",
+        _set("rates", "plant_dt", value=0.0),
+        ValueError,
+        r"^dt must be positive and finite, got 0$",
+    ),
+    (
+        "negative_plant_dt",
+        _set("rates", "plant_dt", value=-1e-4),
+        ValueError,
+        r"^dt must be positive and finite, got -1e-04$",
+    ),
+    (
+        "inf_plant_dt",
+        _set("rates", "plant_dt", value=math.inf),
+        ValueError,
+        r"^dt must be positive and finite, got inf$",
+    ),
+    (
+        "nan_max_joint_speed",
+        _set("controller", "max_joint_speed", value=math.nan),
+        ValueError,
+        r"^settings\.max_joint_speed must be positive and finite, got nan$",
+    ),
+    (
+        "regularization_above_warning",
+        _set("controller", "regularization_onset", value=0.06),
+        ValueError,
+        r"^controller\.regularization_onset must be in \[0, singularity_warning\], got 0\.06$",
+    ),
     (
         "wrong_length_initial_q",
         _set("initial", "q", value=[1.0, 0.5, -0.4]),
@@ -360,7 +412,7 @@ def test_max_joint_speed_stops_the_run(paper):
 
 def test_unreachable_start_raises(paper):
     with pytest.raises(nf.InitialPoseError, match="reach"):
-        paper.with_changes(path=nf.Path(x_start=-2.0))
+        paper.with_changes(path=nf.TaskPath(x_start=-2.0))
     assert issubclass(nf.InitialPoseError, ValueError)
 
 

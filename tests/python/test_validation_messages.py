@@ -206,7 +206,7 @@ def test_scenario_names_the_field(tmp_path: Any) -> None:
         "controller.regularization_onset",
         "0.1",
     )
-    _expect(lambda: paper.with_changes(plant_dt=-1e-4), "dt", "-0.0001")
+    _expect(lambda: paper.with_changes(plant_dt=-1e-4), "dt", "-1e-04")
     _expect(lambda: paper.with_changes(control_rate=-1000.0), "controller.control_period", "-0.001")
     file = tmp_path / "bars.toml"
     file.write_text(
