@@ -338,15 +338,19 @@ class Scenario:
         if self.initial.q is not None:
             return np.array(self.initial.q, dtype=float), 0
         # The pose optimises the dynamically consistent phid of the controller's model.
-        pose = _core.initial_pose(
+        search = (
             self.model._core,
             self.secondary._core,
             self.start_point,
             np.array(self._seed(), dtype=float),
             self.initial._core,
         )
+        pose = _core.initial_pose(*search)  # the outcome, with the iteration count
         if not pose.converged:
-            raise InitialPoseError(pose.message)
+            # The same (deterministic) search again, raising InitialPoseError with the
+            # extension's message; only a failed search runs twice.
+            _core.find_initial_pose(*search)
+            raise AssertionError("find_initial_pose accepted a failed search")  # pragma: no cover
         return np.array(pose.q), int(pose.iterations)
 
     # ---- files ----
