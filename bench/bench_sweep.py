@@ -34,8 +34,9 @@ from typing import Any
 
 import nsforce as nf
 import numpy as np
-from nsforce import sweep as sweeps
+from nsforce import sweeps
 from nsforce.simulation import METRIC_NAMES
+from nsforce.sweeps import backends
 
 
 def make_sweep(scenarios: int) -> nf.Sweep:
@@ -116,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     points = sweep.points()
     paths = [axis.path for axis in sweep.axes]
-    build_s, prepared = once(lambda: sweeps._prepare(sweep.base, paths, points))
+    build_s, prepared = once(lambda: backends._prepare(sweep.base, paths, points))
     jobs = prepared.groups[0][1]
     print(
         f"Python scenario building (initial pose search in C++ included): {build_s:.2f} s = "
@@ -135,7 +136,7 @@ def main(argv: list[str] | None = None) -> int:
         Client(cluster) as client,
     ):
         client.wait_for_workers(args.dask_workers)
-        client.run(lambda: __import__("nsforce.sweep"))
+        client.run(lambda: __import__("nsforce.sweeps"))
         startup = time.perf_counter() - start
         print(f"Dask LocalCluster start-up ({args.dask_workers} workers): {startup:.2f} s")
         variants: dict[str, Callable[[], Any]] = {

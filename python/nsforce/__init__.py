@@ -8,6 +8,7 @@ its own dynamics. The numeric core is header-only C++17 (Eigen), bound as ``nsfo
 from __future__ import annotations
 
 from nsforce._core import __version__
+from nsforce.batch import simulate_batch, simulate_batch_metrics
 from nsforce.control import (
     ControlCommand,
     Controller,
@@ -33,14 +34,7 @@ from nsforce.scenarios import (
 )
 from nsforce.simulation import SimulationResult, load_result, simulate
 from nsforce.status import Status
-from nsforce.sweep import (
-    Sweep,
-    SweepAxis,
-    load_sweep,
-    run_sweep,
-    simulate_batch,
-    simulate_batch_metrics,
-)
+from nsforce.sweeps import Sweep, SweepAxis, load_sweep, run_sweep
 
 __all__ = [
     "Contacts",

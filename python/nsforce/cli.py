@@ -280,7 +280,8 @@ def _sweep(args: argparse.Namespace) -> int:
     try:
         import pandas  # noqa: F401
 
-        from nsforce import sweep as sweeps
+        from nsforce import sweeps
+        from nsforce.plotting import save_sweep_plots
     except ImportError as error:
         raise CliError(f"{error}; 'nsforce sweep' needs pip install 'nsforce[sweep]'") from error
     file = FilePath(args.file)
@@ -317,7 +318,7 @@ def _sweep(args: argparse.Namespace) -> int:
     sweep.to_toml(out / "sweep.toml")
     written.append(out / "sweep.toml")
     if not args.no_plots:
-        written += sweeps.save_sweep_plots(frame, sweep, out)
+        written += save_sweep_plots(frame, sweep, out)
     counts = sweeps.status_counts(frame)
     summary = ", ".join(f"{count} {status}" for status, count in counts.items())
     print(f"{len(frame)} scenarios in {elapsed:.3g} s: {summary}")

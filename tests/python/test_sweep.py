@@ -12,8 +12,7 @@ from pathlib import Path
 import nsforce as nf
 import numpy as np
 import pytest
-from nsforce import cli
-from nsforce import sweep as sweeps
+from nsforce import batch, cli, plotting, sweeps
 from nsforce.simulation import METRIC_NAMES
 
 pd = pytest.importorskip("pandas")
@@ -127,7 +126,7 @@ def test_metrics_only_fast_path_equals_simulate(batch_scenarios, one_by_one):
 
 
 def test_batch_jobs_are_not_modified_by_a_run(batch_scenarios):
-    jobs = sweeps._jobs_for(batch_scenarios[:2])
+    jobs = batch.compile_jobs(batch_scenarios[:2])
     first = jobs.run(2, False)
     second = jobs.run(1, False)
     assert np.array_equal(first.metrics, second.metrics)
@@ -363,7 +362,7 @@ def test_random_model_error_sweep_and_plots(tmp_path):
     assert frame["controller_robot.masses[0]"].nunique() == 3
     for i in (0, 4):
         assert_row_equals(frame.loc[i], nf.simulate(sweep.scenario(i)).metrics())
-    written = sweeps.save_sweep_plots(frame, sweep, tmp_path)
+    written = plotting.save_sweep_plots(frame, sweep, tmp_path)
     assert sorted(path.name for path in written) == ["distributions.png", "tradeoff_kn.png"]
     assert all(path.stat().st_size > 10_000 for path in written)
     saved = sweeps.save_results(frame, tmp_path)

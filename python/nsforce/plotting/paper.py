@@ -1,8 +1,4 @@
-"""Figures of the paper (Figs. 2-5), comparisons of variants, and an animation of the arm.
-
-Every function draws with matplotlib's object-oriented API: figures are created as
-:class:`matplotlib.figure.Figure` with an Agg canvas, so no pyplot state is touched and no display
-is needed. matplotlib is imported inside the functions, so ``import nsforce`` stays fast.
+"""The paper's figures (Figs. 2-5) of one run, and comparisons of several runs.
 
 The single-plot functions take an optional ``ax`` and return the axes they drew on (a new figure
 when ``ax`` is ``None``; reach it through ``ax.figure``). Times are in s, the tangential error in
@@ -11,24 +7,22 @@ mm, forces in N and positions in m.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path as FilePath
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from nsforce._validation import FloatArray
+from nsforce.plotting._figure import new_axes, new_figure, save_figure
+from nsforce.plotting._scene import CONTACT_COLOR, draw_scene, scene_limits
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
-    from matplotlib.patches import Circle
 
     from nsforce.scenarios import Scenario
     from nsforce.simulation import SimulationResult
-
-DPI = 150
-"""Resolution of the saved figures (dots per inch)."""
 
 PAPER_FIGURES: tuple[str, ...] = (
     "fig2_tcp_error.png",
@@ -50,8 +44,6 @@ _TIME_LABEL = "time $t$ (s)"
 _ERROR_LABEL = r"tangential error $e_x = x_d - x$ (mm)"
 _FORCE_LABEL = r"normal force $F_{E,y}$ (N)"
 _OBSTACLE_LABEL = r"obstacle force $|f_{obs}|$ (N)"
-_CONTACT_COLOR = "tab:orange"
-_WALL_THICKNESS = 0.06  # m of wall band drawn above the surface
 
 
 # ---- data: what each figure plots (also used by the tests) ----
@@ -106,21 +98,7 @@ def pose_indices(t: FloatArray, interval: float = 0.1) -> np.ndarray:
     return np.unique(nearest)
 
 
-# ---- figure helpers ----
-def _new_figure(figsize: tuple[float, float], layout: str = "tight") -> Figure:
-    """A stand-alone figure with an Agg canvas and a layout engine (no pyplot state)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    figure = Figure(figsize=figsize, dpi=DPI, layout=layout)
-    FigureCanvasAgg(figure)
-    return figure
-
-
-def _axes(ax: Axes | None, figsize: tuple[float, float] = (6.4, 3.6)) -> Axes:
-    return _new_figure(figsize).add_subplot() if ax is None else ax
-
-
+# ---- helpers ----
 def _contact_intervals(result: SimulationResult) -> list[tuple[float, float]]:
     """Time intervals (s) in which a bar touches the arm."""
     t = np.asarray(result.t, dtype=float)
@@ -138,7 +116,7 @@ def _shade_contact(ax: Axes, result: SimulationResult) -> None:
         ax.axvspan(
             start,
             stop,
-            color=_CONTACT_COLOR,
+            color=CONTACT_COLOR,
             alpha=0.12,
             linewidth=0,
             label="bar contact" if index == 0 else None,
@@ -178,7 +156,7 @@ def plot_tracking_error(
     -------
     matplotlib.axes.Axes
     """
-    ax = _axes(ax)
+    ax = new_axes(ax)
     line_kwargs.setdefault("label", "$e_x$")
     line_kwargs.setdefault("linewidth", 1.2)
     ax.plot(result.t, tracking_error_mm(result), **line_kwargs)
@@ -216,7 +194,7 @@ def plot_tcp_force(
     -------
     matplotlib.axes.Axes
     """
-    ax = _axes(ax)
+    ax = new_axes(ax)
     line_kwargs.setdefault("label", "$F_{E,y}$")
     line_kwargs.setdefault("linewidth", 1.2)
     ax.plot(result.t, normal_force(result), **line_kwargs)
@@ -252,7 +230,7 @@ def plot_obstacle_force(
     -------
     matplotlib.axes.Axes
     """
-    ax = _axes(ax)
+    ax = new_axes(ax)
     line_kwargs.setdefault("label", "$|f_{obs}|$")
     line_kwargs.setdefault("linewidth", 1.2)
     line_kwargs.setdefault("color", "tab:red")
@@ -264,62 +242,6 @@ def plot_obstacle_force(
 
 
 # ---- Fig. 5: poses ----
-def _scene_limits(points: FloatArray, scenario: Scenario) -> tuple[tuple[float, float], ...]:
-    """Axis limits (m) holding the drawn points, the bars and a band of the wall."""
-    xs = [points[:, 0]]
-    ys = [points[:, 1]]
-    for bar in scenario.obstacles:
-        xs.append(np.array([bar.center[0] - bar.radius, bar.center[0] + bar.radius]))
-        ys.append(np.array([bar.center[1] - bar.radius, bar.center[1] + bar.radius]))
-    x = np.concatenate(xs)
-    y = np.concatenate(ys)
-    margin = 0.05 * max(float(np.ptp(x)), float(np.ptp(y)), 0.1)
-    top = float(y.max()) + margin
-    if scenario.wall is not None:
-        top = max(top, scenario.wall.y + _WALL_THICKNESS)
-    return (float(x.min()) - margin, float(x.max()) + margin), (float(y.min()) - margin, top)
-
-
-def _draw_scene(ax: Axes, scenario: Scenario, top: float) -> list[Circle]:
-    """Draw the wall (a hatched band ``y > y_w``), each bar (a circle) and the robot's base.
-
-    Returns the bars' circles.
-    """
-    from matplotlib.patches import Circle
-
-    circles = []
-
-    if scenario.wall is not None:
-        y_w = scenario.wall.y
-        ax.axhspan(
-            y_w,
-            max(top, y_w) + 1.0,
-            facecolor="0.88",
-            edgecolor="0.45",
-            hatch="///",
-            linewidth=0.0,
-            zorder=0,
-            label="wall",
-        )
-        ax.axhline(y_w, color="0.25", linewidth=1.5, zorder=1)
-    for index, bar in enumerate(scenario.obstacles):
-        circle = ax.add_patch(
-            Circle(
-                tuple(bar.center),
-                bar.radius,
-                facecolor="tab:red",
-                edgecolor="black",
-                linewidth=0.8,
-                alpha=0.85,
-                zorder=3,
-                label="obstacle bar" if index == 0 else None,
-            )
-        )
-        circles.append(circle)
-    ax.plot([0.0], [0.0], marker="s", color="black", markersize=7, linestyle="none", zorder=4)
-    return circles
-
-
 def plot_poses(
     result: SimulationResult,
     scenario: Scenario,
@@ -356,14 +278,14 @@ def plot_poses(
     from matplotlib.cm import ScalarMappable
     from matplotlib.colors import Normalize
 
-    ax = _axes(ax, figsize=(6.4, 5.4))
+    ax = new_axes(ax, figsize=(6.4, 5.4))
     t = np.asarray(result.t, dtype=float)
     indices = pose_indices(t, interval)
     robot = scenario.robot
     poses = [np.asarray(robot.joint_positions(result.q[i])) for i in indices]
     points = np.vstack([*poses, np.asarray(result.x), np.zeros((1, 2))])
-    (x_lo, x_hi), (y_lo, y_hi) = _scene_limits(points, scenario)
-    _draw_scene(ax, scenario, y_hi)
+    (x_lo, x_hi), (y_lo, y_hi) = scene_limits(points, scenario)
+    draw_scene(ax, scenario, y_hi)
     colormap = colormaps[cmap]
     norm = Normalize(vmin=float(t[0]) if t.size else 0.0, vmax=float(t[-1]) if t.size else 1.0)
     ax.plot(result.x[:, 0], result.x[:, 1], color="0.4", linewidth=0.8, label="TCP path", zorder=2)
@@ -424,7 +346,7 @@ def plot_comparison(
         raise ValueError("plot_comparison needs at least one result")
     styles = styles or {}
     # Constrained layout: the tight layout's successor, it can place the legend outside the axes.
-    figure = _new_figure((7.0, 8.6), layout="constrained")
+    figure = new_figure((7.0, 8.6), layout="constrained")
     error_ax, force_ax, obstacle_ax = figure.subplots(3, 1, sharex=True)
     for label, result in results.items():
         style = {"linewidth": 1.1, **styles.get(label, {}), "label": label}
@@ -465,7 +387,7 @@ def save_paper_figures(
     scenario: Scenario,
     out_dir: str | FilePath,
 ) -> list[FilePath]:
-    """Write Figs. 2-5 as PNG files (``dpi`` :data:`DPI`) into ``out_dir`` (created if needed).
+    """Write Figs. 2-5 as PNG files (:data:`nsforce.plotting.DPI`) into ``out_dir`` (created).
 
     Returns
     -------
@@ -483,163 +405,14 @@ def save_paper_figures(
     )
     paths = []
     for ax, name in zip(axes, PAPER_FIGURES, strict=True):
-        path = out / name
-        ax.figure.savefig(path, dpi=DPI)
-        paths.append(path)
+        paths.append(save_figure(ax.figure, out / name))
     return paths
 
 
-def save_figure(figure: Figure, path: str | FilePath) -> FilePath:
-    """Save ``figure`` at :data:`DPI` and return the path."""
-    path = FilePath(path)
-    figure.savefig(path, dpi=DPI)
-    return path
-
-
-def frame_indices(t: Sequence[float] | FloatArray, fps: float) -> np.ndarray:
-    """Sample indices for an animation at ``fps`` frames per second of simulated time.
-
-    Always includes the first and the last sample.
-    """
-    if not fps > 0.0:
-        raise ValueError(f"fps must be > 0, got {fps!r}")
-    t = np.asarray(t, dtype=float)
-    if t.size == 0:
-        return np.zeros(0, dtype=int)
-    indices = pose_indices(t, 1.0 / fps)
-    if indices[-1] != t.size - 1:
-        indices = np.append(indices, t.size - 1)
-    return indices
-
-
-def _gif_writer(fps: float) -> Any:
-    """A :class:`~matplotlib.animation.PillowWriter` that grabs the canvas as it is.
-
-    matplotlib's writer re-renders the whole figure for every frame (``savefig``), which costs
-    ~0.1 s a frame, mostly tick labels. This one takes the canvas's pixels after the caller
-    has blitted the moving artists onto a cached background, and quantises each frame itself.
-    """
-    from matplotlib.animation import PillowWriter
-    from PIL import Image
-
-    class _CanvasPillowWriter(PillowWriter):
-        def setup(self, fig: Figure, outfile: str | FilePath, dpi: float | None = None) -> None:
-            super().setup(fig, outfile, dpi=dpi)
-            self._images: list[Any] = []
-
-        def grab_frame(self, **savefig_kwargs: Any) -> None:
-            canvas = self.fig.canvas
-            image = Image.frombuffer(
-                "RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1
-            )
-            # Fast octree quantisation without dithering: clean line art, ~5x faster than the
-            # default median cut.
-            self._images.append(
-                image.convert("RGB").quantize(
-                    256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE
-                )
-            )
-
-        def finish(self) -> None:
-            self._images[0].save(
-                self.outfile,
-                save_all=True,
-                append_images=self._images[1:],
-                duration=round(1000 / self.fps),
-                loop=0,
-            )
-
-    return _CanvasPillowWriter(fps=fps)
-
-
-def animate(
-    result: SimulationResult,
-    scenario: Scenario,
-    path: str | FilePath,
-    fps: int = 30,
-    *,
-    dpi: int = 100,
-) -> FilePath:
-    """Write a GIF of the moving arm, in real time, with the wall, the bars and a time label.
-
-    The log is subsampled to ``fps`` frames per simulated second (the first and last samples
-    always included). The TCP's path so far is a grey line; a bar turns orange while it touches
-    the arm. Frames are blitted onto a cached background and written by a
-    :class:`~matplotlib.animation.PillowWriter`.
-
-    Parameters
-    ----------
-    result : SimulationResult
-        A run (``t``, ``q``, ``x``, ``obstacle_force``).
-    scenario : Scenario
-        The scenario that produced it.
-    path : str or pathlib.Path
-        Output file (``.gif``).
-    fps : int
-        Frames per second (of simulated time: the GIF plays in real time).
-    dpi : int
-        Resolution of the frames (a 6 x 5 inch figure).
-
-    Returns
-    -------
-    pathlib.Path
-        ``path``.
-    """
-    t = np.asarray(result.t, dtype=float)
-    if t.size == 0:
-        raise ValueError("cannot animate an empty result")
-    frames = frame_indices(t, fps)
-    robot = scenario.robot
-    poses = np.stack([np.asarray(robot.joint_positions(result.q[i])) for i in frames])
-    points = np.vstack([poses.reshape(-1, 2), np.asarray(result.x), np.zeros((1, 2))])
-    (x_lo, x_hi), (y_lo, y_hi) = _scene_limits(points, scenario)
-
-    figure = _new_figure((6.0, 5.0))
-    figure.set_dpi(dpi)
-    ax = figure.add_subplot()
-    bars = _draw_scene(ax, scenario, y_hi)
-    touching = obstacle_force_magnitude(result) > 0.0
-    (trace,) = ax.plot([], [], color="0.4", linewidth=0.8, zorder=2)
-    (arm,) = ax.plot([], [], color="tab:blue", linewidth=2.5, marker="o", markersize=5.0, zorder=5)
-    label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", zorder=6)
-    ax.set_xlim(x_lo, x_hi)
-    ax.set_ylim(y_lo, y_hi)
-    ax.set_aspect("equal", adjustable="box")
-    ax.set_xlabel("$x$ (m)")
-    ax.set_ylabel("$y$ (m)")
-    ax.set_title("nsforce — TCP pressing on the wall, unknown bar")
-    ax.grid(True, alpha=0.4)
-    moving = [*bars, trace, arm, label]
-    for artist in moving:
-        artist.set_animated(True)
-    canvas = figure.canvas
-    canvas.draw()  # the background, laid out once, without the moving artists
-    figure.set_layout_engine("none")
-    background = canvas.copy_from_bbox(figure.bbox)  # type: ignore[attr-defined]
-
-    out = FilePath(path)
-    writer = _gif_writer(fps)
-    with writer.saving(figure, out, dpi):
-        for frame, index in enumerate(frames):
-            arm.set_data(poses[frame][:, 0], poses[frame][:, 1])
-            trace.set_data(result.x[: index + 1, 0], result.x[: index + 1, 1])
-            label.set_text(f"t = {t[index]:.2f} s")
-            for bar in bars:
-                bar.set_facecolor(_CONTACT_COLOR if touching[index] else "tab:red")
-            canvas.restore_region(background)  # type: ignore[attr-defined]
-            for artist in moving:
-                ax.draw_artist(artist)
-            writer.grab_frame()
-    return out
-
-
 __all__ = [
-    "DPI",
     "PAPER_FIGURES",
     "TITLES",
-    "animate",
     "desired_normal_force",
-    "frame_indices",
     "normal_force",
     "obstacle_force_magnitude",
     "plot_comparison",
@@ -648,7 +421,6 @@ __all__ = [
     "plot_tcp_force",
     "plot_tracking_error",
     "pose_indices",
-    "save_figure",
     "save_paper_figures",
     "tracking_error_mm",
 ]

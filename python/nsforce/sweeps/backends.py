@@ -1,0 +1,380 @@
+"""Sweep back ends: the points of a sweep run in chunks on C++ threads or as Dask tasks.
+
+Both back ends share the unit of work, :func:`run_chunk` (build each point's scenario, run the
+chunk on the C++ batch engine, :mod:`nsforce.batch`); :func:`run_sweep` gathers the chunks into
+one table (:mod:`nsforce.sweeps.results`). dask.distributed is an optional dependency of
+``backend="dask"`` (``pip install 'nsforce[sweep]'``), imported only there.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import concurrent.futures
+import math
+import os
+import sys
+import uuid
+import warnings
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from nsforce.batch import BATCH_DIVERGED, BATCH_FAILED, by_dof, compile_jobs, thread_count
+from nsforce.scenarios import InitialPoseError, Scenario, StiffContactWarning
+from nsforce.simulation import METRIC_NAMES
+from nsforce.sweeps._paths import apply_point
+from nsforce.sweeps.results import results_frame
+from nsforce.sweeps.spec import Sweep, load_sweep
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+BACKENDS: tuple[str, ...] = ("threads", "dask")
+
+
+@dataclass
+class _Prepared:
+    """A chunk whose scenarios are built: compiled job lists and the rows that did not build."""
+
+    size: int
+    status: list[str]
+    message: list[str]
+    groups: list[tuple[list[int], Any]]
+
+
+def _build(data: Mapping[str, Any]) -> tuple[Scenario | None, str, str]:
+    """``(scenario or None, status, message)``; warnings go into the message, not to the user."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            scenario: Scenario | None = Scenario.from_dict(data)
+            status = "ok"
+            problem = ""
+        except InitialPoseError as error:
+            scenario, status, problem = None, "initial_pose_failed", str(error)
+        except (TypeError, ValueError) as error:
+            scenario, status, problem = None, "invalid_scenario", str(error)
+    notes = [problem] if problem else []
+    notes += [f"{w.category.__name__}: {w.message}" for w in caught]
+    return scenario, status, "; ".join(notes)
+
+
+def _prepare(
+    base: Mapping[str, Any], paths: Sequence[Sequence[str | int]], points: Sequence[Any]
+) -> _Prepared:
+    """Build each point's scenario (initial pose included) and its compiled job."""
+    size = len(points)
+    status = ["ok"] * size
+    message = [""] * size
+    built: list[tuple[int, Scenario]] = []
+    for row, values in enumerate(points):
+        scenario, status[row], message[row] = _build(apply_point(base, paths, values))
+        if scenario is not None:
+            built.append((row, scenario))
+    groups: list[tuple[list[int], Any]] = []
+    scenarios = [scenario for _, scenario in built]
+    for indices in by_dof(scenarios).values():
+        rows = [built[i][0] for i in indices]
+        groups.append((rows, compile_jobs([scenarios[i] for i in indices])))
+    return _Prepared(size, status, message, groups)
+
+
+def _execute(prepared: _Prepared, threads: int) -> dict[str, Any]:
+    """Run a prepared chunk (metrics only) and return its columns."""
+    metrics = np.full((prepared.size, len(METRIC_NAMES)), np.nan)
+    t_end = np.full(prepared.size, np.nan)
+    status = list(prepared.status)
+    message = list(prepared.message)
+    for rows, jobs in prepared.groups:
+        out = jobs.run(threads, False)
+        codes, values, ends, errors = out.status, out.metrics, out.end_time, out.errors
+        for k, row in enumerate(rows):
+            if codes[k] == BATCH_FAILED:
+                status[row], message[row] = "error", errors[k]
+                continue
+            metrics[row] = values[k]
+            t_end[row] = ends[k]
+            if codes[k] == BATCH_DIVERGED:
+                status[row] = "diverged"
+                note = f"diverged at t = {ends[k]:.6g} s"
+                message[row] = f"{note}; {message[row]}" if message[row] else note
+    return {"status": status, "message": message, "t_end_s": t_end, "metrics": metrics}
+
+
+def run_chunk(
+    base: Mapping[str, Any],
+    paths: Sequence[Sequence[str | int]],
+    points: Sequence[Any],
+    threads: int = 1,
+) -> dict[str, Any]:
+    """Run one chunk of sweep points: the unit of work of a Dask task.
+
+    Builds each point's scenario and runs the chunk on ``threads`` C++ threads (1 in a Dask
+    worker, so a worker process uses one core). Never raises for a bad point: its status says
+    what happened. Returns the columns ``status``, ``message``, ``t_end_s`` (K,) and ``metrics``
+    (K, 11) in the order of :data:`nsforce.simulation.METRIC_NAMES`.
+    """
+    return _execute(_prepare(base, paths, points), threads)
+
+
+def _lost(size: int, status: str, reason: str) -> dict[str, Any]:
+    return {
+        "status": [status] * size,
+        "message": [reason] * size,
+        "t_end_s": np.full(size, np.nan),
+        "metrics": np.full((size, len(METRIC_NAMES)), np.nan),
+    }
+
+
+def _chunks(size: int, chunk_size: int) -> list[range]:
+    return [range(start, min(start + chunk_size, size)) for start in range(0, size, chunk_size)]
+
+
+def _chunk_size(chunk_size: int | None, default: int) -> int:
+    if chunk_size is None:
+        return max(1, default)
+    if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)):
+        raise ValueError(f"chunk_size must be a positive integer or None, got {chunk_size!r}")
+    if chunk_size < 1:
+        raise ValueError(f"chunk_size must be a positive integer or None, got {chunk_size!r}")
+    return int(chunk_size)
+
+
+class _Progress:
+    """Progress reporting: nothing, a tqdm bar on stderr, or a callback ``f(done, total)``."""
+
+    def __init__(self, progress: bool | Callable[[int, int], Any], total: int) -> None:
+        self.total = total
+        self.done = 0
+        self._callback: Callable[[int, int], Any] | None = None
+        self._bar: Any = None
+        if callable(progress):
+            self._callback = progress
+        elif progress:
+            from tqdm import tqdm
+
+            self._bar = tqdm(total=total, desc="sweep", unit="run", file=sys.stderr, disable=None)
+
+    def update(self, count: int) -> None:
+        self.done += count
+        if self._bar is not None:
+            self._bar.update(count)
+        if self._callback is not None:
+            self._callback(self.done, self.total)
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+
+
+def _run_threads(
+    sweep: Sweep, points: list[Any], threads: int, chunk_size: int, report: _Progress
+) -> Iterator[tuple[range, dict[str, Any]]]:
+    """Chunks on the C++ pool; the next chunk's scenarios are built while the current one runs."""
+    paths = [axis.path for axis in sweep.axes]
+    chunks = _chunks(len(points), chunk_size)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as executor:
+        pending: tuple[range, concurrent.futures.Future[dict[str, Any]]] | None = None
+        for chunk in chunks:
+            prepared = _prepare(sweep.base, paths, [points[i] for i in chunk])
+            if pending is not None:
+                yield pending[0], pending[1].result()
+                report.update(len(pending[0]))
+            pending = (chunk, executor.submit(_execute, prepared, threads))
+        if pending is not None:
+            yield pending[0], pending[1].result()
+            report.update(len(pending[0]))
+
+
+def _is_worker_loss(error: BaseException) -> bool:
+    from distributed.comm.core import CommClosedError
+    from distributed.scheduler import KilledWorker
+
+    return isinstance(
+        error,
+        (
+            KilledWorker,
+            CommClosedError,
+            asyncio.CancelledError,
+            concurrent.futures.CancelledError,
+        ),
+    )
+
+
+def _run_dask(
+    sweep: Sweep,
+    points: list[Any],
+    dask_workers: int | None,
+    scheduler: Any,
+    chunk_size: int | None,
+    report: _Progress,
+) -> Iterator[tuple[range, dict[str, Any]]]:
+    """Chunks as Dask tasks (each runs the C++ batch on one thread)."""
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError as error:
+        raise ImportError(
+            "backend='dask' needs dask.distributed: pip install 'nsforce[sweep]'"
+        ) from error
+    from contextlib import ExitStack
+
+    paths = [list(axis.path) for axis in sweep.axes]
+    with ExitStack() as stack:
+        if scheduler is None:
+            workers = thread_count(dask_workers, "dask_workers")
+            cluster = stack.enter_context(
+                LocalCluster(
+                    n_workers=workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    host="127.0.0.1",
+                    dashboard_address=None,
+                )
+            )
+            client = stack.enter_context(Client(cluster))
+        elif isinstance(scheduler, Client):
+            client = scheduler
+        else:
+            client = stack.enter_context(Client(scheduler))
+        workers = max(1, len(client.scheduler_info().get("workers", {})))
+        size = _chunk_size(chunk_size, min(64, math.ceil(len(points) / (16 * workers))))
+        chunks = _chunks(len(points), size)
+        token = uuid.uuid4().hex[:12]
+        futures = {}
+        for number, chunk in enumerate(chunks):
+            future = client.submit(
+                run_chunk,
+                sweep.base,
+                paths,
+                [points[i] for i in chunk],
+                1,
+                key=f"nsforce-sweep-{token}-{number}",
+                pure=False,
+                retries=1,
+            )
+            futures[future.key] = (chunk, future)
+        for future in as_completed([future for _, future in futures.values()]):
+            chunk = futures[future.key][0]
+            try:
+                part = future.result()
+            except (Exception, asyncio.CancelledError) as error:
+                status = "worker_lost" if _is_worker_loss(error) else "error"
+                part = _lost(len(chunk), status, f"{type(error).__name__}: {error}")
+            finally:
+                future.release()
+            yield chunk, part
+            report.update(len(chunk))
+
+
+def _as_sweep(sweep: Any) -> Sweep:
+    if isinstance(sweep, Sweep):
+        return sweep
+    if isinstance(sweep, (str, os.PathLike)):
+        return load_sweep(sweep)
+    if isinstance(sweep, Mapping):
+        return Sweep.from_dict(sweep)
+    raise TypeError(
+        f"sweep must be a Sweep, a sweep TOML file or a mapping, got {type(sweep).__name__}"
+    )
+
+
+def run_sweep(
+    sweep: Sweep | str | os.PathLike[str] | Mapping[str, Any],
+    backend: str = "threads",
+    threads: int | None = None,
+    dask_workers: int | None = None,
+    scheduler: Any = None,
+    chunk_size: int | None = None,
+    progress: bool | Callable[[int, int], Any] = False,
+) -> pd.DataFrame:
+    """Run every scenario of a sweep and gather one table.
+
+    Parameters
+    ----------
+    sweep : Sweep, path or mapping
+        A :class:`Sweep`, a sweep TOML file (:func:`load_sweep`) or its dictionary.
+    backend : {"threads", "dask"}
+        ``"threads"``: the C++ thread pool of this process (the GIL is released; scenarios are
+        built in chunks, the next chunk while the current one runs). ``"dask"``: chunks of
+        scenarios as tasks on a dask.distributed cluster; each task builds its scenarios and runs
+        them on one C++ thread, so a worker process uses one core.
+    threads : int, optional
+        Threads of the ``"threads"`` backend; default all cores.
+    dask_workers : int, optional
+        Worker processes of the embedded ``LocalCluster`` (one thread each, on 127.0.0.1 only);
+        default all cores. Not with ``scheduler``.
+    scheduler : str or distributed.Client or cluster, optional
+        A running cluster instead of the embedded one: a scheduler address
+        (``"tcp://10.0.0.5:8786"``), a ``distributed.Client`` (left open) or a cluster object.
+        Its workers need nsforce installed.
+    chunk_size : int, optional
+        Scenarios per chunk (per Dask task). Default: about 25 chunks for threads; for Dask, 16
+        chunks per worker, at most 64 scenarios each.
+    progress : bool or callable, optional
+        ``True``: a tqdm bar on stderr; a callable gets ``(done, total)`` after each chunk.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per scenario, indexed ``0..len(sweep)-1`` (index name ``scenario``), in point
+        order: the axis columns (a vector value split into ``name[i]``), ``status`` (one of
+        :data:`~nsforce.sweeps.STATUSES`), the kept metrics (partial for ``diverged``, NaN for
+        rows without a run; ``stable`` is a nullable boolean), ``t_end_s`` (time of the last
+        sample) and ``message``. A failed or diverged run is a row, never an exception: a chunk
+        whose Dask worker died is retried by Dask (``distributed.scheduler.allowed-failures``
+        times), and if it still fails its rows are ``worker_lost``. A single
+        :class:`~nsforce.StiffContactWarning` summarises the points whose contacts are too stiff
+        for their plant step.
+    """
+    try:
+        import pandas  # noqa: F401
+    except ImportError as error:  # pragma: no cover - pandas is in the sweep extra
+        raise ImportError("run_sweep needs pandas: pip install 'nsforce[sweep]'") from error
+    sweep = _as_sweep(sweep)
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    if backend == "threads" and (dask_workers is not None or scheduler is not None):
+        raise ValueError("dask_workers and scheduler are options of backend='dask'")
+    if backend == "dask" and threads is not None:
+        raise ValueError("threads is an option of backend='threads' (Dask workers use one each)")
+    if dask_workers is not None and scheduler is not None:
+        raise ValueError("give dask_workers (embedded LocalCluster) or scheduler, not both")
+    points = sweep.points()
+    total = len(points)
+    status: list[str] = [""] * total
+    message: list[str] = [""] * total
+    t_end = np.full(total, np.nan)
+    metrics = np.full((total, len(METRIC_NAMES)), np.nan)
+    report = _Progress(progress, total)
+    try:
+        if backend == "threads":
+            count = thread_count(threads)
+            size = _chunk_size(chunk_size, max(4 * count, min(256, math.ceil(total / 25))))
+            parts = _run_threads(sweep, points, count, size, report)
+        else:
+            if dask_workers is not None:
+                thread_count(dask_workers, "dask_workers")
+            parts = _run_dask(sweep, points, dask_workers, scheduler, chunk_size, report)
+        for chunk, part in parts:
+            for k, row in enumerate(chunk):
+                status[row] = part["status"][k]
+                message[row] = part["message"][k]
+            t_end[chunk.start : chunk.stop] = part["t_end_s"]
+            metrics[chunk.start : chunk.stop] = part["metrics"]
+    finally:
+        report.close()
+    frame = results_frame(sweep, status, message, t_end, metrics)
+    stiff = sum(StiffContactWarning.__name__ in text for text in message)
+    if stiff:
+        warnings.warn(
+            f"{stiff} of {total} sweep scenarios have a contact too stiff for their plant_dt "
+            "(see the message column)",
+            StiffContactWarning,
+            stacklevel=2,
+        )
+    return frame
+
+
+__all__ = ["BACKENDS", "run_chunk", "run_sweep"]
