@@ -1,4 +1,4 @@
-"""``nsforce bench`` (python/nsforce/bench.py): it runs, writes its JSON, reads the C++ JSON.
+"""``nsforce bench`` (python/nsforce/bench/): it runs, writes its JSON, reads the C++ JSON.
 
 Smoke runs only (``--quick``): nothing here asserts a speed; the figures are measured by the
 benchmark itself, never in a timed test.
