@@ -24,10 +24,18 @@ import dataclasses
 import json
 import math
 import sys
-from collections.abc import Callable, Iterable, Iterator, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Iterator, Sequence
 from pathlib import Path as FilePath
 from typing import TYPE_CHECKING, Any, TextIO
+
+from nsforce._tables import json_ready, markdown_table, metrics_table
+from nsforce.scenarios.variants import (
+    COMPARISON_FIGURES,
+    VARIANTS,
+    Variant,
+    figure_runs,
+    run_variants,
+)
 
 if TYPE_CHECKING:
     from nsforce.scenarios import Scenario
@@ -46,114 +54,9 @@ class CliError(Exception):
     """A user error: printed as ``nsforce: error: <message>``, exit code 2."""
 
 
-# ---- the variants of ``nsforce compare`` ----
-@dataclass(frozen=True)
-class Variant:
-    """One variant of the paper's experiment: a name and the keywords of ``paper_scenario``."""
-
-    name: str
-    label: str
-    options: dict[str, Any] = field(default_factory=dict)
-
-    def key(self) -> tuple[tuple[str, Any], ...]:
-        """The options as a hashable key (variants with equal options share one simulation)."""
-        return tuple(sorted(self.options.items()))
-
-
-VARIANTS: tuple[Variant, ...] = (
-    Variant("paper", "dynamically consistent, obstacle (paper)"),
-    Variant("no_obstacle", "dynamically consistent, no obstacle", {"obstacle": False}),
-    Variant("moore_penrose", "Moore-Penrose, obstacle", {"inverse": "moore_penrose"}),
-    Variant(
-        "moore_penrose_no_obstacle",
-        "Moore-Penrose, no obstacle",
-        {"inverse": "moore_penrose", "obstacle": False},
-    ),
-    Variant("kn_1", "$k_n$ = 1 /s", {"kn": 1.0}),
-    Variant("kn_5", "$k_n$ = 5 /s", {"kn": 5.0}),
-    Variant("kn_20", "$k_n$ = 20 /s", {"kn": 20.0}),
-    Variant("law_posture", "posture law", {"null_space_law": "posture"}),
-    Variant("law_none", "no null-space law", {"null_space_law": "none"}),
-)
-"""Variants of ``nsforce compare`` (design section 4), all with the paper's defaults otherwise."""
-
-COMPARISON_FIGURES: dict[str, tuple[str, tuple[str, ...]]] = {
-    "compare_inverse.png": (
-        "Dynamically consistent vs Moore-Penrose projection",
-        ("paper", "moore_penrose", "no_obstacle", "moore_penrose_no_obstacle"),
-    ),
-    "compare_kn.png": ("Null-space damping $k_n$ (with obstacle)", ("kn_1", "kn_5", "kn_20")),
-    "compare_obstacle.png": ("With and without the obstacle", ("paper", "no_obstacle")),
-    "compare_null_space_law.png": (
-        "Null-space law (with obstacle)",
-        ("paper", "law_posture", "law_none"),
-    ),
-}
-"""Comparison figures: file name -> (title, variant names overlaid)."""
-
-_LABEL_OVERRIDES: dict[str, dict[str, str]] = {
-    "compare_inverse.png": {
-        "paper": "dynamically consistent",
-        "moore_penrose": "Moore-Penrose",
-        "no_obstacle": "dynamically consistent, no obstacle",
-        "moore_penrose_no_obstacle": "Moore-Penrose, no obstacle",
-    },
-    "compare_obstacle.png": {"paper": "with obstacle", "no_obstacle": "without obstacle"},
-    "compare_null_space_law.png": {"paper": "velocity law (eq. 17)"},
-}
-_DASHED = {"linestyle": "--"}
-_STYLE_OVERRIDES: dict[str, dict[str, dict[str, Any]]] = {
-    "compare_inverse.png": {
-        "paper": {"color": "tab:blue"},
-        "moore_penrose": {"color": "tab:red"},
-        "no_obstacle": {"color": "tab:blue", **_DASHED},
-        "moore_penrose_no_obstacle": {"color": "tab:red", **_DASHED},
-    },
-}
-
-
 # ---- output helpers ----
-def _format_value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    if isinstance(value, float):
-        if math.isnan(value):
-            return "nan"
-        return f"{value:.4g}"
-    return str(value)
-
-
-def metrics_table(metrics: dict[str, Any]) -> str:
-    """A two-column plain-text table of one run's metrics."""
-    width = max(len(name) for name in metrics)
-    lines = [f"{'metric':<{width}}  value", f"{'-' * width}  -----"]
-    lines += [f"{name:<{width}}  {_format_value(value)}" for name, value in metrics.items()]
-    return "\n".join(lines)
-
-
-def markdown_table(rows: Sequence[dict[str, Any]], columns: Sequence[str]) -> str:
-    """A markdown table of ``rows`` (numbers to 4 significant digits), padded to align."""
-    cells = [[_format_value(row[column]) for column in columns] for row in rows]
-    widths = [
-        max(len(column), *(len(line[i]) for line in cells)) for i, column in enumerate(columns)
-    ]
-
-    def render(values: Sequence[str]) -> str:
-        return "| " + " | ".join(f"{v:<{w}}" for v, w in zip(values, widths, strict=True)) + " |"
-
-    separator = "|" + "|".join("-" * (w + 2) for w in widths) + "|"
-    return "\n".join([render(columns), separator, *(render(line) for line in cells)])
-
-
-def _json_ready(value: Any) -> Any:
-    """Metrics as strict JSON values (a non-finite float becomes ``null``)."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
 def _write_metrics_json(metrics: dict[str, Any], path: FilePath) -> None:
-    data = {name: _json_ready(value) for name, value in metrics.items()}
+    data = {name: json_ready(value) for name, value in metrics.items()}
     path.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
 
 
@@ -220,26 +123,6 @@ def _run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def run_variants(
-    variants: Iterable[Variant] = VARIANTS,
-    *,
-    progress: Callable[[Sequence[Variant]], Iterable[Variant]] | None = None,
-) -> dict[str, SimulationResult]:
-    """Simulate each variant (variants with equal options share one run), by name."""
-    import nsforce as nf
-
-    variants = tuple(variants)
-    iterate = progress(variants) if progress is not None else variants
-    cache: dict[tuple[tuple[str, Any], ...], SimulationResult] = {}
-    results: dict[str, SimulationResult] = {}
-    for variant in iterate:
-        key = variant.key()
-        if key not in cache:
-            cache[key] = nf.simulate(nf.paper_scenario(**variant.options))
-        results[variant.name] = cache[key]
-    return results
-
-
 def _compare(args: argparse.Namespace) -> int:
     from nsforce import plotting
     from nsforce.simulation import METRIC_NAMES
@@ -255,16 +138,9 @@ def _compare(args: argparse.Namespace) -> int:
         writer.writerows(rows)
     table = markdown_table(rows, columns)
     (out / "metrics.md").write_text(table + "\n", encoding="utf-8")
-    labels = {variant.name: variant.label for variant in VARIANTS}
-    for file_name, (title, names) in COMPARISON_FIGURES.items():
-        overrides = _LABEL_OVERRIDES.get(file_name, {})
-        styles = _STYLE_OVERRIDES.get(file_name, {})
-        selected = {overrides.get(name, labels[name]): results[name] for name in names}
-        figure = plotting.plot_comparison(
-            selected,
-            title=title,
-            styles={overrides.get(name, labels[name]): styles.get(name, {}) for name in names},
-        )
+    for file_name in COMPARISON_FIGURES:
+        title, selected, styles = figure_runs(file_name, results)
+        figure = plotting.plot_comparison(selected, title=title, styles=styles)
         plotting.save_figure(figure, out / file_name)
     print(table)
     diverged = [name for name, result in results.items() if result.status != "ok"]
@@ -538,4 +414,4 @@ def main(argv: Sequence[str] | None = None) -> int:
     return EXIT_USAGE
 
 
-__all__ = ["COMPARISON_FIGURES", "VARIANTS", "CliError", "Variant", "main", "run_variants"]
+__all__ = ["CliError", "build_parser", "main"]

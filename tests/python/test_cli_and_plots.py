@@ -19,6 +19,7 @@ import nsforce as nf
 import numpy as np
 import pytest
 from nsforce import cli, plotting
+from nsforce.scenarios import variants
 from nsforce.simulation import METRIC_NAMES
 from PIL import Image
 
@@ -203,22 +204,22 @@ def test_run_a_diverged_scenario_exits_1_and_still_writes(tmp_path):
 def test_compare_writes_the_table_and_the_figures(compare_run):
     out, code, stdout, stderr = compare_run
     assert code == 0, stderr
-    for name in ("metrics.csv", "metrics.md", *cli.COMPARISON_FIGURES):
+    for name in ("metrics.csv", "metrics.md", *variants.COMPARISON_FIGURES):
         assert (out / name).is_file(), name
-    for name in cli.COMPARISON_FIGURES:
+    for name in variants.COMPARISON_FIGURES:
         check_png(out / name, min_size=(900, 1100))
     markdown = (out / "metrics.md").read_text(encoding="utf-8").splitlines()
-    assert len(markdown) == 2 + len(cli.VARIANTS)
+    assert len(markdown) == 2 + len(variants.VARIANTS)
     assert markdown[0].startswith("| variant")
     assert set(markdown[1]) <= {"|", "-"}
-    for line, variant in zip(markdown[2:], cli.VARIANTS, strict=True):
+    for line, variant in zip(markdown[2:], variants.VARIANTS, strict=True):
         assert line.split("|")[1].strip() == variant.name
     assert stdout.splitlines()[: len(markdown)] == markdown
     assert "Traceback" not in stderr
 
 
 def test_compare_csv_has_one_row_per_variant(compare_rows, paper_result):
-    assert list(compare_rows) == [variant.name for variant in cli.VARIANTS]
+    assert list(compare_rows) == [variant.name for variant in variants.VARIANTS]
     assert {"paper", "no_obstacle", "moore_penrose", "moore_penrose_no_obstacle"} <= set(
         compare_rows
     )
@@ -254,12 +255,12 @@ def test_compare_obstacle_force_grows_with_kn(compare_rows):
 
 def test_run_variants_shares_runs_with_equal_options():
     calls = []
-    variants = (
-        cli.Variant("a", "a", {"kn": 5.0}),
-        cli.Variant("b", "b", {"kn": 5.0}),
+    pair = (
+        variants.Variant("a", "a", {"kn": 5.0}),
+        variants.Variant("b", "b", {"kn": 5.0}),
     )
-    results = cli.run_variants(variants, progress=lambda items: calls.append(items) or items)
-    assert calls == [variants]
+    results = variants.run_variants(pair, progress=lambda items: calls.append(items) or items)
+    assert calls == [pair]
     assert results["a"] is results["b"]
 
 
