@@ -52,7 +52,7 @@ def paper_states(scenario: Scenario, count: int) -> tuple[list[State], list[Stat
             measured_force=np.array(result.force[k]),
         )
 
-    moving = np.flatnonzero(result.t >= 0.2)
+    moving = np.flatnonzero(result.t >= scenario.path.wait)  # the path starts moving
     if result.status != "ok" or len(moving) < count:
         raise RuntimeError(f"the paper run is not usable for the benchmark ({result.status})")
     chosen = moving[np.linspace(0, len(moving) - 1, count).round().astype(int)]
