@@ -488,3 +488,43 @@ def test_pose_and_frame_indices():
         plotting.pose_indices(t, 0.0)
     with pytest.raises(ValueError, match="fps"):
         plotting.frame_indices(t, -1)
+
+
+def test_the_plotting_api_is_the_package_namespace():
+    # The paper figures, the animation and the sweep figures, all as nsforce.plotting.<name>.
+    for name in (
+        "DPI",
+        "PAPER_FIGURES",
+        "TITLES",
+        "animate",
+        "desired_normal_force",
+        "frame_indices",
+        "normal_force",
+        "obstacle_force_magnitude",
+        "plot_comparison",
+        "plot_obstacle_force",
+        "plot_poses",
+        "plot_tcp_force",
+        "plot_tracking_error",
+        "pose_indices",
+        "save_figure",
+        "save_paper_figures",
+        "tracking_error_mm",
+        "plot_tradeoff",
+        "plot_heatmap",
+        "plot_distributions",
+        "save_sweep_plots",
+    ):
+        assert name in plotting.__all__, name
+        assert callable(getattr(plotting, name)) or name.isupper(), name
+
+
+def test_importing_the_package_leaves_matplotlib_and_pandas_out():
+    code = (
+        "import sys, nsforce, nsforce.plotting, nsforce.sweeps, nsforce.bench, nsforce.cli; "
+        "print(sorted({'matplotlib', 'pandas', 'distributed'} & set(sys.modules)))"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=60
+    )
+    assert done.stdout.strip() == "[]", done.stdout
