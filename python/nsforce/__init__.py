@@ -11,6 +11,7 @@ import warnings
 from typing import Any
 
 from nsforce._core import __version__
+from nsforce.batch import simulate_batch, simulate_batch_metrics
 from nsforce.control import (
     ControlCommand,
     Controller,
@@ -36,14 +37,7 @@ from nsforce.scenarios import (
 )
 from nsforce.simulation import SimulationResult, load_result, simulate
 from nsforce.status import Status
-from nsforce.sweep import (
-    Sweep,
-    SweepAxis,
-    load_sweep,
-    run_sweep,
-    simulate_batch,
-    simulate_batch_metrics,
-)
+from nsforce.sweeps import Sweep, SweepAxis, load_sweep, run_sweep
 
 __all__ = [
     "Contacts",
