@@ -2,25 +2,55 @@ cmake_minimum_required(VERSION 3.20)
 project(nsforce VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Force and impedance control of redundant robots in unstructured environments")
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Top level (our own build, pip's, or the C++ checks) or a subproject of someone else's build
+# (add_subdirectory, FetchContent)? PROJECT_IS_TOP_LEVEL exists from CMake 3.21; before, compare
+# the directories. As a subproject, nsforce only adds the nsforce::nsforce target: no tests, no
+# benchmarks, no -Werror on anything, and no install rules unless NSFORCE_INSTALL asks for them.
+if(DEFINED PROJECT_IS_TOP_LEVEL)
+  set(NSFORCE_IS_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+elseif(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(NSFORCE_IS_TOP_LEVEL ON)
+else()
+  set(NSFORCE_IS_TOP_LEVEL OFF)
+endif()
+
+if(NSFORCE_IS_TOP_LEVEL)
+  # A parent project chooses its own standard and its own compile database.
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(CMakeDependentOption)
 
-if(SKBUILD)
+if(SKBUILD AND NSFORCE_IS_TOP_LEVEL)  # pip building nsforce itself (scikit-build-core)
   set(NSFORCE_IN_PIP ON)
 else()
   set(NSFORCE_IN_PIP OFF)
 endif()
 option(NSFORCE_BUILD_PYTHON "Build the pybind11 extension nsforce._core" ${NSFORCE_IN_PIP})
-option(NSFORCE_BUILD_TESTS "Build the C++ check suite under tests/cpp" OFF)
-option(NSFORCE_BUILD_BENCHMARKS "Build the C++ benchmarks under bench/" OFF)
+# Forced OFF in a subproject: the checks and benchmarks are this repository's, not a user's.
+cmake_dependent_option(NSFORCE_BUILD_TESTS "Build the C++ check suite under tests/cpp" OFF
+                       "NSFORCE_IS_TOP_LEVEL" OFF)
+cmake_dependent_option(NSFORCE_BUILD_BENCHMARKS "Build the C++ benchmarks under bench/" OFF
+                       "NSFORCE_IS_TOP_LEVEL" OFF)
 option(NSFORCE_NATIVE "Compile our targets with -march=native (not portable; off for wheels)" OFF)
+# Install rules and the CMake package (find_package(nsforce)): on for a top-level build outside
+# pip, off in a subproject unless the parent sets it (to install nsforce along with itself).
+if(NSFORCE_IS_TOP_LEVEL AND NOT NSFORCE_IN_PIP)
+  set(NSFORCE_INSTALL_DEFAULT ON)
+else()
+  set(NSFORCE_INSTALL_DEFAULT OFF)
+endif()
+option(NSFORCE_INSTALL "Install the headers and export nsforce::nsforce" ${NSFORCE_INSTALL_DEFAULT})
 
-# --- Eigen 3.4: a user's own installation first, else the cmeel-eigen wheel (design section 7). ----
+# --- Eigen 3.4: a user's own installation first, else the cmeel-eigen wheel's. -------------------
+# pip builds in an isolated environment whose cmeel-eigen keeps Eigen3Config.cmake under
+# <site-packages>/cmeel.prefix, where find_package does not look: ask the build's Python for every
+# such prefix on its path (docs/developing.md).
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 if(NOT Eigen3_FOUND)
   if(NOT Python_EXECUTABLE)
@@ -48,9 +78,13 @@ target_include_directories(nsforce INTERFACE
 target_link_libraries(nsforce INTERFACE Eigen3::Eigen)
 target_compile_features(nsforce INTERFACE cxx_std_17)
 
-# Warnings and optional native code generation for the targets we build ourselves.
+# Warnings and optional native code generation for the targets we build ourselves; warnings are
+# errors only in our own (top-level) builds, never in a parent project's.
 function(nsforce_strict_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(NSFORCE_IS_TOP_LEVEL)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   if(NSFORCE_NATIVE)
     target_compile_options(${target} PRIVATE -march=native)
   endif()
@@ -80,7 +114,7 @@ if(NSFORCE_BUILD_BENCHMARKS)
 endif()
 
 # --- Install and export for C++ users: find_package(nsforce) + nsforce::nsforce. ------------------
-if(NOT NSFORCE_IN_PIP)
+if(NSFORCE_INSTALL)
   install(TARGETS nsforce EXPORT nsforceTargets)
   install(DIRECTORY cpp/include/nsforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   set(NSFORCE_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/nsforce/cmake)
