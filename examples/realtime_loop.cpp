@@ -86,14 +86,14 @@ int main(int argc, char** argv) {
                                     options);
   const nsforce::Wall wall{};
   nsforce::Environment environment(true, wall, {nsforce::Obstacle{}});
-  const double plant_dt = 1e-4;
+  const double plant_dt = nsforce::kDefaultPlantStep;
   const int substeps = static_cast<int>(options.control_period / plant_dt + 0.5);
   nsforce::Plant<4> plant(robot, environment, plant_dt);  // stands in for the real robot
-  nsforce::Path path{};
+  const nsforce::TaskPath path{};
   nsforce::VectorN<4> seed;
   seed << 1.2, 0.9, -0.6, -0.9;
   const nsforce::Vector2 start(path.x_start, wall.y + path.force(1) / wall.stiffness);
-  const nsforce::InitialPose<4> pose = nsforce::initial_pose(controller, start, seed);
+  const nsforce::InitialPose<4> pose = nsforce::initial_pose(robot, nsforce::SecondaryTask{}, start, seed);
   if (!pose.converged) {
     std::fprintf(stderr, "realtime_loop: initial pose: %s\n", pose.message);
     return 1;

@@ -37,7 +37,7 @@ struct ArmParameters {
   Vec2 gravity = Vec2::Zero();
 };
 
-/// Everything the paper's law needs beyond the model (design section 4 defaults).
+/// Everything the paper's law needs beyond the model (docs/method.md#defaults defaults).
 struct LawSettings {
   Mat2 kp = Mat2::Zero();
   Mat2 kv = Mat2::Zero();
@@ -59,10 +59,10 @@ struct LawInput {
   Vec2 measured_force = Vec2::Zero();  ///< F_E
 };
 
-/// One benchmark state: (q, qd), a joint torque (plant and forward dynamics) and the law's input.
+/// One benchmark state: (q, dq), a joint torque (plant and forward dynamics) and the law's input.
 struct State {
   Vec4 q = Vec4::Zero();
-  Vec4 qd = Vec4::Zero();
+  Vec4 dq = Vec4::Zero();
   Vec4 tau = Vec4::Zero();
   LawInput input{};
 };
@@ -72,20 +72,20 @@ struct Expected {
   Mat4 mass_matrix = Mat4::Zero();
   Mat4 coriolis_matrix = Mat4::Zero();
   Mat4 mass_matrix_dot = Mat4::Zero();  ///< C + C^T
-  Vec4 coriolis_times_qd = Vec4::Zero();
+  Vec4 coriolis_times_dq = Vec4::Zero();
   Vec4 gravity_torque = Vec4::Zero();
   Mat24 jacobian = Mat24::Zero();
   Mat24 jacobian_dot = Mat24::Zero();
-  Vec2 jacobian_dot_times_qd = Vec2::Zero();
+  Vec2 jacobian_dot_times_dq = Vec2::Zero();
   Vec2 tcp_position = Vec2::Zero();
   std::array<Mat24, kJoints> jacobian_derivatives{};  ///< dJ/dq_k
-  Vec4 forward_dynamics = Vec4::Zero();               ///< qdd at (q, qd, tau)
+  Vec4 forward_dynamics = Vec4::Zero();               ///< qdd at (q, dq, tau)
   Vec4 full_torque = Vec4::Zero();                    ///< Controller::step torque
   Vec4 null_space_velocity = Vec4::Zero();            ///< phid
   Vec4 null_space_acceleration = Vec4::Zero();        ///< phidd
   Vec4 osc_torque = Vec4::Zero();                     ///< basic operational-space step
-  Vec4 next_q = Vec4::Zero();                         ///< contact-free RK4 step from (q, qd, tau)
-  Vec4 next_qd = Vec4::Zero();
+  Vec4 next_q = Vec4::Zero();                         ///< contact-free RK4 step from (q, dq, tau)
+  Vec4 next_dq = Vec4::Zero();
 };
 
 /// One arm (the paper's, or a variant) with its states and nsforce's values there.

@@ -83,11 +83,11 @@ class MujocoArm {
   MujocoArm(const MujocoArm&) = delete;
   MujocoArm& operator=(const MujocoArm&) = delete;
 
-  /// (q, qd) and the applied joint torque; time 0.
+  /// (q, dq) and the applied joint torque; time 0.
   void set_state(const State& s) noexcept {
     for (int i = 0; i < kJoints; ++i) {
       data_->qpos[i] = s.q(i);
-      data_->qvel[i] = s.qd(i);
+      data_->qvel[i] = s.dq(i);
       data_->qfrc_applied[i] = s.tau(i);
     }
     data_->time = 0.0;
@@ -113,12 +113,12 @@ class MujocoArm {
   mjData* data_ = nullptr;
 };
 
-/// (q, qd) as one vector (fixed-size blocks: no comma initializer, whose dynamic-size blocks make
+/// (q, dq) as one vector (fixed-size blocks: no comma initializer, whose dynamic-size blocks make
 /// GCC 12 warn about unreachable AVX-512 code with -march=native).
-Eigen::Matrix<double, 2 * kJoints, 1> stacked(const Vec4& q, const Vec4& qd) {
+Eigen::Matrix<double, 2 * kJoints, 1> stacked(const Vec4& q, const Vec4& dq) {
   Eigen::Matrix<double, 2 * kJoints, 1> out;
   out.head<kJoints>() = q;
-  out.tail<kJoints>() = qd;
+  out.tail<kJoints>() = dq;
   return out;
 }
 
@@ -139,11 +139,11 @@ void check_agreement(const PeerContext& context, Agreement& agreement) {
       rk4.set_state(s);
       rk4.step();
       const Eigen::Matrix<double, 2 * kJoints, 1> theirs = stacked(rk4.qpos(), rk4.qvel());
-      const Eigen::Matrix<double, 2 * kJoints, 1> ours = stacked(e.next_q, e.next_qd);
-      agreement.record("RK4 step state (q, qd) vs Plant<4>::step", peer, model.label, i,
+      const Eigen::Matrix<double, 2 * kJoints, 1> ours = stacked(e.next_q, e.next_dq);
+      agreement.record("RK4 step state (q, dq) vs Plant<4>::step", peer, model.label, i,
                        relative_difference(theirs, ours));
-      const Eigen::Matrix<double, 2 * kJoints, 1> start = stacked(s.q, s.qd);
-      agreement.record("RK4 step increment (q1 - q0, qd1 - qd0)", peer, model.label, i,
+      const Eigen::Matrix<double, 2 * kJoints, 1> start = stacked(s.q, s.dq);
+      agreement.record("RK4 step increment (q1 - q0, dq1 - dq0)", peer, model.label, i,
                        relative_difference(Eigen::Matrix<double, 2 * kJoints, 1>(theirs - start),
                                            Eigen::Matrix<double, 2 * kJoints, 1>(ours - start)),
                        false, "stricter: no cancellation against the state; not gated");

@@ -75,20 +75,20 @@ ArmParameters parameters_of(const Robot& robot) {
   return arm;
 }
 
-/// The paper's settings (design section 4; python/nsforce/scenarios.py paper_scenario()).
+/// The paper's settings (docs/method.md#defaults; nsforce.scenarios.paper_scenario()).
 struct PaperSettings {
   Robot robot = Robot::paper();
-  nsforce::Path path{};
+  nsforce::TaskPath path{};
   nsforce::ControllerGains gains{};
   nsforce::SecondaryTask secondary{};
   nsforce::ControllerOptions<kJoints> options{};
   nsforce::Wall wall{};
   nsforce::Obstacle bar{};
-  double plant_dt = 1e-4;
+  double plant_dt = nsforce::kDefaultPlantStep;
   double control_rate = 1000.0;
 
   PaperSettings() {
-    secondary.force = path.force;  // the torque cost uses F_d (design section 2)
+    secondary.force = path.force;  // the torque cost uses F_d (docs/method.md#equations)
     options.control_period = 1.0 / control_rate;
   }
   nsforce::Environment environment() const { return nsforce::Environment(true, wall, {bar}); }
@@ -127,9 +127,9 @@ std::vector<State> make_states(const PaperSettings& paper) {
     State s;
     s.q(0) = random.uniform(-pi, pi);
     for (int i = 1; i < kJoints; ++i) s.q(i) = random.uniform(-2.4, 2.4);
-    for (int i = 0; i < kJoints; ++i) s.qd(i) = random.uniform(-2.0, 2.0);
+    for (int i = 0; i < kJoints; ++i) s.dq(i) = random.uniform(-2.0, 2.0);
     for (int i = 0; i < kJoints; ++i) s.tau(i) = random.uniform(-1.5, 1.5);
-    paper.robot.compute(s.q, s.qd, data);
+    paper.robot.compute(s.q, s.dq, data);
     if (decomposition.compute(data) != nsforce::Status::ok) continue;
     if (decomposition.task_conditioning() < 0.1) continue;
     if (eigen_ratio(data.jacobian * data.jacobian.transpose()) < 0.1) continue;
@@ -163,24 +163,24 @@ std::vector<Expected> expected_values(const Robot& robot, const PaperSettings& p
   nsforce::Plant<kJoints> plant(robot, nsforce::Environment(), paper.plant_dt);
   for (const State& s : states) {
     Expected e;
-    robot.compute(s.q, s.qd, data);
+    robot.compute(s.q, s.dq, data);
     e.mass_matrix = data.mass_matrix;
     e.coriolis_matrix = data.coriolis_matrix;
     e.mass_matrix_dot = data.coriolis_matrix + data.coriolis_matrix.transpose();
-    e.coriolis_times_qd = data.coriolis_matrix * s.qd;
+    e.coriolis_times_dq = data.coriolis_matrix * s.dq;
     e.gravity_torque = data.gravity_torque;
     e.jacobian = data.jacobian;
     e.jacobian_dot = data.jacobian_dot;
-    e.jacobian_dot_times_qd = data.jacobian_dot * s.qd;
+    e.jacobian_dot_times_dq = data.jacobian_dot * s.dq;
     e.tcp_position = data.tcp_position;
     const auto derivatives = robot.jacobian_derivatives(s.q);
     for (int k = 0; k < kJoints; ++k) {
       e.jacobian_derivatives[static_cast<std::size_t>(k)] =
           derivatives[static_cast<std::size_t>(k)];
     }
-    e.forward_dynamics = robot.forward_dynamics(s.q, s.qd, s.tau);
+    e.forward_dynamics = robot.forward_dynamics(s.q, s.dq, s.tau);
     controller.reset();
-    const auto& command = controller.step(s.q, s.qd, reference_of(s.input), s.input.measured_force);
+    const auto& command = controller.step(s.q, s.dq, reference_of(s.input), s.input.measured_force);
     if (command.status != nsforce::Status::ok) {
       throw std::runtime_error("a benchmark state gave controller status " +
                                std::to_string(static_cast<unsigned>(command.status)));
@@ -188,12 +188,12 @@ std::vector<Expected> expected_values(const Robot& robot, const PaperSettings& p
     e.full_torque = command.torque;
     e.null_space_velocity = command.null_space_velocity;
     e.null_space_acceleration = command.null_space_acceleration;
-    e.osc_torque = basic_osc_step<kJoints>(data.mass_matrix, e.coriolis_times_qd + data.gravity_torque,
+    e.osc_torque = basic_osc_step<kJoints>(data.mass_matrix, e.coriolis_times_dq + data.gravity_torque,
                                            data.jacobian, data.jacobian_dot, data.tcp_position,
-                                           s.qd, s.input, law);
+                                           s.dq, s.input, law);
     e.next_q = s.q;
-    e.next_qd = s.qd;
-    plant.step(e.next_q, e.next_qd, s.tau);
+    e.next_dq = s.dq;
+    plant.step(e.next_q, e.next_dq, s.tau);
     out.push_back(e);
   }
   return out;
@@ -207,7 +207,7 @@ void check_reference_law(const Robot& robot, const ModelCase& model, const LawSe
   for (std::size_t i = 0; i < model.states.size(); ++i) {
     const State& s = model.states[i];
     const Expected& e = model.expected[i];
-    robot.compute(s.q, s.qd, data);
+    robot.compute(s.q, s.dq, data);
     ModelQuantities<kJoints> m;
     m.mass_matrix = data.mass_matrix;
     m.coriolis_matrix = data.coriolis_matrix;
@@ -215,16 +215,16 @@ void check_reference_law(const Robot& robot, const ModelCase& model, const LawSe
     m.jacobian = data.jacobian;
     m.jacobian_dot = data.jacobian_dot;
     m.tcp_position = data.tcp_position;
-    // d/dt dJ/dq_k by a central difference along qd (the reference law's only use of it here).
+    // d/dt dJ/dq_k by a central difference along dq (the reference law's only use of it here).
     const double h = 1e-6;
-    const auto plus = robot.jacobian_derivatives(s.q + h * s.qd);
-    const auto minus = robot.jacobian_derivatives(s.q - h * s.qd);
+    const auto plus = robot.jacobian_derivatives(s.q + h * s.dq);
+    const auto minus = robot.jacobian_derivatives(s.q - h * s.dq);
     for (std::size_t k = 0; k < static_cast<std::size_t>(kJoints); ++k) {
       m.jacobian_derivatives[k] = e.jacobian_derivatives[k];
       m.jacobian_derivative_rates[k] = (plus[k] - minus[k]) / (2.0 * h);
     }
     FullLawResult<kJoints> result;
-    full_law<kJoints>(m, s.qd, s.input, law, result);
+    full_law<kJoints>(m, s.dq, s.input, law, result);
     const int state = static_cast<int>(i);
     agreement.record("full-law torque, reference law (FD rate)", "nsforce", model.label, state,
                      relative_difference(result.torque, e.full_torque), false,
@@ -250,22 +250,17 @@ struct Scenario {
 std::shared_ptr<Scenario> paper_scenario() {
   auto scenario = std::make_shared<Scenario>();
   PaperSettings& p = scenario->paper;
-  // The initial pose optimises the dynamically consistent phid of a finder controller (period 1 s).
-  nsforce::ControllerOptions<kJoints> finder_options{};
-  finder_options.control_period = 1.0;
-  nsforce::Controller<kJoints> finder(p.robot, p.gains, p.secondary, finder_options);
+  // The initial pose: at the optimum of the secondary task on the start of the path.
   const Vec2 start(p.path.x_start, p.wall.y + std::max(0.0, p.path.force(1)) / p.wall.stiffness);
   nsforce::VectorN<kJoints> seed;
   seed << 1.2, 0.9, -0.6, -0.9;
-  const auto pose = nsforce::initial_pose(finder, start, seed, 0.02, 1e-7, 20000);
+  const auto pose = nsforce::initial_pose(p.robot, p.secondary, start, seed);
   if (!pose.converged) throw std::runtime_error(std::string("initial pose: ") + pose.message);
   scenario->q0 = pose.q;
   scenario->initial_pose_iterations = pose.iterations;
   p.options.posture = pose.q;
   scenario->settings.duration = p.path.duration();
-  scenario->settings.control_decimation =
-      nsforce::control_decimation(p.options.control_period, p.plant_dt);
-  scenario->settings.max_joint_speed = 200.0;
+  scenario->settings.control_period = p.options.control_period;
   scenario->controller =
       std::make_unique<nsforce::Controller<kJoints>>(p.robot, p.gains, p.secondary, p.options);
   scenario->plant = std::make_unique<nsforce::Plant<kJoints>>(p.robot, p.environment(), p.plant_dt);
@@ -284,9 +279,9 @@ std::vector<State> contact_states(const Scenario& scenario, std::size_t wanted) 
   for (Eigen::Index r = 0; r < static_cast<Eigen::Index>(log.samples); ++r) {
     State s;
     s.q = log.q.row(r).transpose();
-    s.qd = log.dq.row(r).transpose();
+    s.dq = log.dq.row(r).transpose();
     s.tau = log.torque.row(r).transpose();
-    const auto& contacts = probe.contacts(s.q, s.qd);
+    const auto& contacts = probe.contacts(s.q, s.dq);
     if (contacts.wall_contact && contacts.obstacle_contact) candidates.push_back(s);
   }
   std::size_t count = 1;
@@ -323,16 +318,16 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
   auto state = [b, mask](std::size_t i) -> const State& { return b->states[i & mask]; };
 
   runner.add("dynamics", "all_terms", "nsforce",
-             "PlanarRobot<4>::compute(q, qd, data): x, J, Jdot, H, C, g in one call",
+             "PlanarRobot<4>::compute(q, dq, data): x, J, Jdot, H, C, g in one call",
              [b, state](std::size_t i) {
                const State& s = state(i);
-               do_not_optimize(b->paper.robot.compute(s.q, s.qd, b->data));
+               do_not_optimize(b->paper.robot.compute(s.q, s.dq, b->data));
              });
   runner.add("dynamics", "kinematics", "nsforce",
-             "PlanarRobot<4>::compute_kinematics(q, qd, data): x, J, Jdot",
+             "PlanarRobot<4>::compute_kinematics(q, dq, data): x, J, Jdot",
              [b, state](std::size_t i) {
                const State& s = state(i);
-               b->paper.robot.compute_kinematics(s.q, s.qd, b->data);
+               b->paper.robot.compute_kinematics(s.q, s.dq, b->data);
                do_not_optimize(b->data);
              });
   runner.add("dynamics", "dynamics_from_kinematics", "nsforce",
@@ -345,10 +340,10 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
   runner.add("dynamics", "mass_matrix", "nsforce",
              "PlanarRobot<4>::mass_matrix(q) (computes every term, returns H)",
              [b, state](std::size_t i) { do_not_optimize(b->paper.robot.mass_matrix(state(i).q)); });
-  runner.add("dynamics", "coriolis_matrix", "nsforce", "PlanarRobot<4>::coriolis_matrix(q, qd)",
+  runner.add("dynamics", "coriolis_matrix", "nsforce", "PlanarRobot<4>::coriolis_matrix(q, dq)",
              [b, state](std::size_t i) {
                const State& s = state(i);
-               do_not_optimize(b->paper.robot.coriolis_matrix(s.q, s.qd));
+               do_not_optimize(b->paper.robot.coriolis_matrix(s.q, s.dq));
              });
   runner.add("dynamics", "gravity_torque", "nsforce", "PlanarRobot<4>::gravity_torque(q)",
              [b, state](std::size_t i) {
@@ -356,10 +351,10 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              });
   runner.add("dynamics", "jacobian", "nsforce", "PlanarRobot<4>::jacobian(q) (TCP, 2 x 4)",
              [b, state](std::size_t i) { do_not_optimize(b->paper.robot.jacobian(state(i).q)); });
-  runner.add("dynamics", "jacobian_dot", "nsforce", "PlanarRobot<4>::jacobian_dot(q, qd)",
+  runner.add("dynamics", "jacobian_dot", "nsforce", "PlanarRobot<4>::jacobian_dot(q, dq)",
              [b, state](std::size_t i) {
                const State& s = state(i);
-               do_not_optimize(b->paper.robot.jacobian_dot(s.q, s.qd));
+               do_not_optimize(b->paper.robot.jacobian_dot(s.q, s.dq));
              });
   runner.add("dynamics", "jacobian_derivatives", "nsforce",
              "PlanarRobot<4>::jacobian_derivatives(q): dJ/dq_k, k = 1..4",
@@ -367,10 +362,10 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
                do_not_optimize(b->paper.robot.jacobian_derivatives(state(i).q));
              });
   runner.add("dynamics", "forward_dynamics", "nsforce",
-             "PlanarRobot<4>::forward_dynamics(q, qd, tau): compute + LLT solve",
+             "PlanarRobot<4>::forward_dynamics(q, dq, tau): compute + LLT solve",
              [b, state](std::size_t i) {
                const State& s = state(i);
-               do_not_optimize(b->paper.robot.forward_dynamics(s.q, s.qd, s.tau));
+               do_not_optimize(b->paper.robot.forward_dynamics(s.q, s.dq, s.tau));
              });
   runner.add("decomposition", "compute", "nsforce",
              "Decomposition<4>::compute(data, dynamically_consistent, onset 3e-2)",
@@ -392,7 +387,7 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              "Controller<4>::step: paper defaults, velocity null-space law with the secondary task",
              [b, mask](std::size_t i) {
                const State& s = b->states[i & mask];
-               const auto& command = b->controller->step(s.q, s.qd, b->references[i & mask],
+               const auto& command = b->controller->step(s.q, s.dq, b->references[i & mask],
                                                          s.input.measured_force);
                do_not_optimize(command);
              });
@@ -400,10 +395,10 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              "compute + basic OSC law (reference_law.hpp basic_osc_step)",
              [b, state](std::size_t i) {
                const State& s = state(i);
-               const auto& d = b->paper.robot.compute(s.q, s.qd, b->data);
-               const Vec4 bias = d.coriolis_matrix * s.qd + d.gravity_torque;
+               const auto& d = b->paper.robot.compute(s.q, s.dq, b->data);
+               const Vec4 bias = d.coriolis_matrix * s.dq + d.gravity_torque;
                do_not_optimize(basic_osc_step<kJoints>(d.mass_matrix, bias, d.jacobian,
-                                                       d.jacobian_dot, d.tcp_position, s.qd,
+                                                       d.jacobian_dot, d.tcp_position, s.dq,
                                                        s.input, b->law));
              });
   runner.add("plant", "rk4_step", "nsforce",
@@ -411,27 +406,27 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              [b, state](std::size_t i) {
                const State& s = state(i);
                Vec4 q = s.q;
-               Vec4 qd = s.qd;
-               do_not_optimize(b->free_plant->step(q, qd, s.tau));
+               Vec4 dq = s.dq;
+               do_not_optimize(b->free_plant->step(q, dq, s.tau));
                do_not_optimize(q);
-               do_not_optimize(qd);
+               do_not_optimize(dq);
              });
   runner.add("plant", "rk4_step_two_contacts", "nsforce",
              "Plant<4>::step, RK4 dt 0.1 ms, wall and bar contacts active (paper run states)",
              [b, contact_mask](std::size_t i) {
                const State& s = b->contacts[i & contact_mask];
                Vec4 q = s.q;
-               Vec4 qd = s.qd;
-               do_not_optimize(b->contact_plant->step(q, qd, s.tau));
+               Vec4 dq = s.dq;
+               do_not_optimize(b->contact_plant->step(q, dq, s.tau));
                do_not_optimize(q);
-               do_not_optimize(qd);
+               do_not_optimize(dq);
              });
   runner.add("plant", "one_stage", "nsforce",
              "Plant<4>::acceleration (one RK4 stage: compute, contacts, LLT solve), no contact",
              [b, state](std::size_t i) {
                const State& s = state(i);
                Vec4 qdd;
-               do_not_optimize(b->free_plant->acceleration(s.q, s.qd, s.tau, qdd));
+               do_not_optimize(b->free_plant->acceleration(s.q, s.dq, s.tau, qdd));
                do_not_optimize(qdd);
              });
   runner.add("simulation", "paper_scenario", "nsforce",
@@ -635,7 +630,7 @@ int run(int argc, char** argv) {
   for (const State& s : bench->states) {
     bench->references.push_back(reference_of(s.input));
     nsforce::RobotData<kJoints> d;
-    bench->paper.robot.compute(s.q, s.qd, d);
+    bench->paper.robot.compute(s.q, s.dq, d);
     bench->data_per_state.push_back(d);
   }
   bench->controller = std::make_unique<nsforce::Controller<kJoints>>(
@@ -651,8 +646,7 @@ int run(int argc, char** argv) {
   const std::size_t expected_samples = 2184;
   const bool counts_ok = scenario->log.plant_steps == expected_plant_steps &&
                          scenario->log.samples == expected_samples && !scenario->log.diverged;
-  const nsforce::Metrics metrics = nsforce::compute_metrics(
-      scenario->log, scenario->paper.path, scenario->paper.options.control_period, 0.2);
+  const nsforce::Metrics metrics = nsforce::compute_metrics(scenario->log, scenario->paper.path, scenario->settings);
   std::cout << "paper scenario: duration " << std::setprecision(6) << scenario->settings.duration
             << " s, " << scenario->log.plant_steps << " plant steps, " << scenario->log.samples
             << " controller steps (expected " << expected_plant_steps << ", " << expected_samples

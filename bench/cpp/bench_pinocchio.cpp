@@ -8,7 +8,7 @@
 //
 // Every model quantity of the laws comes from Pinocchio:
 //   H      crba (upper triangle, symmetrised),      C  computeCoriolisMatrix (Christoffel; checked),
-//   g      computeGeneralizedGravity,               b = C qd + g  nonLinearEffects (basic OSC),
+//   g      computeGeneralizedGravity,               b = C dq + g  nonLinearEffects (basic OSC),
 //   J, Jdot computeJointJacobiansTimeVariation + getFrameJacobian / getFrameJacobianTimeVariation
 //          (LOCAL_WORLD_ALIGNED, rows x and y),
 //   dJ/dq_k computeJointKinematicHessians + getFrameKinematicHessian (LOCAL_WORLD_ALIGNED),
@@ -84,8 +84,8 @@ class PinocchioArm {
   const Eigen::MatrixXd& mass_matrix_upper(const Vec4& q) {
     return pinocchio::crba(model_, *data_, q);
   }
-  const Eigen::MatrixXd& coriolis_matrix(const Vec4& q, const Vec4& qd) {
-    return pinocchio::computeCoriolisMatrix(model_, *data_, q, qd);
+  const Eigen::MatrixXd& coriolis_matrix(const Vec4& q, const Vec4& dq) {
+    return pinocchio::computeCoriolisMatrix(model_, *data_, q, dq);
   }
   const Eigen::VectorXd& gravity_torque(const Vec4& q) {
     return pinocchio::computeGeneralizedGravity(model_, *data_, q);
@@ -94,8 +94,8 @@ class PinocchioArm {
     pinocchio::computeFrameJacobian(model_, *data_, q, tcp_, kFrame, jacobian_);
     return jacobian_;
   }
-  const Matrix6x& frame_jacobian_dot(const Vec4& q, const Vec4& qd) {
-    pinocchio::computeJointJacobiansTimeVariation(model_, *data_, q, qd);
+  const Matrix6x& frame_jacobian_dot(const Vec4& q, const Vec4& dq) {
+    pinocchio::computeJointJacobiansTimeVariation(model_, *data_, q, dq);
     pinocchio::getFrameJacobianTimeVariation(model_, *data_, tcp_, kFrame, jacobian_dot_);
     return jacobian_dot_;
   }
@@ -105,25 +105,25 @@ class PinocchioArm {
     pinocchio::getFrameKinematicHessian(model_, *data_, tcp_, kFrame, hessian_);
     return hessian_;
   }
-  const Eigen::VectorXd& forward_dynamics(const Vec4& q, const Vec4& qd, const Vec4& tau) {
-    return pinocchio::aba(model_, *data_, q, qd, tau);
+  const Eigen::VectorXd& forward_dynamics(const Vec4& q, const Vec4& dq, const Vec4& tau) {
+    return pinocchio::aba(model_, *data_, q, dq, tau);
   }
 
   /// H, C, g, J, Jdot, x: the terms nsforce's compute() gives, from the Pinocchio calls one would
   /// make for them.
-  void all_terms(const Vec4& q, const Vec4& qd) {
+  void all_terms(const Vec4& q, const Vec4& dq) {
     pinocchio::Data& d = *data_;
     pinocchio::crba(model_, d, q);
-    pinocchio::computeCoriolisMatrix(model_, d, q, qd);
+    pinocchio::computeCoriolisMatrix(model_, d, q, dq);
     pinocchio::computeGeneralizedGravity(model_, d, q);
-    pinocchio::computeJointJacobiansTimeVariation(model_, d, q, qd);
+    pinocchio::computeJointJacobiansTimeVariation(model_, d, q, dq);
     pinocchio::getFrameJacobian(model_, d, tcp_, kFrame, jacobian_);
     pinocchio::getFrameJacobianTimeVariation(model_, d, tcp_, kFrame, jacobian_dot_);
   }
 
   /// Every model quantity of the full law into quantities().
-  const ModelQuantities<kJoints>& full_law_terms(const Vec4& q, const Vec4& qd) {
-    all_terms(q, qd);
+  const ModelQuantities<kJoints>& full_law_terms(const Vec4& q, const Vec4& dq) {
+    all_terms(q, dq);
     pinocchio::Data& d = *data_;
     ModelQuantities<kJoints>& m = quantities_;
     m.mass_matrix = d.M;
@@ -140,17 +140,17 @@ class PinocchioArm {
       const Eigen::Map<const Matrix6x> slice(hessian_.data() + 6 * kJoints * k);
       m.jacobian_derivatives[static_cast<std::size_t>(k)] = slice.topRows<2>();
     }
-    hessian_rates(qd);
+    hessian_rates(dq);
     return m;
   }
 
   /// The basic OSC's terms: H (symmetrised), b = nonLinearEffects, J, Jdot and x.
-  void osc_terms(const Vec4& q, const Vec4& qd, Mat4& mass, Vec4& bias, Mat24& jac,
+  void osc_terms(const Vec4& q, const Vec4& dq, Mat4& mass, Vec4& bias, Mat24& jac,
                  Mat24& jac_dot, Vec2& x) {
     pinocchio::Data& d = *data_;
     pinocchio::crba(model_, d, q);
-    pinocchio::nonLinearEffects(model_, d, q, qd);
-    pinocchio::computeJointJacobiansTimeVariation(model_, d, q, qd);
+    pinocchio::nonLinearEffects(model_, d, q, dq);
+    pinocchio::computeJointJacobiansTimeVariation(model_, d, q, dq);
     pinocchio::getFrameJacobian(model_, d, tcp_, kFrame, jacobian_);
     pinocchio::getFrameJacobianTimeVariation(model_, d, tcp_, kFrame, jacobian_dot_);
     mass = d.M;
@@ -170,13 +170,13 @@ class PinocchioArm {
   /// Sdot_k = data.dJ col k, motions as [linear; angular], J_p = the frame's LWA linear rows):
   ///   J_p,k = S_k.lin + S_k.ang x p,
   ///   dJ_p,k/dq_i = [i precedes k] ((S_i x S_k).lin + (S_i x S_k).ang x p) + S_k.ang x J_p,i,
-  /// differentiated in time, with d/dt (S_i x S_k) = Sdot_i x S_k + S_i x Sdot_k and pdot = J_p qd.
-  void hessian_rates(const Vec4& qd) {
+  /// differentiated in time, with d/dt (S_i x S_k) = Sdot_i x S_k + S_i x Sdot_k and pdot = J_p dq.
+  void hessian_rates(const Vec4& dq) {
     const pinocchio::Data& d = *data_;
     const Eigen::Vector3d p = d.oMf[tcp_].translation();
     const Eigen::Matrix<double, 3, kJoints> jp = jacobian_.topRows<3>();
     const Eigen::Matrix<double, 3, kJoints> jp_dot = jacobian_dot_.topRows<3>();
-    const Eigen::Vector3d p_dot = jp * qd;
+    const Eigen::Vector3d p_dot = jp * dq;
     for (int k = 0; k < kJoints; ++k) {
       const pinocchio::Motion s_k(d.J.col(k));
       const pinocchio::Motion s_k_dot(d.dJ.col(k));
@@ -233,9 +233,9 @@ void check_agreement(const PeerContext& context, Agreement& agreement) {
       const std::string& label = model.label;
       const Mat4 mass = symmetrised(arm.mass_matrix_upper(s.q));
       agreement.record("H (crba)", peer, label, i, relative_difference(mass, e.mass_matrix));
-      const Mat4 coriolis = arm.coriolis_matrix(s.q, s.qd);
-      agreement.record("C qd (computeCoriolisMatrix)", peer, label, i,
-                       relative_difference(coriolis * s.qd, e.coriolis_times_qd));
+      const Mat4 coriolis = arm.coriolis_matrix(s.q, s.dq);
+      agreement.record("C dq (computeCoriolisMatrix)", peer, label, i,
+                       relative_difference(coriolis * s.dq, e.coriolis_times_dq));
       agreement.record("Hdot = C + C^T", peer, label, i,
                        relative_difference(Mat4(coriolis + coriolis.transpose()),
                                            e.mass_matrix_dot));
@@ -248,9 +248,9 @@ void check_agreement(const PeerContext& context, Agreement& agreement) {
       const Mat24 jac = arm.frame_jacobian(s.q).topRows<2>();
       agreement.record("J (frame, LOCAL_WORLD_ALIGNED)", peer, label, i,
                        relative_difference(jac, e.jacobian));
-      const Mat24 jac_dot = arm.frame_jacobian_dot(s.q, s.qd).topRows<2>();
-      agreement.record("Jdot qd", peer, label, i,
-                       relative_difference(Vec2(jac_dot * s.qd), e.jacobian_dot_times_qd));
+      const Mat24 jac_dot = arm.frame_jacobian_dot(s.q, s.dq).topRows<2>();
+      agreement.record("Jdot dq", peer, label, i,
+                       relative_difference(Vec2(jac_dot * s.dq), e.jacobian_dot_times_dq));
       agreement.record("Jdot", peer, label, i, relative_difference(jac_dot, e.jacobian_dot));
       agreement.record("x (TCP)", peer, label, i,
                        relative_difference(arm.tcp_position(), e.tcp_position));
@@ -262,24 +262,24 @@ void check_agreement(const PeerContext& context, Agreement& agreement) {
       }
       agreement.record("dJ/dq (getFrameKinematicHessian)", peer, label, i,
                        relative_difference(stacked(slices), stacked(e.jacobian_derivatives)));
-      const Vec4 qdd = arm.forward_dynamics(s.q, s.qd, s.tau);
+      const Vec4 qdd = arm.forward_dynamics(s.q, s.dq, s.tau);
       agreement.record("forward dynamics (aba)", peer, label, i,
                        relative_difference(qdd, e.forward_dynamics));
 
       // Full law with Pinocchio's model quantities.
-      const ModelQuantities<kJoints> m = arm.full_law_terms(s.q, s.qd);
-      // Its Hessian rate against a central difference of Pinocchio's own Hessian along qd.
+      const ModelQuantities<kJoints> m = arm.full_law_terms(s.q, s.dq);
+      // Its Hessian rate against a central difference of Pinocchio's own Hessian along dq.
       {
         const double h = 1e-6;
         PinocchioArm& probe = arm;
         std::array<Mat24, kJoints> plus;
         std::array<Mat24, kJoints> minus;
-        const auto& hp = probe.kinematic_hessian(s.q + h * s.qd);
+        const auto& hp = probe.kinematic_hessian(s.q + h * s.dq);
         for (int k = 0; k < kJoints; ++k) {
           plus[static_cast<std::size_t>(k)] =
               Eigen::Map<const Matrix6x>(hp.data() + 6 * kJoints * k).topRows<2>();
         }
-        const auto& hm = probe.kinematic_hessian(s.q - h * s.qd);
+        const auto& hm = probe.kinematic_hessian(s.q - h * s.dq);
         for (int k = 0; k < kJoints; ++k) {
           minus[static_cast<std::size_t>(k)] =
               Eigen::Map<const Matrix6x>(hm.data() + 6 * kJoints * k).topRows<2>();
@@ -291,7 +291,7 @@ void check_agreement(const PeerContext& context, Agreement& agreement) {
                          false, "self-check of hessian_rates(); truncation ~1e-9");
       }
       FullLawResult<kJoints> law;
-      if (!full_law<kJoints>(m, s.qd, s.input, context.law, law)) {
+      if (!full_law<kJoints>(m, s.dq, s.input, context.law, law)) {
         agreement.record("full-law torque", peer, label, i, 1.0);
         continue;
       }
@@ -306,8 +306,8 @@ void check_agreement(const PeerContext& context, Agreement& agreement) {
       Mat24 osc_jac;
       Mat24 osc_jac_dot;
       Vec2 x;
-      arm.osc_terms(s.q, s.qd, osc_mass, bias, osc_jac, osc_jac_dot, x);
-      const Vec4 osc = basic_osc_step<kJoints>(osc_mass, bias, osc_jac, osc_jac_dot, x, s.qd,
+      arm.osc_terms(s.q, s.dq, osc_mass, bias, osc_jac, osc_jac_dot, x);
+      const Vec4 osc = basic_osc_step<kJoints>(osc_mass, bias, osc_jac, osc_jac_dot, x, s.dq,
                                                s.input, context.law);
       agreement.record("basic OSC torque", peer, label, i, relative_difference(osc, e.osc_torque));
     }
@@ -338,7 +338,7 @@ JsonObject register_pinocchio(const PeerContext& context, Runner& runner, Agreem
              "getFrameJacobianTimeVariation (LWA)",
              [b, mask](std::size_t i) {
                const State& s = b->states[i & mask];
-               b->arm.all_terms(s.q, s.qd);
+               b->arm.all_terms(s.q, s.dq);
                do_not_optimize(b->arm.data());
                do_not_optimize(b->arm.jacobian_dot());
              });
@@ -349,7 +349,7 @@ JsonObject register_pinocchio(const PeerContext& context, Runner& runner, Agreem
   runner.add("dynamics", "coriolis_matrix", side, "computeCoriolisMatrix(model, data, q, v)",
              [b, mask](std::size_t i) {
                const State& s = b->states[i & mask];
-               do_not_optimize(b->arm.coriolis_matrix(s.q, s.qd));
+               do_not_optimize(b->arm.coriolis_matrix(s.q, s.dq));
              });
   runner.add("dynamics", "gravity_torque", side, "computeGeneralizedGravity(model, data, q)",
              [b, mask](std::size_t i) {
@@ -364,7 +364,7 @@ JsonObject register_pinocchio(const PeerContext& context, Runner& runner, Agreem
              "computeJointJacobiansTimeVariation + getFrameJacobianTimeVariation (LWA)",
              [b, mask](std::size_t i) {
                const State& s = b->states[i & mask];
-               do_not_optimize(b->arm.frame_jacobian_dot(s.q, s.qd));
+               do_not_optimize(b->arm.frame_jacobian_dot(s.q, s.dq));
              });
   runner.add("dynamics", "jacobian_derivatives", side,
              "computeJointJacobians + computeJointKinematicHessians + getFrameKinematicHessian "
@@ -375,22 +375,22 @@ JsonObject register_pinocchio(const PeerContext& context, Runner& runner, Agreem
   runner.add("dynamics", "forward_dynamics", side, "aba(model, data, q, v, tau) (LOCAL)",
              [b, mask](std::size_t i) {
                const State& s = b->states[i & mask];
-               do_not_optimize(b->arm.forward_dynamics(s.q, s.qd, s.tau));
+               do_not_optimize(b->arm.forward_dynamics(s.q, s.dq, s.tau));
              });
   runner.add("controller", "full_step", side,
              "the full law (reference_law.hpp full_law) on Pinocchio's H, C, g, J, Jdot, x, "
              "dJ/dq and d/dt dJ/dq",
              [b, mask](std::size_t i) {
                const State& s = b->states[i & mask];
-               const ModelQuantities<kJoints>& m = b->arm.full_law_terms(s.q, s.qd);
-               do_not_optimize(full_law<kJoints>(m, s.qd, s.input, b->law, b->result));
+               const ModelQuantities<kJoints>& m = b->arm.full_law_terms(s.q, s.dq);
+               do_not_optimize(full_law<kJoints>(m, s.dq, s.input, b->law, b->result));
                do_not_optimize(b->result);
              });
   runner.add("controller", "full_step_model_terms", side,
              "only the Pinocchio part of full_step (its model quantities)",
              [b, mask](std::size_t i) {
                const State& s = b->states[i & mask];
-               do_not_optimize(b->arm.full_law_terms(s.q, s.qd));
+               do_not_optimize(b->arm.full_law_terms(s.q, s.dq));
              });
   runner.add("controller", "basic_osc_step", side,
              "crba + nonLinearEffects + computeJointJacobiansTimeVariation + frame J, Jdot + "
@@ -402,9 +402,9 @@ JsonObject register_pinocchio(const PeerContext& context, Runner& runner, Agreem
                Mat24 jac;
                Mat24 jac_dot;
                Vec2 x;
-               b->arm.osc_terms(s.q, s.qd, mass, bias, jac, jac_dot, x);
+               b->arm.osc_terms(s.q, s.dq, mass, bias, jac, jac_dot, x);
                do_not_optimize(
-                   basic_osc_step<kJoints>(mass, bias, jac, jac_dot, x, s.qd, s.input, b->law));
+                   basic_osc_step<kJoints>(mass, bias, jac, jac_dot, x, s.dq, s.input, b->law));
              });
 
   JsonObject meta;

@@ -1,5 +1,6 @@
-// nsforce benchmarks: the paper's control law written straight from its equations (design section
-// 2), in generic fixed-size Eigen, from model quantities computed by anyone (here: Pinocchio).
+// nsforce benchmarks: the paper's control law written straight from its equations
+// (docs/method.md#equations), in generic fixed-size Eigen, from model quantities computed by anyone
+// (here: Pinocchio).
 //
 // Nothing of nsforce is used: no closed forms of the planar arm, no O(N) contractions of the chain,
 // only the equations on dense matrices and tensors, as a user of a general rigid-body library would
@@ -16,7 +17,7 @@
 
 namespace nsforce_bench {
 
-/// Model quantities at (q, qd) for an arm with N joints and a 2-D task (the TCP's x, y).
+/// Model quantities at (q, dq) for an arm with N joints and a 2-D task (the TCP's x, y).
 template <int N>
 struct ModelQuantities {
   Eigen::Matrix<double, N, N> mass_matrix = Eigen::Matrix<double, N, N>::Identity();  ///< H
@@ -43,14 +44,14 @@ struct FullLawResult {
 ///   Jbar_dot = (Bdot - Jbar Adot) M, Nbar_dot = -(Jbar_dot J + Jbar Jdot)
 ///   psi = -w_tau grad p + w_man grad w,  p = |J^T F|^2,  w = sqrt(det J J^T)
 ///   phid = k_o Nbar H^-1 psi,  phidd = k_o (Nbar_dot y + Nbar H^-1 (psi_dot - Hdot y)), y = H^-1 psi
-///   xdd_c = xdd_d + Kv (xd_d - J qd) + Kp (x_d - x) + Kf (F_d - F_E)
-///   en = Nbar (phid - qd),  phi = Nbar phidd + Nbar_dot phid + kn en + H^-1 C en
-///   tau = J^T (M (xdd_c - Jdot qd) + F_E) + Nbar^T H (phi + Jbar_dot J qd) + C qd + g
+///   xdd_c = xdd_d + Kv (xd_d - J dq) + Kp (x_d - x) + Kf (F_d - F_E)
+///   en = Nbar (phid - dq),  phi = Nbar phidd + Nbar_dot phid + kn en + H^-1 C en
+///   tau = J^T (M (xdd_c - Jdot dq) + F_E) + Nbar^T H (phi + Jbar_dot J dq) + C dq + g
 /// \endcode
 /// (exact inverses: the benchmark states stay away from singularities). False if H or J H^-1 J^T
 /// cannot be inverted or J J^T is singular.
 template <int N>
-bool full_law(const ModelQuantities<N>& m, const Eigen::Matrix<double, N, 1>& qd,
+bool full_law(const ModelQuantities<N>& m, const Eigen::Matrix<double, N, 1>& dq,
               const LawInput& in, const LawSettings& s, FullLawResult<N>& out) {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = Eigen::Matrix<double, N, N>;
@@ -109,21 +110,21 @@ bool full_law(const ModelQuantities<N>& m, const Eigen::Matrix<double, N, 1>& qd
   out.null_space_acceleration = s.step * (Nbar_dot * y + Nbar * (Hinv * (psi_dot - Hdot * y)));
 
   // Task space and null space.
-  const Vec2 velocity = J * qd;
+  const Vec2 velocity = J * dq;
   const Vec2 xdd_c = in.acceleration + s.kv * (in.velocity - velocity) +
                      s.kp * (in.position - m.tcp_position) + s.kf * (in.force - in.measured_force);
   const Vector& phid = out.null_space_velocity;
-  const Vector en = Nbar * (phid - qd);
+  const Vector en = Nbar * (phid - dq);
   const Vector phi =
       Nbar * out.null_space_acceleration + Nbar_dot * phid + s.kn * en + Hinv * (C * en);
-  out.torque = J.transpose() * (M * (xdd_c - Jdot * qd) + in.measured_force) +
-               Nbar.transpose() * (H * (phi + Jbar_dot * velocity)) + C * qd + m.gravity_torque;
+  out.torque = J.transpose() * (M * (xdd_c - Jdot * dq) + in.measured_force) +
+               Nbar.transpose() * (H * (phi + Jbar_dot * velocity)) + C * dq + m.gravity_torque;
   return true;
 }
 
 /// A basic operational-space step (the usual OSC with joint damping in the null space):
 /// \code
-///   tau = J^T (M (xdd_c - Jdot qd) + F_E) + b + Nbar^T (-d qd),  b = C qd + g,
+///   tau = J^T (M (xdd_c - Jdot dq) + F_E) + b + Nbar^T (-d dq),  b = C dq + g,
 ///   M = (J H^-1 J^T)^-1, Nbar^T = I - J^T Jbar^T, xdd_c as in the full law.
 /// \endcode
 /// Both sides of the comparison use this function; only H, b, J, Jdot and x come from each.
@@ -132,7 +133,7 @@ Eigen::Matrix<double, N, 1> basic_osc_step(const Eigen::Matrix<double, N, N>& H,
                                            const Eigen::Matrix<double, N, 1>& b,
                                            const Eigen::Matrix<double, 2, N>& J,
                                            const Eigen::Matrix<double, 2, N>& Jdot,
-                                           const Vec2& x, const Eigen::Matrix<double, N, 1>& qd,
+                                           const Vec2& x, const Eigen::Matrix<double, N, 1>& dq,
                                            const LawInput& in, const LawSettings& s) {
   using Vector = Eigen::Matrix<double, N, 1>;
   using MatrixN2 = Eigen::Matrix<double, N, 2>;
@@ -140,10 +141,10 @@ Eigen::Matrix<double, N, 1> basic_osc_step(const Eigen::Matrix<double, N, N>& H,
   const MatrixN2 HinvJt = llt.solve(J.transpose());
   const Mat2 M = (J * HinvJt).inverse();
   const MatrixN2 Jbar = HinvJt * M;
-  const Vec2 xdd_c = in.acceleration + s.kv * (in.velocity - J * qd) + s.kp * (in.position - x) +
+  const Vec2 xdd_c = in.acceleration + s.kv * (in.velocity - J * dq) + s.kp * (in.position - x) +
                      s.kf * (in.force - in.measured_force);
-  const Vector tau0 = -s.osc_damping * qd;
-  return J.transpose() * (M * (xdd_c - Jdot * qd) + in.measured_force - Jbar.transpose() * tau0) +
+  const Vector tau0 = -s.osc_damping * dq;
+  return J.transpose() * (M * (xdd_c - Jdot * dq) + in.measured_force - Jbar.transpose() * tau0) +
          b + tau0;
 }
 

@@ -1,4 +1,6 @@
 // Bindings of PlanarRobot<N> (planar_robot.hpp).
+#include <cmath>
+
 #include "arguments.hpp"
 #include "bindings.hpp"
 
@@ -42,6 +44,7 @@ void bind_robot_n(py::module_& module) {
       .def(
           "point_jacobian",
           [](const Robot& robot, py::handle q, int link, double distance) {
+            detail::require(std::isfinite(distance), "distance", -1, "finite", distance);
             return robot.point_jacobian(angles<N>(q), link, distance);
           },
           py::arg("q"), py::arg("link"), py::arg("distance"))

@@ -11,7 +11,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BATCH_METRIC_NAMES', 'BatchJobs3', 'BatchJobs4', 'BatchJobs5', 'BatchJobs6', 'BatchJobs7', 'BatchResults3', 'BatchResults4', 'BatchResults5', 'BatchResults6', 'BatchResults7', 'ContactForces3', 'ContactForces4', 'ContactForces5', 'ContactForces6', 'ContactForces7', 'ControlCommand3', 'ControlCommand4', 'ControlCommand5', 'ControlCommand6', 'ControlCommand7', 'Controller3', 'Controller4', 'Controller5', 'Controller6', 'Controller7', 'ControllerGains', 'ControllerOptions3', 'ControllerOptions4', 'ControllerOptions5', 'ControllerOptions6', 'ControllerOptions7', 'Decomposition3', 'Decomposition4', 'Decomposition5', 'Decomposition6', 'Decomposition7', 'Environment', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'MIN_JOINTS', 'NullSpaceLaw', 'Obstacle', 'Path', 'PlanarRobot3', 'PlanarRobot4', 'PlanarRobot5', 'PlanarRobot6', 'PlanarRobot7', 'Plant3', 'Plant4', 'Plant5', 'Plant6', 'Plant7', 'SafeMode', 'SecondaryTask', 'SimulationLog3', 'SimulationLog4', 'SimulationLog5', 'SimulationLog6', 'SimulationLog7', 'TaskReference', 'Wall', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
+__all__: list[str] = ['BatchJobs3', 'BatchJobs4', 'BatchJobs5', 'BatchJobs6', 'BatchJobs7', 'BatchResults3', 'BatchResults4', 'BatchResults5', 'BatchResults6', 'BatchResults7', 'BatchStatus', 'ContactForces3', 'ContactForces4', 'ContactForces5', 'ContactForces6', 'ContactForces7', 'ControlCommand3', 'ControlCommand4', 'ControlCommand5', 'ControlCommand6', 'ControlCommand7', 'Controller3', 'Controller4', 'Controller5', 'Controller6', 'Controller7', 'ControllerGains', 'ControllerOptions3', 'ControllerOptions4', 'ControllerOptions5', 'ControllerOptions6', 'ControllerOptions7', 'DEFAULT_PLANT_STEP', 'Decomposition3', 'Decomposition4', 'Decomposition5', 'Decomposition6', 'Decomposition7', 'Environment', 'InitialPose3', 'InitialPose4', 'InitialPose5', 'InitialPose6', 'InitialPose7', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'PlanarRobot3', 'PlanarRobot4', 'PlanarRobot5', 'PlanarRobot6', 'PlanarRobot7', 'Plant3', 'Plant4', 'Plant5', 'Plant6', 'Plant7', 'STATUS_FLAGS', 'SafeMode', 'SecondaryTask', 'SimulationLog3', 'SimulationLog4', 'SimulationLog5', 'SimulationLog6', 'SimulationLog7', 'SimulationSettings', 'TaskPath', 'TaskReference', 'Wall', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
 class PlanarRobot3:
     """
     Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.
@@ -589,6 +589,10 @@ class InputLimits:
     """
     def __init__(self) -> None:
         ...
+    def validate(self, name: str = 'input_limits') -> None:
+        """
+        Raises ValueError naming the field (`<name>.force`) and the value.
+        """
     @property
     def acceleration(self) -> float:
         ...
@@ -627,44 +631,88 @@ class InputLimits:
         ...
 class ControllerGains:
     """
-    Task gains (2x2) and kn (compiled).
+    Task gains (2x2) and kn (compiled). The keyword constructor does not validate: validate() or the controller does.
     """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
     def __init__(self, kp: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], kv: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], kf: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], kn: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    def validate(self, name: str = 'gains') -> None:
+        """
+        Raises ValueError naming the gain, its value and why it is refused.
+        """
     @property
     def kf(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @kf.setter
+    def kf(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def kn(self) -> float:
         ...
+    @kn.setter
+    def kn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @kp.setter
+    def kp(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def kv(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
+    @kv.setter
+    def kv(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
 class SecondaryTask:
     """
-    Secondary-task weights (compiled).
+    Secondary-task weights (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'secondary'.
     """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
     def __init__(self, w_tau: typing.SupportsFloat | typing.SupportsIndex, w_man: typing.SupportsFloat | typing.SupportsIndex, k_o: typing.SupportsFloat | typing.SupportsIndex, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
+    def validate(self, name: str = 'secondary') -> None:
+        """
+        Raises ValueError naming the field (`<name>.w_man`) and the value.
+        """
     @property
     def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @force.setter
+    def force(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def k_o(self) -> float:
         ...
+    @k_o.setter
+    def k_o(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def w_man(self) -> float:
         ...
+    @w_man.setter
+    def w_man(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def w_tau(self) -> float:
+        ...
+    @w_tau.setter
+    def w_tau(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TaskReference:
     """
     Task reference at one instant (compiled).
     """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
     def __init__(self, position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
@@ -721,7 +769,7 @@ class ControlCommand3:
         ...
 class ControllerOptions3:
     """
-    Controller options (compiled); validated by the controller.
+    Controller options (compiled); the controller validates them.
     """
     input_limits: InputLimits
     inverse: InverseType
@@ -729,6 +777,10 @@ class ControllerOptions3:
     safe_mode: SafeMode
     def __init__(self) -> None:
         ...
+    def validate(self, name: str = '') -> None:
+        """
+        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
+        """
     @property
     def control_period(self) -> float:
         ...
@@ -794,7 +846,9 @@ class Controller3:
     The paper's controller (compiled). Use nsforce.Controller.
     """
     def __init__(self, robot: PlanarRobot3, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions3) -> None:
-        ...
+        """
+        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
+        """
     def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
     def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -851,7 +905,7 @@ class ControlCommand4:
         ...
 class ControllerOptions4:
     """
-    Controller options (compiled); validated by the controller.
+    Controller options (compiled); the controller validates them.
     """
     input_limits: InputLimits
     inverse: InverseType
@@ -859,6 +913,10 @@ class ControllerOptions4:
     safe_mode: SafeMode
     def __init__(self) -> None:
         ...
+    def validate(self, name: str = '') -> None:
+        """
+        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
+        """
     @property
     def control_period(self) -> float:
         ...
@@ -924,7 +982,9 @@ class Controller4:
     The paper's controller (compiled). Use nsforce.Controller.
     """
     def __init__(self, robot: PlanarRobot4, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions4) -> None:
-        ...
+        """
+        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
+        """
     def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         ...
     def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
@@ -981,7 +1041,7 @@ class ControlCommand5:
         ...
 class ControllerOptions5:
     """
-    Controller options (compiled); validated by the controller.
+    Controller options (compiled); the controller validates them.
     """
     input_limits: InputLimits
     inverse: InverseType
@@ -989,6 +1049,10 @@ class ControllerOptions5:
     safe_mode: SafeMode
     def __init__(self) -> None:
         ...
+    def validate(self, name: str = '') -> None:
+        """
+        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
+        """
     @property
     def control_period(self) -> float:
         ...
@@ -1054,7 +1118,9 @@ class Controller5:
     The paper's controller (compiled). Use nsforce.Controller.
     """
     def __init__(self, robot: PlanarRobot5, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions5) -> None:
-        ...
+        """
+        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
+        """
     def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         ...
     def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
@@ -1111,7 +1177,7 @@ class ControlCommand6:
         ...
 class ControllerOptions6:
     """
-    Controller options (compiled); validated by the controller.
+    Controller options (compiled); the controller validates them.
     """
     input_limits: InputLimits
     inverse: InverseType
@@ -1119,6 +1185,10 @@ class ControllerOptions6:
     safe_mode: SafeMode
     def __init__(self) -> None:
         ...
+    def validate(self, name: str = '') -> None:
+        """
+        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
+        """
     @property
     def control_period(self) -> float:
         ...
@@ -1184,7 +1254,9 @@ class Controller6:
     The paper's controller (compiled). Use nsforce.Controller.
     """
     def __init__(self, robot: PlanarRobot6, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions6) -> None:
-        ...
+        """
+        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
+        """
     def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
         ...
     def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
@@ -1241,7 +1313,7 @@ class ControlCommand7:
         ...
 class ControllerOptions7:
     """
-    Controller options (compiled); validated by the controller.
+    Controller options (compiled); the controller validates them.
     """
     input_limits: InputLimits
     inverse: InverseType
@@ -1249,6 +1321,10 @@ class ControllerOptions7:
     safe_mode: SafeMode
     def __init__(self) -> None:
         ...
+    def validate(self, name: str = '') -> None:
+        """
+        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
+        """
     @property
     def control_period(self) -> float:
         ...
@@ -1314,7 +1390,9 @@ class Controller7:
     The paper's controller (compiled). Use nsforce.Controller.
     """
     def __init__(self, robot: PlanarRobot7, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions7) -> None:
-        ...
+        """
+        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
+        """
     def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
         ...
     def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
@@ -1343,49 +1421,94 @@ class Controller7:
         ...
 class Wall:
     """
-    Wall y > y_w touched at the TCP (compiled).
+    Wall y > y_w touched at the TCP (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'wall'.
     """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
     def __init__(self, y: typing.SupportsFloat | typing.SupportsIndex, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, friction: typing.SupportsFloat | typing.SupportsIndex, v_eps: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    def validate(self, name: str = 'wall') -> None:
+        """
+        Raises ValueError naming the field (`<name>.damping`) and the value.
+        """
     @property
     def damping(self) -> float:
+        ...
+    @damping.setter
+    def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def friction(self) -> float:
         ...
+    @friction.setter
+    def friction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def stiffness(self) -> float:
+        ...
+    @stiffness.setter
+    def stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def v_eps(self) -> float:
         ...
+    @v_eps.setter
+    def v_eps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def y(self) -> float:
         ...
+    @y.setter
+    def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class Obstacle:
     """
-    Circular bar (compiled).
+    Circular bar (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'obstacle'.
     """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
     def __init__(self, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], radius: typing.SupportsFloat | typing.SupportsIndex, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    def validate(self, name: str = 'obstacle') -> None:
+        """
+        Raises ValueError naming the field (`<name>.radius`) and the value.
+        """
     @property
     def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @center.setter
+    def center(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def damping(self) -> float:
         ...
+    @damping.setter
+    def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def radius(self) -> float:
         ...
+    @radius.setter
+    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def stiffness(self) -> float:
+        ...
+    @stiffness.setter
+    def stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Environment:
     """
     Wall and bars (compiled).
     """
     def __init__(self, has_wall: bool, wall: Wall, obstacles: collections.abc.Sequence[Obstacle]) -> None:
-        ...
+        """
+        Validates the wall (if any) as 'wall' and bar i as 'obstacles[i]'.
+        """
     @property
     def has_wall(self) -> bool:
         ...
@@ -1422,7 +1545,9 @@ class Plant3:
     RK4 plant (compiled).
     """
     def __init__(self, robot: PlanarRobot3, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        Validates dt ('dt').
+        """
     def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
     def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> ContactForces3:
@@ -1459,7 +1584,9 @@ class Plant4:
     RK4 plant (compiled).
     """
     def __init__(self, robot: PlanarRobot4, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        Validates dt ('dt').
+        """
     def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         ...
     def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> ContactForces4:
@@ -1496,7 +1623,9 @@ class Plant5:
     RK4 plant (compiled).
     """
     def __init__(self, robot: PlanarRobot5, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        Validates dt ('dt').
+        """
     def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         ...
     def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> ContactForces5:
@@ -1533,7 +1662,9 @@ class Plant6:
     RK4 plant (compiled).
     """
     def __init__(self, robot: PlanarRobot6, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        Validates dt ('dt').
+        """
     def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
         ...
     def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> ContactForces6:
@@ -1570,7 +1701,9 @@ class Plant7:
     RK4 plant (compiled).
     """
     def __init__(self, robot: PlanarRobot7, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        Validates dt ('dt').
+        """
     def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
         ...
     def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> ContactForces7:
@@ -1580,41 +1713,162 @@ class Plant7:
     @property
     def dt(self) -> float:
         ...
-class Path:
+class TaskPath:
     """
-    Rest-to-rest path along x (compiled).
+    Rest-to-rest path along x (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'path'.
     """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
     def __init__(self, x_start: typing.SupportsFloat | typing.SupportsIndex, x_end: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, speed: typing.SupportsFloat | typing.SupportsIndex, ramp_time: typing.SupportsFloat | typing.SupportsIndex, wait: typing.SupportsFloat | typing.SupportsIndex, hold: typing.SupportsFloat | typing.SupportsIndex, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
+    def distance(self) -> float:
+        """
+        |x_end - x_start| (m).
+        """
     def duration(self) -> float:
-        ...
+        """
+        wait + travel_time() + hold (s).
+        """
     def reference(self, t: typing.SupportsFloat | typing.SupportsIndex) -> TaskReference:
-        ...
+        """
+        The TaskReference at time t (s).
+        """
+    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (x_start, y) (m).
+        """
     def travel_time(self) -> float:
-        ...
+        """
+        |x_end - x_start| / speed + ramp_time (s); 0 for a path that does not move.
+        """
+    def validate(self, name: str = 'path') -> None:
+        """
+        Raises ValueError naming the field (`<name>.speed`) and the value.
+        """
     @property
     def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @force.setter
+    def force(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def hold(self) -> float:
         ...
+    @hold.setter
+    def hold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def ramp_time(self) -> float:
+        ...
+    @ramp_time.setter
+    def ramp_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def speed(self) -> float:
         ...
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def wait(self) -> float:
+        ...
+    @wait.setter
+    def wait(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def x_end(self) -> float:
         ...
+    @x_end.setter
+    def x_end(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def x_start(self) -> float:
         ...
+    @x_start.setter
+    def x_start(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def y(self) -> float:
+        ...
+    @y.setter
+    def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SimulationSettings:
+    """
+    Closed-loop settings (compiled): default-construct, set the fields, validate().
+    """
+    def __init__(self) -> None:
+        ...
+    def validate(self, name: str = 'settings') -> None:
+        """
+        Raises ValueError naming the field (`<name>.duration`) and the value.
+        """
+    @property
+    def control_period(self) -> float:
+        ...
+    @control_period.setter
+    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @duration.setter
+    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_joint_speed(self) -> float:
+        ...
+    @max_joint_speed.setter
+    def max_joint_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def metrics_start(self) -> float:
+        ...
+    @metrics_start.setter
+    def metrics_start(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Metrics:
+    """
+    Closed-loop metrics of a run (compiled, read-only).
+    """
+    def as_dict(self) -> dict:
+        """
+        The metrics by name in METRIC_NAMES order (floats; `stable` a bool).
+        """
+    @property
+    def contact_time_s(self) -> float:
+        ...
+    @property
+    def force_error_max_n(self) -> float:
+        ...
+    @property
+    def force_error_rms_n(self) -> float:
+        ...
+    @property
+    def min_manipulability(self) -> float:
+        ...
+    @property
+    def null_space_error_rms(self) -> float:
+        ...
+    @property
+    def obstacle_force_mean_contact_n(self) -> float:
+        ...
+    @property
+    def obstacle_force_peak_n(self) -> float:
+        ...
+    @property
+    def stable(self) -> bool:
+        ...
+    @property
+    def tangential_error_max_mm(self) -> float:
+        ...
+    @property
+    def tangential_error_rms_mm(self) -> float:
+        ...
+    @property
+    def wall_contact_lost_s(self) -> float:
         ...
 class SimulationLog3:
     """
@@ -1846,6 +2100,198 @@ class SimulationLog7:
     @property
     def x_desired(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
         ...
+class InitialPoseError(ValueError):
+    """
+    The initial pose could not be found (unreachable start, or no convergence).
+    """
+class InitialPoseSettings:
+    """
+    How the initial pose is searched (compiled): default-construct, set the fields, validate().
+    """
+    def __init__(self) -> None:
+        ...
+    def validate(self, name: str = 'initial') -> None:
+        """
+        Raises ValueError naming the field (`<name>.gain`) and the value.
+        """
+    @property
+    def gain(self) -> float:
+        ...
+    @gain.setter
+    def gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        ...
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tolerance(self) -> float:
+        ...
+    @tolerance.setter
+    def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class InitialPose3:
+    """
+    Outcome of initial_pose (compiled, read-only).
+    """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def null_space_velocity_norm(self) -> float:
+        ...
+    @property
+    def position_error(self) -> float:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+class InitialPose4:
+    """
+    Outcome of initial_pose (compiled, read-only).
+    """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def null_space_velocity_norm(self) -> float:
+        ...
+    @property
+    def position_error(self) -> float:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        ...
+class InitialPose5:
+    """
+    Outcome of initial_pose (compiled, read-only).
+    """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def null_space_velocity_norm(self) -> float:
+        ...
+    @property
+    def position_error(self) -> float:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        ...
+class InitialPose6:
+    """
+    Outcome of initial_pose (compiled, read-only).
+    """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def null_space_velocity_norm(self) -> float:
+        ...
+    @property
+    def position_error(self) -> float:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        ...
+class InitialPose7:
+    """
+    Outcome of initial_pose (compiled, read-only).
+    """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def null_space_velocity_norm(self) -> float:
+        ...
+    @property
+    def position_error(self) -> float:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+        ...
+class BatchStatus:
+    """
+    How a batch job ended (BatchResults.status).
+    
+    Members:
+    
+      ok
+    
+      diverged
+    
+      failed
+    """
+    __members__: typing.ClassVar[dict[str, BatchStatus]]
+    diverged: typing.ClassVar[BatchStatus]
+    failed: typing.ClassVar[BatchStatus]
+    ok: typing.ClassVar[BatchStatus]
+    @typing.overload
+    def __eq__(self, other: BatchStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: BatchStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class BatchResults3:
     """
     Results of BatchJobs.run (compiled): one entry per job, in job order.
@@ -1897,9 +2343,9 @@ class BatchJobs3:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller3, plant: Plant3, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex, control_period: typing.SupportsFloat | typing.SupportsIndex, metrics_start: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def add(self, controller: Controller3, plant: Plant3, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: SimulationSettings) -> None:
         """
-        Appends a job; the controller and the plant are copied (use fresh ones).
+        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
     def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults3:
         """
@@ -1956,9 +2402,9 @@ class BatchJobs4:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller4, plant: Plant4, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex, control_period: typing.SupportsFloat | typing.SupportsIndex, metrics_start: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def add(self, controller: Controller4, plant: Plant4, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: SimulationSettings) -> None:
         """
-        Appends a job; the controller and the plant are copied (use fresh ones).
+        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
     def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults4:
         """
@@ -2015,9 +2461,9 @@ class BatchJobs5:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller5, plant: Plant5, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex, control_period: typing.SupportsFloat | typing.SupportsIndex, metrics_start: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def add(self, controller: Controller5, plant: Plant5, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: SimulationSettings) -> None:
         """
-        Appends a job; the controller and the plant are copied (use fresh ones).
+        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
     def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults5:
         """
@@ -2074,9 +2520,9 @@ class BatchJobs6:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller6, plant: Plant6, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex, control_period: typing.SupportsFloat | typing.SupportsIndex, metrics_start: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def add(self, controller: Controller6, plant: Plant6, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: SimulationSettings) -> None:
         """
-        Appends a job; the controller and the plant are copied (use fresh ones).
+        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
     def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults6:
         """
@@ -2133,31 +2579,45 @@ class BatchJobs7:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller7, plant: Plant7, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex, control_period: typing.SupportsFloat | typing.SupportsIndex, metrics_start: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def add(self, controller: Controller7, plant: Plant7, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: SimulationSettings) -> None:
         """
-        Appends a job; the controller and the plant are copied (use fresh ones).
+        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
     def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults7:
         """
         Runs every job on `threads` threads (0 = all hardware threads) with the GIL released; the jobs are not modified, so running again gives the same results.
         """
+def as_array(name: str, value: typing.Any, shape: typing.Any, finite: bool = True) -> typing.Any:
+    """
+    `value` as a C-contiguous float64 array of `shape`. Raises TypeError for values that are not real numeric arrays (str, None, objects, complex, booleans) and ValueError for a ragged or other shape or, with `finite`, a non-finite entry; each message names `name`.
+    """
 def batch_thread_count(requested: typing.SupportsInt | typing.SupportsIndex, jobs: typing.SupportsInt | typing.SupportsIndex) -> int:
     ...
 @typing.overload
-def compute_metrics(log: SimulationLog3, path: Path, control_period: typing.SupportsFloat | typing.SupportsIndex, start: typing.SupportsFloat | typing.SupportsIndex) -> dict:
-    ...
+def compute_metrics(log: SimulationLog3, path: TaskPath, settings: SimulationSettings) -> Metrics:
+    """
+    The metrics of a log over t >= settings.metrics_start.
+    """
 @typing.overload
-def compute_metrics(log: SimulationLog4, path: Path, control_period: typing.SupportsFloat | typing.SupportsIndex, start: typing.SupportsFloat | typing.SupportsIndex) -> dict:
-    ...
+def compute_metrics(log: SimulationLog4, path: TaskPath, settings: SimulationSettings) -> Metrics:
+    """
+    The metrics of a log over t >= settings.metrics_start.
+    """
 @typing.overload
-def compute_metrics(log: SimulationLog5, path: Path, control_period: typing.SupportsFloat | typing.SupportsIndex, start: typing.SupportsFloat | typing.SupportsIndex) -> dict:
-    ...
+def compute_metrics(log: SimulationLog5, path: TaskPath, settings: SimulationSettings) -> Metrics:
+    """
+    The metrics of a log over t >= settings.metrics_start.
+    """
 @typing.overload
-def compute_metrics(log: SimulationLog6, path: Path, control_period: typing.SupportsFloat | typing.SupportsIndex, start: typing.SupportsFloat | typing.SupportsIndex) -> dict:
-    ...
+def compute_metrics(log: SimulationLog6, path: TaskPath, settings: SimulationSettings) -> Metrics:
+    """
+    The metrics of a log over t >= settings.metrics_start.
+    """
 @typing.overload
-def compute_metrics(log: SimulationLog7, path: Path, control_period: typing.SupportsFloat | typing.SupportsIndex, start: typing.SupportsFloat | typing.SupportsIndex) -> dict:
-    ...
+def compute_metrics(log: SimulationLog7, path: TaskPath, settings: SimulationSettings) -> Metrics:
+    """
+    The metrics of a log over t >= settings.metrics_start.
+    """
 def control_decimation(control_period: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> int:
     ...
 @typing.overload
@@ -2185,23 +2645,60 @@ def decompose(robot: PlanarRobot7, q: numpy.typing.ArrayLike, dq: numpy.typing.A
     """
     Returns (decomposition, status bits).
     """
-def gains_problem(arg0: ControllerGains) -> typing.Any:
-    ...
 @typing.overload
-def initial_pose(controller: Controller3, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], gain: typing.SupportsFloat | typing.SupportsIndex, tolerance: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], bool, int, float, float, str]:
-    ...
+def find_initial_pose(robot: PlanarRobot3, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    initial_pose(...).q; raises InitialPoseError when it fails.
+    """
 @typing.overload
-def initial_pose(controller: Controller4, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], gain: typing.SupportsFloat | typing.SupportsIndex, tolerance: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], bool, int, float, float, str]:
-    ...
+def find_initial_pose(robot: PlanarRobot4, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+    """
+    initial_pose(...).q; raises InitialPoseError when it fails.
+    """
 @typing.overload
-def initial_pose(controller: Controller5, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], gain: typing.SupportsFloat | typing.SupportsIndex, tolerance: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"], bool, int, float, float, str]:
-    ...
+def find_initial_pose(robot: PlanarRobot5, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    """
+    initial_pose(...).q; raises InitialPoseError when it fails.
+    """
 @typing.overload
-def initial_pose(controller: Controller6, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], gain: typing.SupportsFloat | typing.SupportsIndex, tolerance: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"], bool, int, float, float, str]:
-    ...
+def find_initial_pose(robot: PlanarRobot6, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    """
+    initial_pose(...).q; raises InitialPoseError when it fails.
+    """
 @typing.overload
-def initial_pose(controller: Controller7, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], gain: typing.SupportsFloat | typing.SupportsIndex, tolerance: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"], bool, int, float, float, str]:
-    ...
+def find_initial_pose(robot: PlanarRobot7, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+    """
+    initial_pose(...).q; raises InitialPoseError when it fails.
+    """
+def gains_problem(gains: ControllerGains) -> typing.Any:
+    """
+    The check of Controller.set_gains (no value in the message), or None for valid gains.
+    """
+@typing.overload
+def initial_pose(robot: PlanarRobot3, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: InitialPoseSettings) -> InitialPose3:
+    """
+    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
+    """
+@typing.overload
+def initial_pose(robot: PlanarRobot4, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: InitialPoseSettings) -> InitialPose4:
+    """
+    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
+    """
+@typing.overload
+def initial_pose(robot: PlanarRobot5, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: InitialPoseSettings) -> InitialPose5:
+    """
+    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
+    """
+@typing.overload
+def initial_pose(robot: PlanarRobot6, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: InitialPoseSettings) -> InitialPose6:
+    """
+    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
+    """
+@typing.overload
+def initial_pose(robot: PlanarRobot7, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: InitialPoseSettings) -> InitialPose7:
+    """
+    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
+    """
 @typing.overload
 def manipulability(robot: PlanarRobot3, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> float:
     ...
@@ -2235,20 +2732,30 @@ def manipulability_gradient(robot: PlanarRobot7, q: typing.Annotated[numpy.typin
 def plant_step_count(duration: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> int:
     ...
 @typing.overload
-def simulate(controller: Controller3, plant: Plant3, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex) -> SimulationLog3:
-    ...
+def simulate(controller: Controller3, plant: Plant3, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: SimulationSettings) -> SimulationLog3:
+    """
+    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
+    """
 @typing.overload
-def simulate(controller: Controller4, plant: Plant4, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex) -> SimulationLog4:
-    ...
+def simulate(controller: Controller4, plant: Plant4, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: SimulationSettings) -> SimulationLog4:
+    """
+    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
+    """
 @typing.overload
-def simulate(controller: Controller5, plant: Plant5, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex) -> SimulationLog5:
-    ...
+def simulate(controller: Controller5, plant: Plant5, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: SimulationSettings) -> SimulationLog5:
+    """
+    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
+    """
 @typing.overload
-def simulate(controller: Controller6, plant: Plant6, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex) -> SimulationLog6:
-    ...
+def simulate(controller: Controller6, plant: Plant6, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: SimulationSettings) -> SimulationLog6:
+    """
+    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
+    """
 @typing.overload
-def simulate(controller: Controller7, plant: Plant7, path: Path, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex, control_decimation: typing.SupportsInt | typing.SupportsIndex, max_joint_speed: typing.SupportsFloat | typing.SupportsIndex) -> SimulationLog7:
-    ...
+def simulate(controller: Controller7, plant: Plant7, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: SimulationSettings) -> SimulationLog7:
+    """
+    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
+    """
 @typing.overload
 def torque_cost(robot: PlanarRobot3, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
     ...
@@ -2279,7 +2786,9 @@ def torque_cost_gradient(robot: PlanarRobot6, q: typing.Annotated[numpy.typing.A
 @typing.overload
 def torque_cost_gradient(robot: PlanarRobot7, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
     ...
-BATCH_METRIC_NAMES: tuple = ('tangential_error_rms_mm', 'tangential_error_max_mm', 'force_error_rms_n', 'force_error_max_n', 'obstacle_force_peak_n', 'obstacle_force_mean_contact_n', 'contact_time_s', 'wall_contact_lost_s', 'null_space_error_rms', 'min_manipulability', 'stable')
+DEFAULT_PLANT_STEP: float = 0.0001
 MAX_JOINTS: int = 7
+METRIC_NAMES: tuple = ('tangential_error_rms_mm', 'tangential_error_max_mm', 'force_error_rms_n', 'force_error_max_n', 'obstacle_force_peak_n', 'obstacle_force_mean_contact_n', 'contact_time_s', 'wall_contact_lost_s', 'null_space_error_rms', 'min_manipulability', 'stable')
 MIN_JOINTS: int = 3
+STATUS_FLAGS: tuple = (('ok', 0), ('invalid_input', 1), ('near_singular', 2), ('saturated', 4), ('factorization_failed', 8))
 __version__: str = '0.1.0'

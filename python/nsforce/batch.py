@@ -15,10 +15,14 @@ import numpy as np
 
 from nsforce import _core
 from nsforce.scenarios import Scenario
-from nsforce.simulation import METRIC_NAMES, METRICS_START_S, SimulationResult, result_from_log
+from nsforce.simulation import METRIC_NAMES, SimulationResult, result_from_log
 
-BATCH_OK, BATCH_DIVERGED, BATCH_FAILED = 0, 1, 2
-"""The status codes of ``BatchResults.status``: the run reached the end, stopped early, failed."""
+BATCH_OK, BATCH_DIVERGED, BATCH_FAILED = (
+    int(code.value)
+    for code in (_core.BatchStatus.ok, _core.BatchStatus.diverged, _core.BatchStatus.failed)
+)
+"""The status codes of ``BatchResults.status`` (C++ ``BatchStatus``): reached the end, stopped
+early, failed."""
 
 
 def default_threads() -> int:
@@ -39,22 +43,11 @@ def thread_count(threads: int | None, name: str = "threads") -> int:
 
 
 def _job_inputs(scenario: Scenario) -> tuple[Any, ...]:
-    """The arguments of ``BatchJobs.add`` for one scenario: the one place a batch run is built.
+    """The arguments of ``BatchJobs.add`` for one scenario (:meth:`Scenario._core_job`).
 
-    The controller and the plant are fresh; the job copies them.
+    Built and validated once, with the scenario; the job list copies the controller and plant.
     """
-    return (
-        scenario.controller()._core,
-        scenario.plant()._core,
-        scenario.path._to_core(),
-        scenario.initial_q,
-        np.zeros(scenario.dof),
-        scenario.duration,
-        scenario.control_decimation,
-        scenario.max_joint_speed,
-        scenario.control_period,
-        METRICS_START_S,
-    )
+    return scenario._core_job()
 
 
 def compile_jobs(scenarios: Sequence[Scenario]) -> Any:

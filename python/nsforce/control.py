@@ -49,7 +49,7 @@ def _gain_matrix(name: str, value: ArrayLike) -> FloatArray:
     except ValueError:  # ragged: as_array names it
         shape = None
     if shape == ():
-        return as_float(name, value) * np.eye(2)
+        return np.diag([as_float(name, value)] * 2)  # (zeros off the diagonal, never -0.0)
     if shape == (2,):
         return np.diag(as_array(name, value, (2,), finite=False))
     return as_array(name, value, (2, 2), finite=False)

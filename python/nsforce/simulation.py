@@ -14,9 +14,6 @@ from nsforce._validation import FloatArray
 from nsforce.scenarios.model import Scenario
 
 METRIC_NAMES: tuple[str, ...] = tuple(_core.METRIC_NAMES)  # the one list, in column order
-# Start of the metrics window (s), the C++ SimulationSettings default; kept for the batch until it
-# takes its settings from Scenario._core_job().
-METRICS_START_S: float = _core.SimulationSettings().metrics_start
 _ARRAYS = (
     "t",
     "q",

@@ -53,7 +53,7 @@ function(nsforce_add_check name)
   set_tests_properties(${name} PROPERTIES LABELS "nsforce_check" TIMEOUT 300)
 endfunction()
 
-set(NSFORCE_CHECK_OPTIONS_test_instantiation SOURCES instantiate_6_to_8.cpp)
+set(NSFORCE_CHECK_OPTIONS_test_instantiation SOURCES instantiate_6_to_8.cpp instantiate_control.cpp)
 # The allocation checks: EIGEN_RUNTIME_NO_MALLOC and an eigen_assert that aborts under NDEBUG too,
 # in Debug and Release alike, identical in each of its translation units (realtime_eigen_assert.hpp).
 set(NSFORCE_CHECK_OPTIONS_test_realtime_alloc FORCE_INCLUDE realtime_eigen_assert.hpp)

@@ -53,10 +53,10 @@ inline Controller paper_controller(const Options& options = {}) {
   return Controller(Robot::paper(), nsforce::ControllerGains{}, nsforce::SecondaryTask{}, options);
 }
 
-/// One input of Controller::step(q, qd, reference, measured_force).
+/// One input of Controller::step(q, dq, reference, measured_force).
 struct Inputs {
   Vector q = Vector::Zero();
-  Vector qd = Vector::Zero();
+  Vector dq = Vector::Zero();
   nsforce::TaskReference reference{};
   Vector2 measured_force = Vector2::Zero();
 };
@@ -67,7 +67,7 @@ struct Inputs {
 inline Inputs nominal_inputs() {
   Inputs in;
   in.q = start_pose();
-  in.qd = vector_of(0.3, -0.2, 0.25, -0.15);
+  in.dq = vector_of(0.3, -0.2, 0.25, -0.15);
   const Vector2 tcp = Robot::paper().tcp_position(in.q);
   in.reference.position = tcp + Vector2(0.002, -0.001);
   in.reference.velocity = Vector2(0.05, 0.01);
@@ -78,14 +78,14 @@ inline Inputs nominal_inputs() {
 }
 
 inline const Command& step(Controller& controller, const Inputs& in) {
-  return controller.step(in.q, in.qd, in.reference, in.measured_force);
+  return controller.step(in.q, in.dq, in.reference, in.measured_force);
 }
 
 /// The input fields of step(), each component addressable by (field, index).
-enum class Field : int { q, qd, position, velocity, acceleration, force, measured_force };
+enum class Field : int { q, dq, position, velocity, acceleration, force, measured_force };
 
 inline constexpr Field kFields[] = {Field::q,
-                                    Field::qd,
+                                    Field::dq,
                                     Field::position,
                                     Field::velocity,
                                     Field::acceleration,
@@ -96,8 +96,8 @@ inline const char* field_name(Field field) {
   switch (field) {
     case Field::q:
       return "q";
-    case Field::qd:
-      return "qd";
+    case Field::dq:
+      return "dq";
     case Field::position:
       return "reference.position";
     case Field::velocity:
@@ -113,7 +113,7 @@ inline const char* field_name(Field field) {
 }
 
 inline int field_size(Field field) {
-  return (field == Field::q || field == Field::qd) ? kJoints : 2;
+  return (field == Field::q || field == Field::dq) ? kJoints : 2;
 }
 
 /// The `index`-th component of `field` in `in`.
@@ -121,8 +121,8 @@ inline double& component(Inputs& in, Field field, int index) {
   switch (field) {
     case Field::q:
       return in.q(index);
-    case Field::qd:
-      return in.qd(index);
+    case Field::dq:
+      return in.dq(index);
     case Field::position:
       return in.reference.position(index);
     case Field::velocity:
@@ -206,7 +206,7 @@ std::string bits_text(const Eigen::MatrixBase<Derived>& values) {
 }
 
 /// Safe-torque expectations of the checks, written from the documentation (README "Real-time
-/// use"), not from the implementation: `-safe_damping * qd_last`, evaluated element by element.
+/// use"), not from the implementation: `-safe_damping * dq_last`, evaluated element by element.
 inline Vector damping_torque(double safe_damping, const Vector& last_valid_velocity) {
   Vector torque;
   for (int i = 0; i < kJoints; ++i) torque(i) = -safe_damping * last_valid_velocity(i);

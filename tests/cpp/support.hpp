@@ -3,7 +3,7 @@
 // - `Arm`, the library's fixed-size PlanarRobot<N> API behind a dynamic-size facade: the checks are
 //   written once as ordinary functions of Eigen::MatrixXd / VectorXd, and only the facade is
 //   compiled per N (Eigen's fixed-size code is expensive to compile: seconds per N and class);
-// - kinematics written independently of the library (design section 1);
+// - kinematics written independently of the library (docs/method.md#conventions);
 // - central finite differences.
 #pragma once
 
@@ -122,20 +122,20 @@ struct Arm {
   std::function<Vector2(const VectorX& q)> tcp_position;
   std::function<MatrixX(const VectorX& q)> joint_positions;  // (N + 1) x 2
   std::function<MatrixX(const VectorX& q)> jacobian;
-  std::function<MatrixX(const VectorX& q, const VectorX& qd)> jacobian_dot;
+  std::function<MatrixX(const VectorX& q, const VectorX& dq)> jacobian_dot;
   std::function<MatrixX(const VectorX& q, int link, double distance)> point_jacobian;
   std::function<MatrixX(const VectorX& q, int k)> jacobian_derivative;
   std::function<std::vector<MatrixX>(const VectorX& q)> jacobian_derivatives;
   std::function<MatrixX(const VectorX& q)> mass_matrix;
-  std::function<MatrixX(const VectorX& q, const VectorX& qd)> coriolis_matrix;
+  std::function<MatrixX(const VectorX& q, const VectorX& dq)> coriolis_matrix;
   std::function<VectorX(const VectorX& q)> gravity_torque;
-  std::function<VectorX(const VectorX& q, const VectorX& qd, const VectorX& tau)> forward_dynamics;
-  /// forward_dynamics(data, tau) after compute(q, qd, data).
-  std::function<VectorX(const VectorX& q, const VectorX& qd, const VectorX& tau)>
+  std::function<VectorX(const VectorX& q, const VectorX& dq, const VectorX& tau)> forward_dynamics;
+  /// forward_dynamics(data, tau) after compute(q, dq, data).
+  std::function<VectorX(const VectorX& q, const VectorX& dq, const VectorX& tau)>
       forward_dynamics_from_data;
-  std::function<double(const VectorX& q, const VectorX& qd)> kinetic_energy;
+  std::function<double(const VectorX& q, const VectorX& dq)> kinetic_energy;
   std::function<double(const VectorX& q)> potential_energy;
-  std::function<RobotState(const VectorX& q, const VectorX& qd)> compute;
+  std::function<RobotState(const VectorX& q, const VectorX& dq)> compute;
 };
 
 template <int N>
@@ -162,8 +162,8 @@ Arm make_arm(const ArmParameters& p) {
     return robot->joint_positions(V(q));
   };
   arm.jacobian = [robot](const VectorX& q) -> MatrixX { return robot->jacobian(V(q)); };
-  arm.jacobian_dot = [robot](const VectorX& q, const VectorX& qd) -> MatrixX {
-    return robot->jacobian_dot(V(q), V(qd));
+  arm.jacobian_dot = [robot](const VectorX& q, const VectorX& dq) -> MatrixX {
+    return robot->jacobian_dot(V(q), V(dq));
   };
   arm.point_jacobian = [robot](const VectorX& q, int link, double distance) -> MatrixX {
     return robot->point_jacobian(V(q), link, distance);
@@ -176,29 +176,29 @@ Arm make_arm(const ArmParameters& p) {
     return std::vector<MatrixX>(all.begin(), all.end());
   };
   arm.mass_matrix = [robot](const VectorX& q) -> MatrixX { return robot->mass_matrix(V(q)); };
-  arm.coriolis_matrix = [robot](const VectorX& q, const VectorX& qd) -> MatrixX {
-    return robot->coriolis_matrix(V(q), V(qd));
+  arm.coriolis_matrix = [robot](const VectorX& q, const VectorX& dq) -> MatrixX {
+    return robot->coriolis_matrix(V(q), V(dq));
   };
   arm.gravity_torque = [robot](const VectorX& q) -> VectorX {
     return robot->gravity_torque(V(q));
   };
-  arm.forward_dynamics = [robot](const VectorX& q, const VectorX& qd,
+  arm.forward_dynamics = [robot](const VectorX& q, const VectorX& dq,
                                  const VectorX& tau) -> VectorX {
-    return robot->forward_dynamics(V(q), V(qd), V(tau));
+    return robot->forward_dynamics(V(q), V(dq), V(tau));
   };
-  arm.forward_dynamics_from_data = [robot](const VectorX& q, const VectorX& qd,
+  arm.forward_dynamics_from_data = [robot](const VectorX& q, const VectorX& dq,
                                            const VectorX& tau) -> VectorX {
     nsforce::RobotData<N> data;
-    robot->compute(V(q), V(qd), data);
+    robot->compute(V(q), V(dq), data);
     return robot->forward_dynamics(data, V(tau));
   };
-  arm.kinetic_energy = [robot](const VectorX& q, const VectorX& qd) {
-    return robot->kinetic_energy(V(q), V(qd));
+  arm.kinetic_energy = [robot](const VectorX& q, const VectorX& dq) {
+    return robot->kinetic_energy(V(q), V(dq));
   };
   arm.potential_energy = [robot](const VectorX& q) { return robot->potential_energy(V(q)); };
-  arm.compute = [robot](const VectorX& q, const VectorX& qd) {
+  arm.compute = [robot](const VectorX& q, const VectorX& dq) {
     nsforce::RobotData<N> data;
-    const nsforce::RobotData<N>& filled = robot->compute(V(q), V(qd), data);
+    const nsforce::RobotData<N>& filled = robot->compute(V(q), V(dq), data);
     return RobotState{filled.absolute_angles, filled.absolute_rates, filled.tcp_position,
                       filled.jacobian,        filled.jacobian_dot,   filled.mass_matrix,
                       filled.coriolis_matrix, filled.gravity_torque};
@@ -206,7 +206,7 @@ Arm make_arm(const ArmParameters& p) {
   return arm;
 }
 
-// ---- Independent kinematics (written from design section 1, not from the library). ------------
+// ---- Independent kinematics (written from docs/method.md#conventions, not from the library). ------------
 
 /// Position (m) of the material point at signed distance `distance` along link `link` (0-based):
 /// the sum over the links before it of l_a u_a, plus distance * u_link, u_a = (cos th_a, sin th_a).

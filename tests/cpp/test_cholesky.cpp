@@ -100,14 +100,14 @@ void check_forward_terms() {
     const auto parameters = nsforce_test::random_parameters(generator, N, sample % 2 == 0);
     const auto robot = nsforce_test::make_robot<N>(parameters);
     const nsforce::VectorN<N> q = nsforce_test::random_angles(generator, N);
-    const nsforce::VectorN<N> qd = nsforce_test::random_rates(generator, N);
+    const nsforce::VectorN<N> dq = nsforce_test::random_rates(generator, N);
     nsforce::RobotData<N> full;
     nsforce::RobotData<N> reduced;
-    robot.compute(q, qd, full);
-    robot.compute_forward_terms(q, qd, reduced);
+    robot.compute(q, dq, full);
+    robot.compute_forward_terms(q, dq, reduced);
     const double scale = full.mass_matrix.norm();
     EXPECT_EIGEN_NEAR(reduced.mass_matrix, full.mass_matrix, 1e-14 * scale);
-    const nsforce::VectorN<N> coriolis_torque = full.coriolis_matrix * qd;
+    const nsforce::VectorN<N> coriolis_torque = full.coriolis_matrix * dq;
     EXPECT_EIGEN_NEAR(full.coriolis_torque, coriolis_torque, 1e-13 * (1.0 + coriolis_torque.norm()));
     EXPECT_EIGEN_NEAR(reduced.coriolis_torque, coriolis_torque,
                       1e-13 * (1.0 + coriolis_torque.norm()));
@@ -124,9 +124,9 @@ void check_forward_terms() {
       nsforce::RobotData<N> near;
       nsforce::RobotData<N> from_near;
       nsforce::RobotData<N> direct;
-      robot.compute_forward_terms(q_near, qd, near);
-      robot.compute_forward_terms_near(near, q, qd, from_near);
-      robot.compute_forward_terms(q, qd, direct);
+      robot.compute_forward_terms(q_near, dq, near);
+      robot.compute_forward_terms_near(near, q, dq, from_near);
+      robot.compute_forward_terms(q, dq, direct);
       // The two ways sum the absolute angles differently: they differ by a few ulp of
       // sum |q_i| (up to ~1e-15 rad here), and so do their sines and cosines.
       const double angle_round_off = 4e-16 * (1.0 + q.cwiseAbs().sum() + q_near.cwiseAbs().sum());

@@ -1,6 +1,6 @@
-// Checks of nsforce/decomposition.hpp: the paper's identities (eq. 7, 8, 10 and design section 2),
+// Checks of nsforce/decomposition.hpp: the paper's identities (eq. 7, 8, 10 and docs/method.md#equations),
 // with references computed in the test from H and J by Eigen's own dense LU (no Cholesky), and the
-// exact time derivatives against central differences in time along q(t) = q0 + t qd0.
+// exact time derivatives against central differences in time along q(t) = q0 + t dq0.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -48,17 +48,17 @@ struct Result {
 /// these checks need, to keep the compile time down).
 struct Subject {
   int dof = 0;
-  /// PlanarRobot<N>::compute(q, qd, data): H, J, C, ... (checked in test_planar_robot).
-  std::function<nsforce_test::RobotState(const VectorX& q, const VectorX& qd)> robot_state;
-  /// compute(robot.compute(q, qd), inverse, onset) on a fresh Decomposition<N>.
-  std::function<Result(const VectorX& q, const VectorX& qd, InverseType inverse, double onset)>
+  /// PlanarRobot<N>::compute(q, dq, data): H, J, C, ... (checked in test_planar_robot).
+  std::function<nsforce_test::RobotState(const VectorX& q, const VectorX& dq)> robot_state;
+  /// compute(robot.compute(q, dq), inverse, onset) on a fresh Decomposition<N>.
+  std::function<Result(const VectorX& q, const VectorX& dq, InverseType inverse, double onset)>
       decompose_with_onset;
   /// The same, exact (default regularization onset).
-  Result decompose(const VectorX& q, const VectorX& qd, InverseType inverse) const {
-    return decompose_with_onset(q, qd, inverse, 0.0);
+  Result decompose(const VectorX& q, const VectorX& dq, InverseType inverse) const {
+    return decompose_with_onset(q, dq, inverse, 0.0);
   }
   /// The same Decomposition<N> object computed at each state in turn (workspace reuse).
-  std::function<std::vector<Result>(const std::vector<VectorX>& poses, const VectorX& qd,
+  std::function<std::vector<Result>(const std::vector<VectorX>& poses, const VectorX& dq,
                                     InverseType inverse)>
       decompose_sequence;
 };
@@ -92,28 +92,28 @@ Subject make_subject(const nsforce_test::ArmParameters& p) {
       std::make_shared<const nsforce::PlanarRobot<N>>(nsforce_test::make_robot<N>(p));
   Subject subject;
   subject.dof = N;
-  subject.robot_state = [robot](const VectorX& q, const VectorX& qd) {
+  subject.robot_state = [robot](const VectorX& q, const VectorX& dq) {
     nsforce::RobotData<N> data;
-    robot->compute(V(q), V(qd), data);
+    robot->compute(V(q), V(dq), data);
     return nsforce_test::RobotState{data.absolute_angles, data.absolute_rates, data.tcp_position,
                                     data.jacobian,        data.jacobian_dot,   data.mass_matrix,
                                     data.coriolis_matrix, data.gravity_torque};
   };
-  subject.decompose_with_onset = [robot](const VectorX& q, const VectorX& qd, InverseType inverse,
+  subject.decompose_with_onset = [robot](const VectorX& q, const VectorX& dq, InverseType inverse,
                                          double onset) {
     nsforce::RobotData<N> data;
-    robot->compute(V(q), V(qd), data);
+    robot->compute(V(q), V(dq), data);
     nsforce::Decomposition<N> dec;
     const Status status = dec.compute(data, inverse, onset);
     return copy_out<N>(status, dec);
   };
-  subject.decompose_sequence = [robot](const std::vector<VectorX>& poses, const VectorX& qd,
+  subject.decompose_sequence = [robot](const std::vector<VectorX>& poses, const VectorX& dq,
                                        InverseType inverse) {
     nsforce::RobotData<N> data;
     nsforce::Decomposition<N> dec;
     std::vector<Result> results;
     for (const VectorX& q : poses) {
-      robot->compute(V(q), V(qd), data);
+      robot->compute(V(q), V(dq), data);
       const Status status = dec.compute(data, inverse);
       results.push_back(copy_out<N>(status, dec));
     }
@@ -125,11 +125,11 @@ Subject make_subject(const nsforce_test::ArmParameters& p) {
 /// Default argument: compute(data) without an inverse type must be the dynamically consistent one.
 template <int N>
 Result decompose_default(const nsforce_test::ArmParameters& p, const VectorX& q,
-                         const VectorX& qd) {
+                         const VectorX& dq) {
   using V = nsforce::VectorN<N>;
   const auto robot = nsforce_test::make_robot<N>(p);
   nsforce::RobotData<N> data;
-  robot.compute(V(q), V(qd), data);
+  robot.compute(V(q), V(dq), data);
   nsforce::Decomposition<N> dec;
   const Status status = dec.compute(data);
   return copy_out<N>(status, dec);
@@ -140,8 +140,8 @@ struct Reference {
   MatrixX mass, mass_inverse, jacobian, task_inertia, jbar, pseudo_inverse;
 };
 
-Reference make_reference(const Subject& subject, const VectorX& q, const VectorX& qd) {
-  const auto state = subject.robot_state(q, qd);
+Reference make_reference(const Subject& subject, const VectorX& q, const VectorX& dq) {
+  const auto state = subject.robot_state(q, dq);
   Reference ref;
   ref.mass = state.mass_matrix;
   ref.mass_inverse = nsforce_test::inverse(ref.mass);
@@ -171,7 +171,7 @@ std::vector<Subject> random_subjects(unsigned seed) {
   return subjects;
 }
 
-/// Runs `body(subject, q, qd)` over random arms and states for N = 3, 4, 6 (fixed seeds), skipping
+/// Runs `body(subject, q, dq)` over random arms and states for N = 3, 4, 6 (fixed seeds), skipping
 /// poses near a singularity (J J^T with an eigenvalue ratio below 1e-4: finite differences and
 /// round-off lose digits there; the checks are about the identities, not about conditioning).
 using StateCheck = std::function<void(const Subject&, const VectorX&, const VectorX&)>;
@@ -184,12 +184,12 @@ void for_random_states(unsigned seed, const StateCheck& body) {
     int state = 0;
     while (state < kStatesPerArm) {
       const VectorX q = nsforce_test::random_angles(generator, n);
-      const VectorX qd = nsforce_test::random_rates(generator, n);
-      const MatrixX jac = subject.robot_state(q, qd).jacobian;
+      const VectorX dq = nsforce_test::random_rates(generator, n);
+      const MatrixX jac = subject.robot_state(q, dq).jacobian;
       if (eigenvalue_ratio(jac * jac.transpose()) < 1e-4) continue;
-      SCOPED_CONTEXT("N = ", n, ", arm ", index, ", state ", state, ", q = ", text(q), ", qd = ",
-                     text(qd));
-      body(subject, q, qd);
+      SCOPED_CONTEXT("N = ", n, ", arm ", index, ", state ", state, ", q = ", text(q), ", dq = ",
+                     text(dq));
+      body(subject, q, dq);
       ++state;
     }
     ++index;
@@ -197,10 +197,10 @@ void for_random_states(unsigned seed, const StateCheck& body) {
 }
 
 TEST(decomposition, generalized_inverses_are_right_inverses_of_j) {
-  for_random_states(10, [](const Subject& s, const VectorX& q, const VectorX& qd) {
-    const Reference ref = make_reference(s, q, qd);
-    const Result dc = s.decompose(q, qd, InverseType::dynamically_consistent);
-    const Result mp = s.decompose(q, qd, InverseType::moore_penrose);
+  for_random_states(10, [](const Subject& s, const VectorX& q, const VectorX& dq) {
+    const Reference ref = make_reference(s, q, dq);
+    const Result dc = s.decompose(q, dq, InverseType::dynamically_consistent);
+    const Result mp = s.decompose(q, dq, InverseType::moore_penrose);
     REQUIRE(dc.status == Status::ok);
     REQUIRE(mp.status == Status::ok);
     CHECK(dc.valid);
@@ -219,14 +219,14 @@ TEST(decomposition, generalized_inverses_are_right_inverses_of_j) {
 }
 
 TEST(decomposition, task_inertia_and_mass_inverse) {
-  for_random_states(20, [](const Subject& s, const VectorX& q, const VectorX& qd) {
-    const Reference ref = make_reference(s, q, qd);
-    const auto state = s.robot_state(q, qd);
+  for_random_states(20, [](const Subject& s, const VectorX& q, const VectorX& dq) {
+    const Reference ref = make_reference(s, q, dq);
+    const auto state = s.robot_state(q, dq);
     const int n = s.dof;
     for (const InverseType inverse :
          {InverseType::dynamically_consistent, InverseType::moore_penrose}) {
       SCOPED_CONTEXT("inverse ", name(inverse));
-      const Result r = s.decompose(q, qd, inverse);
+      const Result r = s.decompose(q, dq, inverse);
       REQUIRE(r.status == Status::ok);
       EXPECT_EIGEN_NEAR_FLOOR(r.task_inertia, ref.task_inertia, 1e-10, 0.0);  // M for both
       EXPECT_EIGEN_NEAR_FLOOR(r.task_inertia * r.task_inertia_inverse, MatrixX::Identity(2, 2),
@@ -242,11 +242,11 @@ TEST(decomposition, task_inertia_and_mass_inverse) {
 }
 
 TEST(decomposition, null_space_projector_identities) {
-  for_random_states(30, [](const Subject& s, const VectorX& q, const VectorX& qd) {
-    const Reference ref = make_reference(s, q, qd);
+  for_random_states(30, [](const Subject& s, const VectorX& q, const VectorX& dq) {
+    const Reference ref = make_reference(s, q, dq);
     const int n = s.dof;
-    const Result dc = s.decompose(q, qd, InverseType::dynamically_consistent);
-    const Result mp = s.decompose(q, qd, InverseType::moore_penrose);
+    const Result dc = s.decompose(q, dq, InverseType::dynamically_consistent);
+    const Result mp = s.decompose(q, dq, InverseType::moore_penrose);
     REQUIRE(dc.status == Status::ok);
     REQUIRE(mp.status == Status::ok);
     const MatrixX identity = MatrixX::Identity(n, n);
@@ -270,10 +270,10 @@ TEST(decomposition, null_space_projector_identities) {
 }
 
 TEST(decomposition, null_space_inertia_and_its_reflexive_inverse) {
-  for_random_states(40, [](const Subject& s, const VectorX& q, const VectorX& qd) {
-    const Reference ref = make_reference(s, q, qd);
+  for_random_states(40, [](const Subject& s, const VectorX& q, const VectorX& dq) {
+    const Reference ref = make_reference(s, q, dq);
     const int n = s.dof;
-    const Result dc = s.decompose(q, qd, InverseType::dynamically_consistent);
+    const Result dc = s.decompose(q, dq, InverseType::dynamically_consistent);
     REQUIRE(dc.status == Status::ok);
     const MatrixX& nbar = dc.nbar;
     const MatrixX& hn = dc.null_space_inertia;
@@ -300,10 +300,10 @@ TEST(decomposition, null_space_inertia_and_its_reflexive_inverse) {
 }
 
 TEST(decomposition, moore_penrose_null_space_inertias) {
-  for_random_states(50, [](const Subject& s, const VectorX& q, const VectorX& qd) {
-    const Reference ref = make_reference(s, q, qd);
+  for_random_states(50, [](const Subject& s, const VectorX& q, const VectorX& dq) {
+    const Reference ref = make_reference(s, q, dq);
     const int n = s.dof;
-    const Result mp = s.decompose(q, qd, InverseType::moore_penrose);
+    const Result mp = s.decompose(q, dq, InverseType::moore_penrose);
     REQUIRE(mp.status == Status::ok);
     const MatrixX projector = MatrixX::Identity(n, n) - ref.pseudo_inverse * ref.jacobian;
     EXPECT_EIGEN_NEAR_FLOOR(mp.null_space_inertia, projector.transpose() * ref.mass * projector,
@@ -315,24 +315,24 @@ TEST(decomposition, moore_penrose_null_space_inertias) {
 }
 
 TEST(decomposition, time_derivatives_match_central_differences_along_the_motion) {
-  // Along q(t) = q0 + t qd0 the velocity stays qd0: compare jbar_dot / nbar_dot at (q0, qd0) with
-  // (X(q0 + h qd0) - X(q0 - h qd0)) / (2 h), h = kTimeStep, relative kDerivativeTolerance.
-  for_random_states(60, [](const Subject& s, const VectorX& q, const VectorX& qd) {
+  // Along q(t) = q0 + t dq0 the velocity stays dq0: compare jbar_dot / nbar_dot at (q0, dq0) with
+  // (X(q0 + h dq0) - X(q0 - h dq0)) / (2 h), h = kTimeStep, relative kDerivativeTolerance.
+  for_random_states(60, [](const Subject& s, const VectorX& q, const VectorX& dq) {
     for (const InverseType inverse :
          {InverseType::dynamically_consistent, InverseType::moore_penrose}) {
       SCOPED_CONTEXT("inverse ", name(inverse));
-      const Result at = s.decompose(q, qd, inverse);
-      const Result forward = s.decompose(q + kTimeStep * qd, qd, inverse);
-      const Result backward = s.decompose(q - kTimeStep * qd, qd, inverse);
+      const Result at = s.decompose(q, dq, inverse);
+      const Result forward = s.decompose(q + kTimeStep * dq, dq, inverse);
+      const Result backward = s.decompose(q - kTimeStep * dq, dq, inverse);
       REQUIRE(at.status == Status::ok);
       REQUIRE(forward.status == Status::ok);
       REQUIRE(backward.status == Status::ok);
       const MatrixX jbar_rate = (forward.jbar - backward.jbar) / (2.0 * kTimeStep);
       const MatrixX nbar_rate = (forward.nbar - backward.nbar) / (2.0 * kTimeStep);
-      // Floors far below the typical size of the derivatives (|X| |qd|): in effect relative.
+      // Floors far below the typical size of the derivatives (|X| |dq|): in effect relative.
       EXPECT_EIGEN_NEAR_FLOOR(at.jbar_dot, jbar_rate, kDerivativeTolerance,
-                              1e-3 * at.jbar.norm() * qd.norm());
-      EXPECT_EIGEN_NEAR_FLOOR(at.nbar_dot, nbar_rate, kDerivativeTolerance, 1e-3 * qd.norm());
+                              1e-3 * at.jbar.norm() * dq.norm());
+      EXPECT_EIGEN_NEAR_FLOOR(at.nbar_dot, nbar_rate, kDerivativeTolerance, 1e-3 * dq.norm());
     }
   });
 }
@@ -343,16 +343,16 @@ TEST(decomposition, stretched_pose_is_a_factorization_failure) {
     const int n = s.dof;
     const VectorX stretched = VectorX::Zero(n);
     const VectorX bent = VectorX::LinSpaced(n, 0.4, 0.9);
-    const VectorX qd = VectorX::LinSpaced(n, -1.0, 2.0);
+    const VectorX dq = VectorX::LinSpaced(n, -1.0, 2.0);
     for (const InverseType inverse :
          {InverseType::dynamically_consistent, InverseType::moore_penrose}) {
       SCOPED_CONTEXT("N = ", n, ", inverse ", name(inverse));
-      const Result r = s.decompose(stretched, qd, inverse);
+      const Result r = s.decompose(stretched, dq, inverse);
       CHECK_EQ(r.status, Status::factorization_failed);
       CHECK(!r.valid);
       CHECK_NEAR(r.task_conditioning, 0.0, 1e-12);
       // The same workspace: ok, then failed, then ok again.
-      const auto sequence = s.decompose_sequence({bent, stretched, bent}, qd, inverse);
+      const auto sequence = s.decompose_sequence({bent, stretched, bent}, dq, inverse);
       REQUIRE(sequence.size() == 3);
       CHECK_EQ(sequence[0].status, Status::ok);
       CHECK(sequence[0].valid);
@@ -360,7 +360,7 @@ TEST(decomposition, stretched_pose_is_a_factorization_failure) {
       CHECK(!sequence[1].valid);
       CHECK_EQ(sequence[2].status, Status::ok);
       CHECK(sequence[2].valid);
-      EXPECT_EIGEN_NEAR_FLOOR(sequence[2].jbar, s.decompose(bent, qd, inverse).jbar, 1e-15, 0.0);
+      EXPECT_EIGEN_NEAR_FLOOR(sequence[2].jbar, s.decompose(bent, dq, inverse).jbar, 1e-15, 0.0);
     }
   }
 }
@@ -373,15 +373,15 @@ TEST(decomposition, status_ok_and_task_conditioning_elsewhere) {
     for (int sample = 0; sample < 20; ++sample) {
       const auto p = nsforce_test::random_parameters(generator, N, sample % 2 == 0);
       const VectorX q = nsforce_test::random_angles(generator, N);
-      const VectorX qd = nsforce_test::random_rates(generator, N);
+      const VectorX dq = nsforce_test::random_rates(generator, N);
       SCOPED_CONTEXT("N = ", N, ", sample ", sample, ", q = ", text(q));
-      const Result r = decompose_default<N>(p, q, qd);
+      const Result r = decompose_default<N>(p, q, dq);
       CHECK_EQ(r.status, Status::ok);
       CHECK(r.valid);
       CHECK(r.inverse == InverseType::dynamically_consistent);
       CHECK(r.task_conditioning > 0.0);
       CHECK(r.task_conditioning <= 1.0);
-      const Reference ref = make_reference(make_subject<N>(p), q, qd);
+      const Reference ref = make_reference(make_subject<N>(p), q, dq);
       const MatrixX gram = ref.jacobian * ref.mass_inverse * ref.jacobian.transpose();
       CHECK_NEAR(r.task_conditioning, eigenvalue_ratio(gram), 1e-9);
     }
@@ -446,8 +446,8 @@ TEST(decomposition, regularized_inverse_2x2_follows_its_documented_formula) {
 }
 
 TEST(decomposition, regularization_is_inactive_above_its_onset_and_continuous_at_it) {
-  for_random_states(100, [](const Subject& s, const VectorX& q, const VectorX& qd) {
-    const Reference ref = make_reference(s, q, qd);
+  for_random_states(100, [](const Subject& s, const VectorX& q, const VectorX& dq) {
+    const Reference ref = make_reference(s, q, dq);
     const double task_ratio =
         eigenvalue_ratio(ref.jacobian * ref.mass_inverse * ref.jacobian.transpose());
     const double gram_ratio = eigenvalue_ratio(ref.jacobian * ref.jacobian.transpose());
@@ -457,14 +457,14 @@ TEST(decomposition, regularization_is_inactive_above_its_onset_and_continuous_at
       const double ratio = inverse == InverseType::dynamically_consistent
                                ? task_ratio
                                : std::min(task_ratio, gram_ratio);
-      const Result exact = s.decompose(q, qd, inverse);
-      const Result above = s.decompose_with_onset(q, qd, inverse, 0.5 * ratio);
+      const Result exact = s.decompose(q, dq, inverse);
+      const Result above = s.decompose_with_onset(q, dq, inverse, 0.5 * ratio);
       REQUIRE(exact.status == Status::ok);
       REQUIRE(above.status == Status::ok);
       CHECK(!above.regularized);
       EXPECT_EIGEN_NEAR_FLOOR(above.jbar, exact.jbar, 1e-14, 0.0);
       EXPECT_EIGEN_NEAR_FLOOR(above.task_inertia, exact.task_inertia, 1e-14, 0.0);
-      const Result edge = s.decompose_with_onset(q, qd, inverse, ratio * (1.0 + 1e-8));
+      const Result edge = s.decompose_with_onset(q, dq, inverse, ratio * (1.0 + 1e-8));
       REQUIRE(edge.status == Status::ok);
       CHECK(edge.regularized);
       EXPECT_EIGEN_NEAR_FLOOR(edge.jbar, exact.jbar, 1e-6, 0.0);
@@ -481,8 +481,8 @@ TEST(decomposition, regularization_bounds_the_stretched_pose) {
   for (const Subject& s : random_subjects(110)) {
     const int n = s.dof;
     const VectorX stretched = VectorX::Zero(n);
-    const VectorX qd = VectorX::LinSpaced(n, 1.0, -2.0);
-    const auto state = s.robot_state(stretched, qd);
+    const VectorX dq = VectorX::LinSpaced(n, 1.0, -2.0);
+    const auto state = s.robot_state(stretched, dq);
     const MatrixX& jac = state.jacobian;
     const MatrixX mass_inverse = nsforce_test::inverse(state.mass_matrix);
     REQUIRE(jac.row(0).isZero(0.0));
@@ -495,7 +495,7 @@ TEST(decomposition, regularization_bounds_the_stretched_pose) {
     for (const InverseType inverse :
          {InverseType::dynamically_consistent, InverseType::moore_penrose}) {
       SCOPED_CONTEXT("N = ", n, ", inverse ", name(inverse));
-      const Result r = s.decompose_with_onset(stretched, qd, inverse, kOnset);
+      const Result r = s.decompose_with_onset(stretched, dq, inverse, kOnset);
       CHECK_EQ(r.status, Status::ok);
       CHECK(r.valid);
       CHECK(r.regularized);

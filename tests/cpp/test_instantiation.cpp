@@ -54,9 +54,9 @@ TEST(instantiation, every_size_computes_a_consistent_decomposition) {
         nsforce_test::make_robot<N>(nsforce_test::random_parameters(generator, N, true));
     nsforce::VectorN<N> q = nsforce::VectorN<N>::Constant(0.3);
     q(0) = 0.7;
-    const nsforce::VectorN<N> qd(nsforce_test::random_rates(generator, N));
+    const nsforce::VectorN<N> dq(nsforce_test::random_rates(generator, N));
     nsforce::RobotData<N> data;
-    robot.compute(q, qd, data);
+    robot.compute(q, dq, data);
     CHECK(Eigen::LLT<nsforce::MatrixNN<N>>(data.mass_matrix).info() == Eigen::Success);
     nsforce::Decomposition<N> dec;
     REQUIRE(dec.compute(data) == nsforce::Status::ok);

@@ -22,7 +22,7 @@ using nsforce_test::Vector2;
 using nsforce_test::VectorX;
 
 constexpr int kArmsPerDof = 4;    // random parameter sets per N
-constexpr int kStatesPerArm = 3;  // random (q, qd) per parameter set
+constexpr int kStatesPerArm = 3;  // random (q, dq) per parameter set
 constexpr double kStep = 1e-6;    // central differences in q (rad) or in time (s)
 
 /// The arms of N = 3, 4, 6 with random parameters (fixed seed).
@@ -39,7 +39,7 @@ std::vector<Arm> random_arms(unsigned seed, bool with_gravity) {
   return arms;
 }
 
-/// Runs `body(arm, q, qd)` over random arms and states (fixed seeds).
+/// Runs `body(arm, q, dq)` over random arms and states (fixed seeds).
 using StateCheck = std::function<void(const Arm&, const VectorX&, const VectorX&)>;
 
 void for_random_states(unsigned seed, bool with_gravity, const StateCheck& body) {
@@ -48,29 +48,29 @@ void for_random_states(unsigned seed, bool with_gravity, const StateCheck& body)
   for (const Arm& arm : random_arms(seed, with_gravity)) {
     for (int state = 0; state < kStatesPerArm; ++state) {
       const VectorX q = nsforce_test::random_angles(generator, arm.dof);
-      const VectorX qd = nsforce_test::random_rates(generator, arm.dof);
+      const VectorX dq = nsforce_test::random_rates(generator, arm.dof);
       SCOPED_CONTEXT("N = ", arm.dof, ", arm ", arm_index, ", state ", state, ", q = ", text(q),
-                     ", qd = ", text(qd));
-      body(arm, q, qd);
+                     ", dq = ", text(dq));
+      body(arm, q, dq);
     }
     ++arm_index;
   }
 }
 
-/// Angular velocity of link i: thd_i = qd_0 + ... + qd_i.
-double link_rate(const VectorX& qd, int link) { return qd.head(link + 1).sum(); }
+/// Angular velocity of link i: thd_i = dq_0 + ... + dq_i.
+double link_rate(const VectorX& dq, int link) { return dq.head(link + 1).sum(); }
 
 /// Test-side kinetic energy (J): sum_i 1/2 m_i |v_ci|^2 + 1/2 I_i thd_i^2, with the centre-of-mass
 /// velocities v_ci from central differences in time of the test's own centre-of-mass positions.
-double reference_kinetic_energy(const ArmParameters& p, const VectorX& q, const VectorX& qd) {
+double reference_kinetic_energy(const ArmParameters& p, const VectorX& q, const VectorX& dq) {
   double energy = 0.0;
   for (int i = 0; i < p.dof(); ++i) {
     const auto com = [&](const VectorX& angles) -> MatrixX {
       return nsforce_test::com_position(p, angles, i);
     };
-    const Vector2 velocity = nsforce_test::directional_difference(com, q, qd, kStep);
+    const Vector2 velocity = nsforce_test::directional_difference(com, q, dq, kStep);
     energy += 0.5 * p.masses(i) * velocity.squaredNorm() +
-              0.5 * p.inertias(i) * link_rate(qd, i) * link_rate(qd, i);
+              0.5 * p.inertias(i) * link_rate(dq, i) * link_rate(dq, i);
   }
   return energy;
 }
@@ -193,7 +193,7 @@ TEST(planar_robot, uniform_rods_defaults) {
 // ---- Kinematics. ------------------------------------------------------------------------------
 
 TEST(planar_robot, positions_match_independent_kinematics) {
-  for_random_states(100, false, [](const Arm& arm, const VectorX& q, const VectorX& qd) {
+  for_random_states(100, false, [](const Arm& arm, const VectorX& q, const VectorX& dq) {
     const ArmParameters& p = arm.parameters;
     const int n = arm.dof;
     const Vector2 tcp = nsforce_test::point_position(p.lengths, q, n - 1, p.lengths(n - 1));
@@ -205,22 +205,22 @@ TEST(planar_robot, positions_match_independent_kinematics) {
       const Vector2 joint = nsforce_test::point_position(p.lengths, q, a, p.lengths(a));
       EXPECT_EIGEN_NEAR(joints.row(a + 1).transpose(), joint, 1e-14);
     }
-    const auto state = arm.compute(q, qd);
+    const auto state = arm.compute(q, dq);
     EXPECT_EIGEN_NEAR(state.tcp_position, tcp, 1e-14);
     for (int a = 0; a < n; ++a) {
       CHECK_NEAR(state.absolute_angles(a), q.head(a + 1).sum(), 1e-14);
-      CHECK_NEAR(state.absolute_rates(a), link_rate(qd, a), 1e-13);
+      CHECK_NEAR(state.absolute_rates(a), link_rate(dq, a), 1e-13);
     }
   });
 }
 
 TEST(planar_robot, jacobian_matches_central_differences_of_tcp_position) {
-  for_random_states(200, false, [](const Arm& arm, const VectorX& q, const VectorX& qd) {
+  for_random_states(200, false, [](const Arm& arm, const VectorX& q, const VectorX& dq) {
     const auto tcp = [&](const VectorX& angles) -> MatrixX { return arm.tcp_position(angles); };
     const MatrixX expected = nsforce_test::difference_jacobian(tcp, q, kStep);
     const double reach = arm.parameters.lengths.sum();
     EXPECT_EIGEN_NEAR_FLOOR(arm.jacobian(q), expected, 1e-8, reach);
-    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, qd).jacobian, expected, 1e-8, reach);
+    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, dq).jacobian, expected, 1e-8, reach);
   });
 }
 
@@ -248,11 +248,11 @@ TEST(planar_robot, point_jacobian_matches_central_differences) {
 }
 
 TEST(planar_robot, jacobian_dot_matches_central_differences_in_time) {
-  for_random_states(400, false, [](const Arm& arm, const VectorX& q, const VectorX& qd) {
-    const MatrixX expected = nsforce_test::directional_difference(arm.jacobian, q, qd, kStep);
-    const double scale = arm.parameters.lengths.sum() * qd.norm();
-    EXPECT_EIGEN_NEAR_FLOOR(arm.jacobian_dot(q, qd), expected, 1e-8, scale);
-    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, qd).jacobian_dot, expected, 1e-8, scale);
+  for_random_states(400, false, [](const Arm& arm, const VectorX& q, const VectorX& dq) {
+    const MatrixX expected = nsforce_test::directional_difference(arm.jacobian, q, dq, kStep);
+    const double scale = arm.parameters.lengths.sum() * dq.norm();
+    EXPECT_EIGEN_NEAR_FLOOR(arm.jacobian_dot(q, dq), expected, 1e-8, scale);
+    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, dq).jacobian_dot, expected, 1e-8, scale);
   });
 }
 
@@ -285,17 +285,17 @@ TEST(planar_robot, mass_matrix_is_symmetric_positive_definite) {
 }
 
 TEST(planar_robot, mass_matrix_gives_the_kinetic_energy_of_the_links) {
-  for_random_states(700, false, [](const Arm& arm, const VectorX& q, const VectorX& qd) {
-    const double expected = reference_kinetic_energy(arm.parameters, q, qd);
+  for_random_states(700, false, [](const Arm& arm, const VectorX& q, const VectorX& dq) {
+    const double expected = reference_kinetic_energy(arm.parameters, q, dq);
     const double tol = 1e-8 * expected;
-    CHECK_NEAR(qd.dot(arm.mass_matrix(q) * qd), 2.0 * expected, 2.0 * tol);
-    CHECK_NEAR(arm.kinetic_energy(q, qd), expected, tol);
+    CHECK_NEAR(dq.dot(arm.mass_matrix(q) * dq), 2.0 * expected, 2.0 * tol);
+    CHECK_NEAR(arm.kinetic_energy(q, dq), expected, tol);
   });
 }
 
 TEST(planar_robot, mass_matrix_is_the_sum_of_link_inertias_through_com_jacobians) {
   // H = sum_i m_i Jc_i^T Jc_i + I_i a_i a_i^T, Jc_i by differences of the test's COM positions.
-  for_random_states(800, false, [](const Arm& arm, const VectorX& q, const VectorX& qd) {
+  for_random_states(800, false, [](const Arm& arm, const VectorX& q, const VectorX& dq) {
     const ArmParameters& p = arm.parameters;
     MatrixX expected = MatrixX::Zero(arm.dof, arm.dof);
     for (int i = 0; i < arm.dof; ++i) {
@@ -309,22 +309,22 @@ TEST(planar_robot, mass_matrix_is_the_sum_of_link_inertias_through_com_jacobians
                   p.inertias(i) * ones * ones.transpose();
     }
     EXPECT_EIGEN_NEAR_FLOOR(arm.mass_matrix(q), expected, 1e-8, 0.0);
-    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, qd).mass_matrix, expected, 1e-8, 0.0);
+    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, dq).mass_matrix, expected, 1e-8, 0.0);
   });
 }
 
 TEST(planar_robot, coriolis_matrix_is_the_christoffel_matrix_of_h) {
-  for_random_states(900, false, [](const Arm& arm, const VectorX& q, const VectorX& qd) {
+  for_random_states(900, false, [](const Arm& arm, const VectorX& q, const VectorX& dq) {
     const int n = arm.dof;
-    const MatrixX coriolis = arm.coriolis_matrix(q, qd);
-    const MatrixX mass_dot = nsforce_test::directional_difference(arm.mass_matrix, q, qd, kStep);
+    const MatrixX coriolis = arm.coriolis_matrix(q, dq);
+    const MatrixX mass_dot = nsforce_test::directional_difference(arm.mass_matrix, q, dq, kStep);
     const double scale = mass_dot.norm() + 2.0 * coriolis.norm();
     // Hdot = C + C^T, and Hdot - 2C skew symmetric (Hdot from differences in time).
     EXPECT_EIGEN_NEAR_FLOOR(coriolis + coriolis.transpose(), mass_dot, 1e-7, scale);
     const MatrixX skew = mass_dot - 2.0 * coriolis;
     EXPECT_EIGEN_NEAR_FLOOR(skew + skew.transpose(), MatrixX::Zero(n, n), 1e-7, scale);
     // Hdot = C + C^T leaves C free up to a skew matrix: pin it down with the Christoffel symbols,
-    // C_ij = 1/2 sum_k (dH_ij/dq_k + dH_ik/dq_j - dH_jk/dq_i) qd_k, partials by differences.
+    // C_ij = 1/2 sum_k (dH_ij/dq_k + dH_ik/dq_j - dH_jk/dq_i) dq_k, partials by differences.
     std::vector<MatrixX> partial;
     for (int k = 0; k < n; ++k) {
       partial.push_back(
@@ -337,17 +337,17 @@ TEST(planar_robot, coriolis_matrix_is_the_christoffel_matrix_of_h) {
           const auto at = [&](int index) -> const MatrixX& {
             return partial[static_cast<std::size_t>(index)];
           };
-          christoffel(i, j) += 0.5 * (at(k)(i, j) + at(j)(i, k) - at(i)(j, k)) * qd(k);
+          christoffel(i, j) += 0.5 * (at(k)(i, j) + at(j)(i, k) - at(i)(j, k)) * dq(k);
         }
       }
     }
     EXPECT_EIGEN_NEAR_FLOOR(coriolis, christoffel, 1e-7, scale);
-    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, qd).coriolis_matrix, christoffel, 1e-7, scale);
+    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, dq).coriolis_matrix, christoffel, 1e-7, scale);
   });
 }
 
 TEST(planar_robot, gravity_torque_is_the_gradient_of_the_potential_energy) {
-  for_random_states(1000, true, [](const Arm& arm, const VectorX& q, const VectorX& qd) {
+  for_random_states(1000, true, [](const Arm& arm, const VectorX& q, const VectorX& dq) {
     const ArmParameters& p = arm.parameters;
     const double weight_scale = p.gravity.norm() * p.masses.sum() * p.lengths.sum();
     REQUIRE(weight_scale > 0.0);
@@ -357,19 +357,19 @@ TEST(planar_robot, gravity_torque_is_the_gradient_of_the_potential_energy) {
     };
     const VectorX expected = nsforce_test::difference_gradient(potential, q, kStep);
     EXPECT_EIGEN_NEAR_FLOOR(arm.gravity_torque(q), expected, 1e-8, weight_scale);
-    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, qd).gravity_torque, expected, 1e-8, weight_scale);
+    EXPECT_EIGEN_NEAR_FLOOR(arm.compute(q, dq).gravity_torque, expected, 1e-8, weight_scale);
   });
 }
 
 TEST(planar_robot, forward_dynamics_satisfies_the_equation_of_motion) {
   std::mt19937 generator(17);
-  for_random_states(1100, true, [&](const Arm& arm, const VectorX& q, const VectorX& qd) {
+  for_random_states(1100, true, [&](const Arm& arm, const VectorX& q, const VectorX& dq) {
     const VectorX tau = nsforce_test::uniform_vector(generator, arm.dof, -10.0, 10.0);
     const MatrixX mass = arm.mass_matrix(q);
-    const VectorX coriolis = arm.coriolis_matrix(q, qd) * qd;
+    const VectorX coriolis = arm.coriolis_matrix(q, dq) * dq;
     const VectorX gravity = arm.gravity_torque(q);
     for (const auto& dynamics : {arm.forward_dynamics, arm.forward_dynamics_from_data}) {
-      const VectorX acceleration = dynamics(q, qd, tau);
+      const VectorX acceleration = dynamics(q, dq, tau);
       const double scale =
           (mass * acceleration).norm() + coriolis.norm() + gravity.norm() + tau.norm();
       EXPECT_EIGEN_NEAR_FLOOR(mass * acceleration + coriolis + gravity, tau, 1e-12, scale);

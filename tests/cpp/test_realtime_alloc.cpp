@@ -550,7 +550,7 @@ Inputs moving_inputs(int k) {
   const double phase = 2.0 * kPi * 2.0 * kPeriod * k;
   for (int i = 0; i < kJoints; ++i) {
     in.q(i) += 0.02 * std::sin(phase + i);
-    in.qd(i) = 0.25 * std::cos(phase + i);
+    in.dq(i) = 0.25 * std::cos(phase + i);
   }
   in.measured_force(1) += std::sin(3.0 * phase);
   return in;
@@ -563,7 +563,7 @@ Inputs stretched_inputs(int k) {
   Inputs in = kNominalInputs;
   const double wiggle = (k % 7 == 0) ? 0.0 : 1e-3 * std::sin(0.01 * k);
   in.q = vector_of(-0.5 * kPi + wiggle, wiggle, -wiggle, 0.5 * wiggle);
-  in.qd = vector_of(0.1, -0.05, 0.02, 0.01);
+  in.dq = vector_of(0.1, -0.05, 0.02, 0.01);
   in.reference.position = Vector2(0.05, -0.9);  // pulls the TCP inwards
   return in;
 }
@@ -764,7 +764,7 @@ TEST(realtime_alloc, controller_invalid_input_every_safe_mode) {
 }
 
 TEST(realtime_alloc, controller_factorisation_failure) {
-  // With every input limit at +inf, a finite but huge velocity overflows the law (C qd, Jdot qd):
+  // With every input limit at +inf, a finite but huge velocity overflows the law (C dq, Jdot dq):
   // the step reports factorization_failed and returns the safe torque. Alternating with valid
   // cycles, in hold mode (the last valid torque is held).
   Options options = limited_options(5.0, 1e3);
@@ -776,7 +776,7 @@ TEST(realtime_alloc, controller_factorisation_failure) {
   const AllocationCounts counts = count_allocations([&] {
     for (int k = 0; k < kStepsPerPath; ++k) {
       Inputs in = moving_inputs(k);
-      if (k % 4 != 0) in.qd *= 1e300;
+      if (k % 4 != 0) in.dq *= 1e300;
       seen.add(step(controller, in));
     }
   });
@@ -812,7 +812,7 @@ TEST(realtime_alloc, controller_null_space_references) {
     for (int k = 0; k < kStepsPerPath; ++k) {
       const Inputs in = (k % 3 == 0) ? stretched_inputs(k) : moving_inputs(k);
       if (controller.desired_null_space_velocity(in.q).allFinite() &&
-          controller.desired_null_space_acceleration(in.q, in.qd).allFinite()) {
+          controller.desired_null_space_acceleration(in.q, in.dq).allFinite()) {
         ++finite;
       }
     }
@@ -853,7 +853,7 @@ TEST(realtime_alloc, decomposition_every_path) {
         Inputs in = c.kind == 1 ? stretched_inputs(k) : moving_inputs(k);
         if (c.kind == 2) in.q.setZero();  // stretched along +x: a zero row of J, exactly
         if (c.kind == 3) in.q(k % kJoints) = nan;
-        robot.compute(in.q, in.qd, data);
+        robot.compute(in.q, in.dq, data);
         if (c.kind == 4) data.mass_matrix = -data.mass_matrix;
         if (decomposition.compute(data, c.inverse, c.onset) != Status::ok) ++failed;
         if (decomposition.regularized()) ++regularised;
@@ -876,9 +876,9 @@ TEST(realtime_alloc, planar_robot_every_path) {
     for (int k = 0; k < kStepsPerPath; ++k) {
       Inputs in = (k % 2 == 0) ? moving_inputs(k) : stretched_inputs(k);
       if (k % 5 == 1) in.q(k % kJoints) = nan;
-      if (k % 5 == 2) in.qd(k % kJoints) = -inf;
-      if (k % 5 == 3) in.qd(k % kJoints) = 1e300;
-      robot.compute(in.q, in.qd, data);
+      if (k % 5 == 2) in.dq(k % kJoints) = -inf;
+      if (k % 5 == 3) in.dq(k % kJoints) = 1e300;
+      robot.compute(in.q, in.dq, data);
       if (data.mass_matrix.allFinite()) ++finite_mass;
     }
   });
@@ -904,21 +904,21 @@ TEST(realtime_alloc, plant_in_contact_every_path) {
   for (const Case& c : cases) {
     SCOPED_CONTEXT(c.name);
     Vector q = kNominalInputs.q;
-    Vector qd = Vector::Zero();
+    Vector dq = Vector::Zero();
     int both_contacts = 0;
     int failed = 0;
     const AllocationCounts counts = count_allocations([&] {
       for (int k = 0; k < kStepsPerPath; ++k) {
         if (c.kind != 3) {  // every step from the contact state: every step is in contact
           q = kNominalInputs.q;
-          qd = Vector::Constant(0.01 * std::sin(0.1 * k));
+          dq = Vector::Constant(0.01 * std::sin(0.1 * k));
         }
         Vector torque = holding_torque;
         if (c.kind == 1) torque(k % kJoints) = (k % 3 == 0) ? nan : (k % 3 == 1 ? inf : -inf);
-        if (c.kind == 2) qd(k % kJoints) = nan;
-        const nsforce::ContactForces<kJoints>& forces = plant.contacts(q, qd);
+        if (c.kind == 2) dq(k % kJoints) = nan;
+        const nsforce::ContactForces<kJoints>& forces = plant.contacts(q, dq);
         if (forces.wall_contact && forces.obstacle_contact) ++both_contacts;
-        if (plant.step(q, qd, torque) != Status::ok) ++failed;
+        if (plant.step(q, dq, torque) != Status::ok) ++failed;
       }
     });
     CHECK_NO_ALLOCATION(counts);
@@ -939,21 +939,21 @@ TEST(realtime_alloc, closed_loop_controller_and_plant) {
   Controller controller = paper_controller(options);
   Plant plant(robot, contact_environment(), 1e-4);
   Vector q = kNominalInputs.q;
-  Vector qd = Vector::Zero();
+  Vector dq = Vector::Zero();
   StatusCounts seen;
   int plant_failures = 0;
   const AllocationCounts counts = count_allocations([&] {
     for (int k = 0; k < kStepsPerPath / 10; ++k) {
       Inputs in = kNominalInputs;
       in.q = q;
-      in.qd = qd;
+      in.dq = dq;
       in.reference.velocity.setZero();
       in.reference.acceleration.setZero();
-      in.measured_force = plant.contacts(q, qd).tcp_force;
+      in.measured_force = plant.contacts(q, dq).tcp_force;
       const Command& command = step(controller, in);
       seen.add(command);
       for (int s = 0; s < 10; ++s) {
-        if (plant.step(q, qd, command.torque) != Status::ok) ++plant_failures;
+        if (plant.step(q, dq, command.torque) != Status::ok) ++plant_failures;
       }
     }
   });

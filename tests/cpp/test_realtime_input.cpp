@@ -57,13 +57,13 @@ TEST(realtime_input, the_invalid_values_are_what_they_claim) {
   // the mantissa, clear): copies through the input structs must not quiet it.
   constexpr std::uint64_t kQuietBit = std::uint64_t{1} << 51;
   Inputs in = nominal_inputs();
-  in.qd(2) = std::numeric_limits<double>::signaling_NaN();
-  CHECK(std::isnan(in.qd(2)));
-  CHECK((bits_of(in.qd(2)) & kQuietBit) == 0);
+  in.dq(2) = std::numeric_limits<double>::signaling_NaN();
+  CHECK(std::isnan(in.dq(2)));
+  CHECK((bits_of(in.dq(2)) & kQuietBit) == 0);
   const Inputs copy = in;
-  CHECK((bits_of(copy.qd(2)) & kQuietBit) == 0);
+  CHECK((bits_of(copy.dq(2)) & kQuietBit) == 0);
   CHECK((bits_of(kNaN) & kQuietBit) != 0);
-  // 18 components: q (4), qd (4), and 2 for each of the five 2-vectors.
+  // 18 components: q (4), dq (4), and 2 for each of the five 2-vectors.
   CHECK_EQ(all_components().size(), std::size_t{18});
   // 1e300 is finite, and beyond every documented input limit.
   const nsforce::InputLimits limits;
@@ -77,7 +77,7 @@ TEST(realtime_input, every_invalid_component_gives_the_exact_safe_torque) {
   const Inputs first_valid = nominal_inputs();
   Inputs last_valid = nominal_inputs();
   last_valid.q(1) += 0.01;
-  last_valid.qd = vector_of(0.4, -0.1, 0.2, -0.35);  // non-zero: -d qd has no signed zeros
+  last_valid.dq = vector_of(0.4, -0.1, 0.2, -0.35);  // non-zero: -d dq has no signed zeros
   int cases = 0;
   for (const SafeMode mode : kSafeModes) {
     for (const FieldComponent& target : all_components()) {
@@ -99,7 +99,7 @@ TEST(realtime_input, every_invalid_component_gives_the_exact_safe_torque) {
         // hold -> damping transition (hold_cycles = 3).
         step(controller, first_valid);
         const Vector last_valid_torque = step(controller, last_valid).torque;
-        const Vector damping = damping_torque(kSafeDamping, last_valid.qd);
+        const Vector damping = damping_torque(kSafeDamping, last_valid.dq);
         for (int cycle = 1; cycle <= kHoldCycles + 2; ++cycle) {
           SCOPED_CONTEXT("invalid cycle ", cycle, " after a valid one");
           const Command& command = step(controller, bad);
@@ -113,7 +113,7 @@ TEST(realtime_input, every_invalid_component_gives_the_exact_safe_torque) {
         // controller at the same input (the control law keeps no state of its own).
         Inputs recovered = first_valid;
         recovered.q(3) -= 0.02;
-        recovered.qd(0) = -0.3;
+        recovered.dq(0) = -0.3;
         Controller fresh = paper_controller(safe_mode_options(mode));
         const Command& reference = step(fresh, recovered);
         const Command& command = step(controller, recovered);
@@ -126,7 +126,7 @@ TEST(realtime_input, every_invalid_component_gives_the_exact_safe_torque) {
         {
           const Command& again = step(controller, bad);
           Vector expected = Vector::Zero();
-          if (mode == SafeMode::damping) expected = damping_torque(kSafeDamping, recovered.qd);
+          if (mode == SafeMode::damping) expected = damping_torque(kSafeDamping, recovered.dq);
           if (mode == SafeMode::hold) expected = recovered_torque;
           CHECK_SAME_BITS(again.torque, expected);
           CHECK_EQ(again.status, Status::invalid_input);
@@ -146,16 +146,16 @@ TEST(realtime_input, every_invalid_component_gives_the_exact_safe_torque) {
 
 TEST(realtime_input, invalid_input_is_not_a_valid_velocity) {
   // Damping mode: invalid cycles do not update "the last valid velocity", even when only another
-  // field is invalid and qd itself is finite.
+  // field is invalid and dq itself is finite.
   Controller controller = paper_controller(safe_mode_options(SafeMode::damping));
   const Inputs valid = nominal_inputs();
   step(controller, valid);
   Inputs bad = valid;
-  bad.qd = vector_of(5.0, 5.0, 5.0, 5.0);
+  bad.dq = vector_of(5.0, 5.0, 5.0, 5.0);
   bad.measured_force(0) = kNaN;
   step(controller, bad);
   const Command& command = step(controller, bad);
-  CHECK_SAME_BITS(command.torque, damping_torque(kSafeDamping, valid.qd));
+  CHECK_SAME_BITS(command.torque, damping_torque(kSafeDamping, valid.dq));
 }
 
 TEST(realtime_input, subnormal_values_are_valid_input) {
@@ -196,7 +196,7 @@ TEST(realtime_input, documented_limits_are_inclusive) {
     switch (field) {
       case Field::q:
         return limits.joint_angle;
-      case Field::qd:
+      case Field::dq:
         return limits.joint_velocity;
       case Field::position:
         return limits.position;
@@ -233,9 +233,9 @@ TEST(realtime_input, documented_limits_are_inclusive) {
   Options tight;
   tight.input_limits.joint_velocity = 0.45;
   Controller controller = paper_controller(tight);
-  CHECK_EQ(step(controller, nominal_inputs()).status, Status::ok);  // |qd| <= 0.3
+  CHECK_EQ(step(controller, nominal_inputs()).status, Status::ok);  // |dq| <= 0.3
   Inputs fast = nominal_inputs();
-  fast.qd(1) = -0.5;
+  fast.dq(1) = -0.5;
   CHECK_EQ(step(controller, fast).status, Status::invalid_input);
 }
 

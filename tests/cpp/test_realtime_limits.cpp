@@ -198,7 +198,7 @@ void run_sequence(unsigned seed, int steps) {
   const std::vector<InvalidValue>& invalid = invalid_values();
 
   Vector q = start_pose();
-  Vector qd = Vector::Zero();
+  Vector dq = Vector::Zero();
   const Vector2 home = robot.tcp_position(q);
   Vector2 target = home;
   Vector previous = Vector::Zero();  // the limiter starts from zero after construction
@@ -216,7 +216,7 @@ void run_sequence(unsigned seed, int steps) {
     if (unit(random) < 1.0 / 400.0) {  // the arm stretched (a singular pose), at rest
       const double base = -kPi + 0.8 * kPi * unit(random);  // below the wall
       q = vector_of(base, 1e-4 * (unit(random) - 0.5), 1e-4 * (unit(random) - 0.5), 0.0);
-      qd.setZero();
+      dq.setZero();
       target = 0.9 * robot.tcp_position(q);
       ++coverage.stretched_episodes;
     }
@@ -236,10 +236,10 @@ void run_sequence(unsigned seed, int steps) {
 
     Inputs in;
     in.q = q;
-    in.qd = qd;
+    in.dq = dq;
     in.reference.position = target;
     in.reference.force = Vector2(0.0, 10.0);
-    in.measured_force = plant.contacts(q, qd).tcp_force;
+    in.measured_force = plant.contacts(q, dq).tcp_force;
     if (unit(random) < 1.0 / 50.0) {  // a spike in one input component
       const FieldComponent& where = components[random() % components.size()];
       component(in, where.field, where.index) = invalid[random() % invalid.size()].value;
@@ -249,7 +249,7 @@ void run_sequence(unsigned seed, int steps) {
     const Command& reference = step(unlimited, in);
     check_step(k, command, previous, reference, violations, coverage);
     previous = command.torque;
-    REQUIRE(plant.step(q, qd, command.torque) == Status::ok);  // else the test is not meaningful
+    REQUIRE(plant.step(q, dq, command.torque) == Status::ok);  // else the test is not meaningful
   }
 
   CHECK_EQ(violations.count(), 0);

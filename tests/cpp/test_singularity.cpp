@@ -95,11 +95,11 @@ TEST(singularity, warning_comes_before_regularisation_and_good_poses_are_exact) 
   for (int sample = 0; sample < 2000; ++sample) {
     SCOPED_CONTEXT("sample ", sample);
     const Vector4 q = near_stretched_pose(generator, 0.02 + 1.5 * (sample % 10) / 10.0);
-    const Vector4 qd = Vector4::Random();
+    const Vector4 dq = Vector4::Random();
     TaskReference reference;
-    robot.compute(q, qd, data);
+    robot.compute(q, dq, data);
     reference.position = data.tcp_position;
-    const Status status = controller.step(q, qd, reference, Vector2::Zero()).status;
+    const Status status = controller.step(q, dq, reference, Vector2::Zero()).status;
     const double ratio = controller.command().task_conditioning;
     CHECK_EQ(nsforce::has(status, Status::near_singular), ratio < options.singularity_warning);
     CHECK(!nsforce::has(status, Status::factorization_failed));
@@ -136,9 +136,9 @@ double stretch_and_back(const Vector2& target, bool with_secondary_task) {
   constexpr int decimation = 10;  // 1 kHz control
   Plant<4> plant(robot, Environment{}, plant_dt);
   Vector4 q(0.5, 0.4, -0.3, -0.4);
-  Vector4 qd = Vector4::Zero();
+  Vector4 dq = Vector4::Zero();
   RobotData<4> data;
-  robot.compute(q, qd, data);
+  robot.compute(q, dq, data);
   const Vector2 start = data.tcp_position;
   Vector4 tau = Vector4::Zero();
   double largest_torque = 0.0;
@@ -152,7 +152,7 @@ double stretch_and_back(const Vector2& target, bool with_secondary_task) {
       TaskReference reference;
       reference.position = start + out * (target - start);
       reference.velocity = direction * (target - start);
-      const auto& command = controller.step(q, qd, reference, Vector2::Zero());
+      const auto& command = controller.step(q, dq, reference, Vector2::Zero());
       warned = warned || nsforce::has(command.status, Status::near_singular);
       healthy = healthy && !nsforce::has(command.status, Status::factorization_failed) &&
                 !nsforce::has(command.status, Status::invalid_input) &&
@@ -160,14 +160,14 @@ double stretch_and_back(const Vector2& target, bool with_secondary_task) {
       tau = command.torque;
       largest_torque = std::max(largest_torque, tau.cwiseAbs().maxCoeff());
     }
-    healthy = healthy && plant.step(q, qd, tau) == Status::ok;
+    healthy = healthy && plant.step(q, dq, tau) == Status::ok;
     if (!healthy) break;
   }
   CHECK(healthy);
   CHECK(warned);  // the reference was out of reach: the status said so
-  robot.compute(q, qd, data);
+  robot.compute(q, dq, data);
   CHECK((data.tcp_position - start).norm() < 1e-6);  // back where it started, at rest
-  CHECK(qd.norm() < 0.1);
+  CHECK(dq.norm() < 0.1);
   return largest_torque;
 }
 

@@ -352,7 +352,8 @@ def test_gains_accepted_exactly_when_the_controller_accepts_them(name, matrix):
 
 def _cpp_number(value):
     """``value`` as C++ ``std::to_chars`` prints it: the shortest round-trip digits, in fixed or
-    scientific notation (two exponent digits at least), whichever is shorter (fixed on a tie).
+    scientific notation (two exponent digits at least), whichever is shorter (fixed on a tie);
+    an integer in fixed notation with its exact digits.
     """
     value = float(value)
     if not np.isfinite(value):
@@ -366,7 +367,9 @@ def _cpp_number(value):
     scientific = digits[0] + ("." + digits[1:] if len(digits) > 1 else "")
     scientific += f"e{'-' if power < 0 else '+'}{abs(power):02d}"
     if power >= len(digits) - 1:
-        fixed = digits + "0" * (power - len(digits) + 1)
+        # An integer in fixed notation: to_chars prints its exact digits (beyond 2**53 they are
+        # not the shortest digits padded with zeros); the length, hence the choice, is the same.
+        fixed = str(int(abs(value)))
     elif power >= 0:
         fixed = digits[: power + 1] + "." + digits[power + 1 :]
     else:

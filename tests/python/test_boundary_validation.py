@@ -392,10 +392,11 @@ def _with_entry(name, value, robot):
 def test_documented_input_limits_are_the_defaults():
     limits = _core.InputLimits()
     assert {name: getattr(limits, name) for name in nf.control.INPUT_LIMIT_FIELDS} == LIMITS
+    # The docstring names every limit with its unit and leaves the values to the one place
+    # they live (the C++ InputLimits defaults, checked above).
     doc = " ".join(nf.Controller.__doc__.split())
-    for name, value in LIMITS.items():
-        shown = f"1e{int(np.log10(value))}"
-        assert re.search(rf"``{name}`` \([^)]*\b{shown}\)", doc), (name, shown)
+    for name in LIMITS:
+        assert re.search(rf"``{name}`` \([^)]+\)", doc), name
 
 
 @pytest.mark.parametrize("name", list(FIELD_LIMIT))

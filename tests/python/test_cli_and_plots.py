@@ -157,7 +157,7 @@ def test_run_paper_scenario_toml_round_trips(paper_run, paper_scenario):
 # ---- nsforce run FILE.toml, with the animation, on a short path ----
 @pytest.fixture(scope="module")
 def short_scenario() -> nf.Scenario:
-    return nf.paper_scenario().with_changes(path=nf.Path(x_start=-0.35, x_end=-0.2, hold=0.1))
+    return nf.paper_scenario().with_changes(path=nf.TaskPath(x_start=-0.35, x_end=-0.2, hold=0.1))
 
 
 def test_run_scenario_file_writes_the_animation(tmp_path, short_scenario):

@@ -311,9 +311,12 @@ def test_moore_penrose_projection_breaks_the_task(n, rng, draw_params, draw_stat
 def _forced_gains(**bad):
     """ControllerGains carrying invalid values past the Python checks (what C++ must refuse)."""
     gains = nf.ControllerGains()
+    core = nf.ControllerGains()._to_core()  # a fresh compiled struct, set without validate()
     for name, value in bad.items():
         value = np.asarray(value, dtype=float) if name != "kn" else float(value)
         object.__setattr__(gains, name, value)
+        setattr(core, name, value)
+    object.__setattr__(gains, "_core", core)
     return gains
 
 

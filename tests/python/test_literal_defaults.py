@@ -2,9 +2,13 @@
 
 Defaults live in one place, the C++ structs; Python reads them from default-constructed
 ``_core`` instances at import (``_WALL = _core.Wall()``; ``stiffness: float = _WALL.stiffness``).
-This test collects every number of those default instances and scans the numeric literals of
-``python/nsforce/`` (the syntax tree, so comments and strings do not count) for one equal to it.
-A hit fails unless it is in the allow-list below, each entry with its reason.
+This test collects every number of those default instances and scans ``python/nsforce/`` (the
+syntax tree, so comments and strings do not count) for a numeric literal equal to one of them
+where a default or a setting is written: a parameter default, a module- or class-level
+assignment (constants, dataclass fields), a keyword argument named like a C++ field
+(``Wall(stiffness=...)``, ``hold=...``) and the fallback of ``.get(key, fallback)``. Arithmetic and
+figure styling (``x / 2.0``, ``linewidth=2.0``) are not settings and are not scanned. A hit fails
+unless it is in the allow-list below, each entry with its reason.
 """
 
 from __future__ import annotations
@@ -23,31 +27,41 @@ PACKAGE = pathlib.Path(__file__).resolve().parents[2] / "python" / "nsforce"
 TRIVIAL = {0.0, 1.0}
 
 # (file relative to python/nsforce, value): why this literal is not a copy of the C++ default.
-ALLOW: dict[tuple[str, float], str] = {
-    ("robot.py", 0.5): "com_distances default l / 2: the centre of a uniform rod (physics)",
-    ("robot.py", 0.25): "the paper's robot: four links of 0.25 m (paper section VII)",
-    ("scenarios/model.py", 0.5): (
-        "StiffContactWarning threshold on omega*dt and (b/m)*dt: a Python-only warning heuristic "
-        "with no C++ counterpart"
+ALLOW: dict[tuple[str, float | int], str] = {
+    ("scenarios/variants.py", 5.0): "the paper's k_n comparison (1, 5, 20 /s): experiment values",
+    ("scenarios/variants.py", 20.0): "the paper's k_n comparison (1, 5, 20 /s): experiment values",
+    ("bench/peers.py", 0.25): (
+        "the paper's arm written out for the peers (Pinocchio, MuJoCo) so that they are an "
+        "independent reference, not nsforce's model read back"
     ),
+    ("bench/peers.py", 0.5): "the paper's arm for the peers (as above): centre of mass mid-link",
+    ("bench/inputs.py", 2.0): "the joint damping of the peers' basic OSC law, not a C++ value",
+    ("bench/timing.py", 0.2): "the timing harness: minimum time per round (s)",
+    ("bench/timing.py", 0.002): "the timing harness: target time of one batch (s)",
+    ("bench/timing.py", 10): "the timing harness: batch sizes 1, 2, 5 times powers of 10",
 }
 
-# Files of the other Python areas on this branch that are being split into packages (their new
-# files are scanned like every other); each is listed until it is gone.
-PENDING = {"sweep.py", "bench.py", "cli.py", "plotting.py"}
 
-
-def _numbers(value: Any) -> list[float]:
+def _numbers(value: Any) -> list[float | int]:
+    """The numbers of a value, each kept as int or float: an integer literal (a count, a code, an
+    index) can repeat only an integer default (hold_cycles, max_iterations), a float literal only
+    a floating-point one."""
     if isinstance(value, bool):
         return []
     if isinstance(value, (int, float)):
-        return [float(value)]
-    if isinstance(value, np.ndarray) and value.dtype.kind in "iuf":
+        return [value]
+    if isinstance(value, np.ndarray) and value.dtype.kind in "iu":
+        return [int(v) for v in value.ravel()]
+    if isinstance(value, np.ndarray) and value.dtype.kind == "f":
         return [float(v) for v in value.ravel()]
     return []
 
 
-def cpp_defaults() -> dict[float, list[str]]:
+def _key(value: float | int) -> tuple[type, float]:
+    return (int if isinstance(value, int) else float, float(value))
+
+
+def cpp_defaults() -> dict[tuple[type, float], list[str]]:
     """Every number of the extension's default instances: value -> where it is a default."""
     instances = {
         "Wall": _core.Wall(),
@@ -60,7 +74,7 @@ def cpp_defaults() -> dict[float, list[str]]:
         "SimulationSettings": _core.SimulationSettings(),
         "InitialPoseSettings": _core.InitialPoseSettings(),
     }
-    found: dict[float, list[str]] = {}
+    found: dict[tuple[type, float], list[str]] = {}
     for struct, instance in instances.items():
         for name in dir(instance):
             if name.startswith("_"):
@@ -70,8 +84,8 @@ def cpp_defaults() -> dict[float, list[str]]:
                 continue
             for number in _numbers(value):
                 if math.isfinite(number) and number not in TRIVIAL:
-                    found.setdefault(number, []).append(f"{struct}.{name}")
-    found.setdefault(float(_core.DEFAULT_PLANT_STEP), []).append("DEFAULT_PLANT_STEP")
+                    found.setdefault(_key(number), []).append(f"{struct}.{name}")
+    found.setdefault(_key(float(_core.DEFAULT_PLANT_STEP)), []).append("DEFAULT_PLANT_STEP")
     return found
 
 
@@ -93,16 +107,64 @@ def literals(tree: ast.AST) -> list[tuple[int, float]]:
     return out
 
 
+def cpp_field_names() -> set[str]:
+    """The field names of the extension's configuration structs (keywords that set a value)."""
+    names: set[str] = set()
+    for struct in (
+        _core.Wall, _core.Obstacle, _core.ControllerGains, _core.SecondaryTask,
+        _core.InputLimits, _core.ControllerOptions4, _core.TaskPath, _core.SimulationSettings,
+        _core.InitialPoseSettings,
+    ):  # fmt: skip
+        instance = struct()
+        names.update(n for n in dir(instance) if not n.startswith("_"))
+    return names
+
+
+def setting_expressions(tree: ast.AST, fields: set[str]) -> list[ast.AST]:
+    """The expressions of ``tree`` that write a default or a setting (see the module docstring)."""
+    found: list[ast.AST] = []
+    bodies = [tree.body] if isinstance(tree, ast.Module) else []
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+            found.extend(node.args.defaults)
+            found.extend(d for d in node.args.kw_defaults if d is not None)
+        elif isinstance(node, ast.ClassDef):
+            bodies.append(node.body)
+        elif isinstance(node, ast.Call):
+            found.extend(k.value for k in node.keywords if k.arg in fields)
+            function = node.func
+            if (
+                isinstance(function, ast.Attribute)
+                and function.attr == "get"
+                and len(node.args) > 1
+            ):
+                found.append(node.args[1])
+    for body in bodies:
+        for statement in body:
+            if isinstance(statement, (ast.Assign, ast.AnnAssign)) and statement.value is not None:
+                found.append(statement.value)
+    return found
+
+
+def setting_literals(tree: ast.AST, fields: set[str]) -> list[tuple[int, float]]:
+    """(line, value) of the literals inside the setting expressions of ``tree``."""
+    out: list[tuple[int, float]] = []
+    for expression in setting_expressions(tree, fields):
+        out.extend(literals(expression))
+    return sorted(set(out))
+
+
 def scan() -> list[str]:
     defaults = cpp_defaults()
+    fields = cpp_field_names()
     hits = []
     for file in sorted(PACKAGE.rglob("*.py")):
         relative = file.relative_to(PACKAGE).as_posix()
-        if relative in PENDING:
-            continue
-        for line, value in literals(ast.parse(file.read_text(encoding="utf-8"))):
-            if value in defaults and (relative, value) not in ALLOW:
-                hits.append(f"{relative}:{line}: {value!r} is the C++ default {defaults[value]}")
+        tree = ast.parse(file.read_text(encoding="utf-8"))
+        for line, value in setting_literals(tree, fields):
+            if _key(value) in defaults and (relative, value) not in ALLOW:
+                where = defaults[_key(value)]
+                hits.append(f"{relative}:{line}: {value!r} is the C++ default {where}")
     return hits
 
 
@@ -110,15 +172,24 @@ def test_the_defaults_are_collected() -> None:
     defaults = cpp_defaults()
     # A few the package used to repeat: the scan must know them.
     for value in (_core.Wall().stiffness, _core.ControllerGains().kn, _core.DEFAULT_PLANT_STEP):
-        assert float(value) in defaults
+        assert _key(float(value)) in defaults
+    assert _key(_core.InitialPoseSettings().max_iterations) in defaults
     assert len(defaults) >= 20
 
 
 def test_the_scanner_finds_a_copied_default() -> None:
     stiffness = _core.Wall().stiffness
-    tree = ast.parse(f"def f(stiffness=-{stiffness!r}, step={_core.DEFAULT_PLANT_STEP!r}): pass")
-    values = {value for _, value in literals(tree)}
-    assert {-stiffness, _core.DEFAULT_PLANT_STEP} <= values
+    tree = ast.parse(
+        f"def f(stiffness=-{stiffness!r}, step={_core.DEFAULT_PLANT_STEP!r}): pass\n"
+        "LIMIT = 200.0\n"
+        "class C:\n    kn: float = 5.0\n"
+        "draw(Wall(damping=20.0), linewidth=2.5)\n"
+        "hold = table.get('hold', 0.5)\n"
+        "print(x / 2.0)\n"
+    )
+    values = {value for _, value in setting_literals(tree, cpp_field_names())}
+    assert {-stiffness, _core.DEFAULT_PLANT_STEP, 200.0, 5.0, 20.0, 0.5} <= values
+    assert not {2.5, 2.0} & values  # styling and arithmetic are not settings
 
 
 def test_no_python_literal_repeats_a_cpp_default() -> None:
@@ -130,6 +201,7 @@ def test_the_allow_list_is_used() -> None:
     defaults = cpp_defaults()
     for (relative, value), reason in ALLOW.items():
         assert reason
-        assert value in defaults, f"{relative}: {value} is no longer a default; drop the entry"
+        assert _key(value) in defaults, f"{relative}: {value} is no longer a default; drop it"
         tree = ast.parse((PACKAGE / relative).read_text(encoding="utf-8"))
-        assert value in {v for _, v in literals(tree)}, f"{relative}: {value} unused; drop it"
+        used = {v for _, v in setting_literals(tree, cpp_field_names())}
+        assert value in used, f"{relative}: {value} unused; drop it"

@@ -103,7 +103,7 @@ def kn_serial(kn_sweep: nf.Sweep) -> list[dict]:
 
 # ---- the C++ batch ----
 def test_batch_metric_names_match_simulate():
-    assert tuple(nf._core.BATCH_METRIC_NAMES) == METRIC_NAMES
+    assert tuple(nf._core.METRIC_NAMES) == METRIC_NAMES  # one list, in C++
 
 
 @pytest.mark.parametrize("threads", [2, 1])

@@ -95,9 +95,13 @@ def test_every_python_struct_field_has_a_case() -> None:
 
 
 def test_gain_messages_show_why() -> None:
-    message = _expect(lambda: nf.ControllerGains(kp=[[1, 0], [0, -1]]), "gains.kp", "[[1, 0]")
+    message = _expect(
+        lambda: nf.ControllerGains(kp=[[1, 0], [0, -1]]), "gains.kp", "[[1, 0], [0, -1]]"
+    )
     assert message.endswith("(eigenvalues -1, 1)"), message
-    message = _expect(lambda: nf.ControllerGains(kv=[[1, 2], [3, 1]]), "gains.kv", "[[1, 2]")
+    message = _expect(
+        lambda: nf.ControllerGains(kv=[[1, 2], [3, 1]]), "gains.kv", "[[1, 2], [3, 1]]"
+    )
     assert message.endswith("(not symmetric: 2 != 3)"), message
 
 

@@ -26,19 +26,19 @@ struct ControlCommand {
   Vector2 task_acceleration = Vector2::Zero();          ///< xdd_c (m/s^2), eq. (16)
   VectorN<N> null_space_velocity = VectorN<N>::Zero();  ///< phid (rad/s), eq. (27)
   VectorN<N> null_space_acceleration = VectorN<N>::Zero();  ///< phidd (rad/s^2)
-  VectorN<N> null_space_error = VectorN<N>::Zero();     ///< en_dot = Nbar (phid - qd) (rad/s)
+  VectorN<N> null_space_error = VectorN<N>::Zero();     ///< en_dot = Nbar (phid - dq) (rad/s)
   double task_conditioning = 0.0;                       ///< sigma_min/sigma_max of J H^-1 J^T
   double manipulability = 0.0;                          ///< w at the step's state (m^2)
 };
 
-/// The paper's controller (eq. 11 with 16 and 17, corrected in design section 2):
+/// The paper's controller (eq. 11 with 16 and 17, corrected in docs/method.md#equations):
 /// \code
-///   xdd_c  = xdd_d + Kv (xd_d - J qd) + Kp (x_d - x) + Kf (F_d - F_E)
-///   en_dot = Nbar (phid - qd)
+///   xdd_c  = xdd_d + Kv (xd_d - J dq) + Kp (x_d - x) + Kf (F_d - F_E)
+///   en_dot = Nbar (phid - dq)
 ///   phi    = Nbar phidd + Nbar_dot phid + kn en_dot + H^-1 C en_dot
-///   tau    = J^T M (xdd_c - Jdot qd) + Nbar^T H (phi + Jbar_dot J qd) + C qd + g + J^T F_E
+///   tau    = J^T M (xdd_c - Jdot dq) + Nbar^T H (phi + Jbar_dot J dq) + C dq + g + J^T F_E
 /// \endcode
-/// with `phid = k_o Nbar H^-1 psi` (eq. 27) and `phidd` its exact rate along qd. The Moore-Penrose
+/// with `phid = k_o Nbar H^-1 psi` (eq. 27) and `phidd` its exact rate along dq. The Moore-Penrose
 /// variant uses J+ for Nbar, Nbar_dot, Jbar_dot and en_dot only; phid and phidd stay dynamically
 /// consistent, so a comparison isolates the projection.
 ///
@@ -85,7 +85,7 @@ class Controller {
     invalid_cycles_ = 0;
   }
 
-  /// One control step at the measured state (q, qd) with the measured TCP force F_E (the force the
+  /// One control step at the measured state (q, dq) with the measured TCP force F_E (the force the
   /// robot exerts on the environment, N). Writes and returns the command; never throws, never
   /// allocates.
   ///
@@ -94,19 +94,19 @@ class Controller {
   /// Status::factorization_failed. J H^-1 J^T below `singularity_warning` sets
   /// Status::near_singular; below `regularization_onset` its inverse is regularised. The torque
   /// and torque-rate limits are applied last (Status::saturated when active).
-  const ControlCommand<N>& step(const Vector& q, const Vector& qd, const TaskReference& reference,
+  const ControlCommand<N>& step(const Vector& q, const Vector& dq, const TaskReference& reference,
                                 const Vector2& measured_force) noexcept {
     ControlCommand<N>& out = command_;
     out.status = Status::ok;
-    if (!input_valid(q, qd, reference, measured_force)) {
+    if (!input_valid(q, dq, reference, measured_force)) {
       // Nothing was computed at this state: no diagnostics left over from the last valid step.
       out = ControlCommand<N>{};
       out.status = Status::invalid_input;
       return finish_with_safe_torque(out);
     }
-    last_valid_velocity_ = qd;
+    last_valid_velocity_ = dq;
     has_valid_velocity_ = true;
-    const Status law_status = control_law(q, qd, reference, measured_force, out);
+    const Status law_status = control_law(q, dq, reference, measured_force, out);
     out.status |= law_status;
     if (has(law_status, Status::factorization_failed)) return finish_with_safe_torque(out);
     invalid_cycles_ = 0;
@@ -122,9 +122,9 @@ class Controller {
     return nsforce::desired_null_space_velocity(robot_, secondary_, q, data_, consistent_, terms_);
   }
 
-  /// phidd = d/dt phid(q(t)) = (d phid / dq) qd, exact.
-  Vector desired_null_space_acceleration(const Vector& q, const Vector& qd) noexcept {
-    robot_.compute(q, qd, data_);
+  /// phidd = d/dt phid(q(t)) = (d phid / dq) dq, exact.
+  Vector desired_null_space_acceleration(const Vector& q, const Vector& dq) noexcept {
+    robot_.compute(q, dq, data_);
     if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
     ControlCommand<N> scratch;
     null_space_references(scratch, true);
@@ -132,14 +132,14 @@ class Controller {
   }
 
  private:
-  bool input_valid(const Vector& q, const Vector& qd, const TaskReference& reference,
+  bool input_valid(const Vector& q, const Vector& dq, const TaskReference& reference,
                    const Vector2& measured_force) const noexcept {
     const InputLimits& l = options_.input_limits;
     // `|v| <= limit` is false for NaN, so each check rejects non-finite values too.
     auto within = [](const auto& values, double limit) {
       return (values.array().abs() <= limit).all();
     };
-    return within(q, l.joint_angle) && within(qd, l.joint_velocity) &&
+    return within(q, l.joint_angle) && within(dq, l.joint_velocity) &&
            within(reference.position, l.position) && within(reference.velocity, l.velocity) &&
            within(reference.acceleration, l.acceleration) && within(reference.force, l.force) &&
            within(measured_force, l.force);
@@ -191,9 +191,9 @@ class Controller {
 
   /// The control law of eq. (11); fills out.torque and the diagnostics. Returns the status bits of
   /// the model computations (near_singular, factorization_failed).
-  Status control_law(const Vector& q, const Vector& qd, const TaskReference& reference,
+  Status control_law(const Vector& q, const Vector& dq, const TaskReference& reference,
                      const Vector2& measured_force, ControlCommand<N>& out) noexcept {
-    robot_.compute(q, qd, data_);
+    robot_.compute(q, dq, data_);
     const double onset = options_.regularization_onset;
     Status status = consistent_.compute(data_, InverseType::dynamically_consistent, onset);
     const bool moore_penrose = options_.inverse == InverseType::moore_penrose;
@@ -211,13 +211,13 @@ class Controller {
     out.manipulability = std::sqrt(std::max(0.0, gram.determinant()));
 
     // Task space, eq. (16).
-    const Vector2 velocity = data_.jacobian * qd;
+    const Vector2 velocity = data_.jacobian * dq;
     out.task_acceleration = reference.acceleration;
     out.task_acceleration.noalias() += gains_.kv * (reference.velocity - velocity);
     out.task_acceleration.noalias() += gains_.kp * (reference.position - data_.tcp_position);
     out.task_acceleration.noalias() += gains_.kf * (reference.force - measured_force);
     Vector2 task_term = out.task_acceleration;
-    task_term.noalias() -= data_.jacobian_dot * qd;
+    task_term.noalias() -= data_.jacobian_dot * dq;
     const Vector2 task_force = consistent_.task_inertia() * task_term;
 
     Vector& tau = out.torque;
@@ -226,12 +226,12 @@ class Controller {
     tau += data_.gravity_torque;
 
     // Null space.
-    Vector null_acceleration;  // phi + Jbar_dot J qd
+    Vector null_acceleration;  // phi + Jbar_dot J dq
     null_acceleration.noalias() = proj.jbar_dot() * velocity;
     switch (options_.null_space_law) {
       case NullSpaceLaw::velocity: {
         null_space_references(out, true, gram_onset);
-        out.null_space_error.noalias() = proj.nbar() * (out.null_space_velocity - qd);
+        out.null_space_error.noalias() = proj.nbar() * (out.null_space_velocity - dq);
         null_acceleration.noalias() += proj.nbar() * out.null_space_acceleration;
         null_acceleration.noalias() += proj.nbar_dot() * out.null_space_velocity;
         null_acceleration += gains_.kn * out.null_space_error;
@@ -244,16 +244,16 @@ class Controller {
       case NullSpaceLaw::posture: {
         out.null_space_velocity.setZero();
         out.null_space_acceleration.setZero();
-        out.null_space_error.noalias() = -(proj.nbar() * qd);
+        out.null_space_error.noalias() = -(proj.nbar() * dq);
         Vector posture_torque = options_.posture_stiffness * (options_.posture - q);
-        posture_torque -= options_.posture_damping * qd;
+        posture_torque -= options_.posture_damping * dq;
         tau.noalias() += proj.nbar().transpose() * posture_torque;
         break;
       }
       case NullSpaceLaw::none: {
         out.null_space_velocity.setZero();
         out.null_space_acceleration.setZero();
-        out.null_space_error.noalias() = -(proj.nbar() * qd);
+        out.null_space_error.noalias() = -(proj.nbar() * dq);
         const Vector null_force = data_.mass_matrix * null_acceleration;
         tau.noalias() += proj.nbar().transpose() * null_force;
         break;
@@ -266,7 +266,7 @@ class Controller {
   /// Factor on the secondary-task gain k_o: 1 where J H^-1 J^T is inverted exactly; inside the
   /// regularised region (ratio r below the onset) (r / onset)^2, so at a singularity the null space
   /// only damps. There phid = k_o Nbar H^-1 psi changes with q like 1/r, and its exact rate phidd
-  /// (which grows with qd) feeds back faster than a sampled loop can follow: unfaded, driving the
+  /// (which grows with dq) feeds back faster than a sampled loop can follow: unfaded, driving the
   /// TCP reference beyond reach makes the null-space velocity grow without bound (measured: 2.5e5
   /// N m, then NaN, at 1 kHz). The fade's own rate is left out of phidd (the regularised region has
   /// already given up exact dynamic consistency); above the onset nothing changes.

@@ -75,7 +75,7 @@ inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2
 
 }  // namespace detail
 
-/// Decomposition of the motion into task and null space at one state (design section 2).
+/// Decomposition of the motion into task and null space at one state (docs/method.md#equations).
 ///
 /// For the dynamically consistent inverse (paper eq. 8)
 /// \f$ M = (J H^{-1} J^T)^{-1},\ \bar J = H^{-1} J^T M,\ \bar N = I - \bar J J,

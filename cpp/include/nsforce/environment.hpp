@@ -1,5 +1,5 @@
 // nsforce: the environment the controller does not know: a wall at the TCP and circular bars that
-// may touch any link (penalty contacts, design section 2).
+// may touch any link (penalty contacts, docs/method.md#equations).
 #pragma once
 
 #include <Eigen/Core>
@@ -107,12 +107,12 @@ class Environment {
     forces.obstacle_force.setZero();
     forces.wall_contact = false;
     forces.obstacle_contact = false;
-    const VectorN<N>& qd = data.joint_velocities;
+    const VectorN<N>& dq = data.joint_velocities;
 
     if (has_wall_) {
       const double penetration = data.tcp_position(1) - wall_.y;
       if (penetration > 0.0) {
-        const Vector2 tcp_velocity = data.jacobian * qd;
+        const Vector2 tcp_velocity = data.jacobian * dq;
         const double normal =
             std::max(0.0, wall_.stiffness * penetration + wall_.damping * tcp_velocity(1));
         // (tanh is the dearest operation of the contact model: skipped without friction.)
@@ -148,7 +148,7 @@ class Environment {
             distance < 1e-12 ? Vector2(-direction(1), direction(0)) : Vector2(offset / distance);
         const Matrix2N<N> point_jacobian =
             robot.point_jacobian_from_trig(data.cos_absolute, data.sin_absolute, link, along);
-        const Vector2 point_velocity = point_jacobian * qd;
+        const Vector2 point_velocity = point_jacobian * dq;
         const double magnitude =
             std::max(0.0, bar.stiffness * penetration - bar.damping * normal.dot(point_velocity));
         const Vector2 on_robot = magnitude * normal;

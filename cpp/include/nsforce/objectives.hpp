@@ -16,7 +16,7 @@
 namespace nsforce {
 
 /// Weights of the secondary task: `psi = -w_tau grad p + w_man grad w` and the optimisation step
-/// `k_o` of `phid = k_o Nbar H^-1 psi` (paper eq. 27, design section 2).
+/// `k_o` of `phid = k_o Nbar H^-1 psi` (paper eq. 27, docs/method.md#equations).
 struct SecondaryTask {
   double torque_weight = 1.0;           ///< w_tau (1/(N m)^2 scale, dimensionless weight)
   double manipulability_weight = 1000;  ///< w_man
@@ -39,11 +39,11 @@ struct SecondaryTask {
   }
 };
 
-/// The gradient vector psi of the secondary cost and its rate along qd, at one state.
+/// The gradient vector psi of the secondary cost and its rate along dq, at one state.
 template <int N>
 struct SecondaryTaskTerms {
   VectorN<N> gradient = VectorN<N>::Zero();       ///< psi (eq. 28)
-  VectorN<N> gradient_rate = VectorN<N>::Zero();  ///< d psi / dt = (d psi / dq) qd
+  VectorN<N> gradient_rate = VectorN<N>::Zero();  ///< d psi / dt = (d psi / dq) dq
   double torque_cost = 0.0;                       ///< p = |J^T F|^2 (N^2 m^2)
   double manipulability = 0.0;                    ///< w = sqrt(det(J J^T)) (m^2)
 };
@@ -78,12 +78,12 @@ void contract_with_tails(const MatrixN2<N>& rows, const Matrix2N<N>& tails,
 
 }  // namespace detail
 
-/// Computes psi (and, with `with_rate`, its rate along qd) from a filled workspace.
+/// Computes psi (and, with `with_rate`, its rate along dq) from a filled workspace.
 ///
 /// Torque cost (eq. 25-26, with the design's correction): `p = |J^T F|^2`,
 /// `dp/dq_k = 2 (J^T F)^T (dJ/dq_k)^T F`. Manipulability (Yoshikawa): `w = sqrt(det(J J^T))`,
 /// `dw/dq_k = w tr(J+ dJ/dq_k)`. `psi = -w_tau grad p + w_man grad w`. The rate is exact: it
-/// differentiates the closed forms along qd (no finite difference).
+/// differentiates the closed forms along dq (no finite difference).
 /// Returns false (and zeros) where J J^T is singular (w = 0), where grad w does not exist.
 ///
 /// With `regularization_onset > 0` (the controller's), `(J J^T)^-1` in `J+` becomes the damped
@@ -137,7 +137,7 @@ bool secondary_task_terms(const RobotData<N>& data, const Vector2& force,
     return true;
   }
 
-  // ---- rates along qd ----
+  // ---- rates along dq ----
   // d/dt dp/dq_k = 2 [ (Jdot^T F) . (dJ_k^T F) + tau . (dJ_k_dot^T F) ]
   const VectorN<N> torque_rate = jac_dot.transpose() * force;
   rows = torque_rate * force.transpose();

@@ -16,12 +16,12 @@
 
 namespace nsforce {
 
-/// Per-state workspace of a PlanarRobot: every kinematic and dynamic quantity at one (q, qd).
+/// Per-state workspace of a PlanarRobot: every kinematic and dynamic quantity at one (q, dq).
 /// Filled by PlanarRobot::compute(); reused every step, never reallocated.
 template <int N>
 struct RobotData {
   VectorN<N> joint_angles = VectorN<N>::Zero();       ///< q (rad)
-  VectorN<N> joint_velocities = VectorN<N>::Zero();   ///< qd (rad/s)
+  VectorN<N> joint_velocities = VectorN<N>::Zero();   ///< dq (rad/s)
   VectorN<N> absolute_angles = VectorN<N>::Zero();    ///< th_i = q_1 + ... + q_i (rad)
   VectorN<N> absolute_rates = VectorN<N>::Zero();     ///< thd_i (rad/s)
   VectorN<N> cos_absolute = VectorN<N>::Ones();       ///< cos th_i
@@ -32,12 +32,12 @@ struct RobotData {
   Matrix2N<N> jacobian = Matrix2N<N>::Zero();         ///< J = dx/dq (m/rad)
   Matrix2N<N> jacobian_dot = Matrix2N<N>::Zero();     ///< dJ/dt (m/(rad s))
   MatrixNN<N> mass_matrix = MatrixNN<N>::Identity();  ///< H(q) (kg m^2)
-  MatrixNN<N> coriolis_matrix = MatrixNN<N>::Zero();  ///< Christoffel C(q, qd) (kg m^2/s)
-  VectorN<N> coriolis_torque = VectorN<N>::Zero();    ///< C(q, qd) qd (N m)
+  MatrixNN<N> coriolis_matrix = MatrixNN<N>::Zero();  ///< Christoffel C(q, dq) (kg m^2/s)
+  VectorN<N> coriolis_torque = VectorN<N>::Zero();    ///< C(q, dq) dq (N m)
   VectorN<N> gravity_torque = VectorN<N>::Zero();     ///< g(q) (N m)
 };
 
-/// Planar serial arm: N revolute joints about z moving in the x-y plane (design section 1).
+/// Planar serial arm: N revolute joints about z moving in the x-y plane (docs/method.md#conventions).
 ///
 /// `q_i` are relative angles, `th_i = q_1 + ... + q_i`, the base is at the origin and `q = 0` is the arm
 /// stretched along +x. Link i has length `l_i > 0` (m), mass `m_i > 0` (kg), centre of mass at signed
@@ -48,7 +48,7 @@ struct RobotData {
 /// field). Every per-state function is allocation-free and noexcept.
 ///
 /// Closed forms: with `E_ab(th) = P_ab cos(th_a - th_b) + delta_ab I_a` (the mass matrix in absolute
-/// angles) and `S` the upper-triangular matrix of ones (`qd -> thd` is `S^T`), `H = S E S^T` and the
+/// angles) and `S` the upper-triangular matrix of ones (`dq -> thd` is `S^T`), `H = S E S^T` and the
 /// Christoffel matrix is `C = S F S^T` with `F_ab = P_ab sin(th_a - th_b) thd_b`.
 template <int N>
 class PlanarRobot {
@@ -92,7 +92,7 @@ class PlanarRobot {
                        (masses.array() * lengths.array().square() / 12.0).matrix(), gravity);
   }
 
-  /// The paper's robot (design section 4): 4 links of 0.25 m, masses (1.0, 0.8, 0.6, 0.5) kg,
+  /// The paper's robot (docs/method.md#defaults): 4 links of 0.25 m, masses (1.0, 0.8, 0.6, 0.5) kg,
   /// uniform rods, no gravity (the arm moves in a horizontal plane).
   template <int Joints = N, typename = std::enable_if_t<Joints == 4>>
   static PlanarRobot paper() {
@@ -109,39 +109,39 @@ class PlanarRobot {
   const Vector& inertias() const noexcept { return inertias_; }
   const Vector2& gravity() const noexcept { return gravity_; }
 
-  /// Fills every quantity of `data` at (q, qd): kinematics, J, Jdot, H, C, C qd, g. One sin/cos
+  /// Fills every quantity of `data` at (q, dq): kinematics, J, Jdot, H, C, C dq, g. One sin/cos
   /// per joint.
-  const RobotData<N>& compute(const Vector& q, const Vector& qd, RobotData<N>& data) const noexcept {
-    compute_kinematics(q, qd, data);
+  const RobotData<N>& compute(const Vector& q, const Vector& dq, RobotData<N>& data) const noexcept {
+    compute_kinematics(q, dq, data);
     compute_dynamics(data);
     return data;
   }
 
   /// What forward dynamics and the contact model need, and nothing more: the kinematics without
-  /// Jdot, H, g and the Coriolis torque C qd, without the matrix C (`jacobian_dot` and
+  /// Jdot, H, g and the Coriolis torque C dq, without the matrix C (`jacobian_dot` and
   /// `coriolis_matrix` are left as they were). The plant calls it at each of its RK4 stages.
-  const RobotData<N>& compute_forward_terms(const Vector& q, const Vector& qd,
+  const RobotData<N>& compute_forward_terms(const Vector& q, const Vector& dq,
                                             RobotData<N>& data) const noexcept {
-    compute_trigonometry(q, qd, data);
+    compute_trigonometry(q, dq, data);
     return forward_terms_from_trigonometry(data);
   }
 
-  /// compute_forward_terms() at (q, qd) for a q close to `near.joint_angles` (a workspace filled at
+  /// compute_forward_terms() at (q, dq) for a q close to `near.joint_angles` (a workspace filled at
   /// another state): the sines and cosines of the absolute angles come from `near`'s by the
   /// angle-addition formulas, those of the offsets from their Taylor series while an offset is at
   /// most 1e-2 rad (truncation below 3e-22 relative: exact to round-off), from std::sin/cos
-  /// beyond. The RK4 plant's later stages sit within h qd of the first: this removes three
+  /// beyond. The RK4 plant's later stages sit within h dq of the first: this removes three
   /// quarters of its sine and cosine evaluations, a third of its cost.
   const RobotData<N>& compute_forward_terms_near(const RobotData<N>& near, const Vector& q,
-                                                 const Vector& qd,
+                                                 const Vector& dq,
                                                  RobotData<N>& data) const noexcept {
     data.joint_angles = q;
-    data.joint_velocities = qd;
+    data.joint_velocities = dq;
     double offset = 0.0;
     double rate = 0.0;
     for (int a = 0; a < N; ++a) {
       offset += q(a) - near.joint_angles(a);
-      rate += qd(a);
+      rate += dq(a);
       data.absolute_angles(a) = near.absolute_angles(a) + offset;
       data.absolute_rates(a) = rate;
       double sine;
@@ -167,7 +167,7 @@ class PlanarRobot {
     cosine = 1.0 - square / 2.0 * (1.0 - square / 12.0 * (1.0 - square / 30.0 * (1.0 - square / 56.0)));
   }
 
-  /// H, C qd, g, the TCP and J from the trigonometry of `data`.
+  /// H, C dq, g, the TCP and J from the trigonometry of `data`.
   const RobotData<N>& forward_terms_from_trigonometry(RobotData<N>& data) const noexcept {
     compute_jacobian<false>(data);
     Matrix absolute_mass;
@@ -183,7 +183,7 @@ class PlanarRobot {
       absolute_coriolis_torque(a) = torque;
     }
     suffix_sandwich(absolute_mass, data.mass_matrix);
-    // C qd = S F S^T qd = S (F thd): suffix sums.
+    // C dq = S F S^T dq = S (F thd): suffix sums.
     double accumulated = 0.0;
     for (int j = N - 1; j >= 0; --j) {
       accumulated += absolute_coriolis_torque(j);
@@ -195,21 +195,21 @@ class PlanarRobot {
 
  public:
   /// Fills the kinematic part of `data` (angles, trigonometry, TCP, J, Jdot).
-  void compute_kinematics(const Vector& q, const Vector& qd, RobotData<N>& data) const noexcept {
-    compute_trigonometry(q, qd, data);
+  void compute_kinematics(const Vector& q, const Vector& dq, RobotData<N>& data) const noexcept {
+    compute_trigonometry(q, dq, data);
     compute_jacobian<true>(data);
   }
 
  private:
   /// Angles, rates, their sines and cosines (absolute and relative).
-  static void compute_trigonometry(const Vector& q, const Vector& qd, RobotData<N>& data) noexcept {
+  static void compute_trigonometry(const Vector& q, const Vector& dq, RobotData<N>& data) noexcept {
     data.joint_angles = q;
-    data.joint_velocities = qd;
+    data.joint_velocities = dq;
     double angle = 0.0;
     double rate = 0.0;
     for (int a = 0; a < N; ++a) {
       angle += q(a);
-      rate += qd(a);
+      rate += dq(a);
       data.absolute_angles(a) = angle;
       data.absolute_rates(a) = rate;
       data.cos_absolute(a) = std::cos(angle);
@@ -349,10 +349,10 @@ class PlanarRobot {
     return data.jacobian;
   }
 
-  /// Time derivative of the TCP Jacobian along qd (2 x N).
-  Jacobian jacobian_dot(const Vector& q, const Vector& qd) const noexcept {
+  /// Time derivative of the TCP Jacobian along dq (2 x N).
+  Jacobian jacobian_dot(const Vector& q, const Vector& dq) const noexcept {
     RobotData<N> data;
-    compute_kinematics(q, qd, data);
+    compute_kinematics(q, dq, data);
     return data.jacobian_dot;
   }
 
@@ -398,10 +398,10 @@ class PlanarRobot {
     return data.mass_matrix;
   }
 
-  /// Christoffel Coriolis/centrifugal matrix C(q, qd) (N x N): `Hdot = C + C^T`.
-  Matrix coriolis_matrix(const Vector& q, const Vector& qd) const noexcept {
+  /// Christoffel Coriolis/centrifugal matrix C(q, dq) (N x N): `Hdot = C + C^T`.
+  Matrix coriolis_matrix(const Vector& q, const Vector& dq) const noexcept {
     RobotData<N> data;
-    compute(q, qd, data);
+    compute(q, dq, data);
     return data.coriolis_matrix;
   }
 
@@ -412,10 +412,10 @@ class PlanarRobot {
     return data.gravity_torque;
   }
 
-  /// Forward dynamics `qdd = H^-1 (tau - C qd - g)` (paper eq. 9 without contacts), rad/s^2.
-  Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const noexcept {
+  /// Forward dynamics `qdd = H^-1 (tau - C dq - g)` (paper eq. 9 without contacts), rad/s^2.
+  Vector forward_dynamics(const Vector& q, const Vector& dq, const Vector& tau) const noexcept {
     RobotData<N> data;
-    compute(q, qd, data);
+    compute(q, dq, data);
     return forward_dynamics(data, tau);
   }
 
@@ -431,9 +431,9 @@ class PlanarRobot {
     return acceleration;
   }
 
-  /// Kinetic energy `1/2 qd^T H qd` (J).
-  double kinetic_energy(const Vector& q, const Vector& qd) const noexcept {
-    return 0.5 * qd.dot(mass_matrix(q) * qd);
+  /// Kinetic energy `1/2 dq^T H dq` (J).
+  double kinetic_energy(const Vector& q, const Vector& dq) const noexcept {
+    return 0.5 * dq.dot(mass_matrix(q) * dq);
   }
 
   /// Potential energy `-sum_i m_i g_vec . p_ci` (J), zero without gravity.

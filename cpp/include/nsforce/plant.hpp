@@ -17,7 +17,7 @@ namespace nsforce {
 /// The default plant step (s): 10 RK4 steps per 1 ms control period.
 inline constexpr double kDefaultPlantStep = 1e-4;
 
-/// `H(q) qdd + C(q, qd) qd + g(q) = tau + tau_E(q, qd)`, integrated by classic fourth-order
+/// `H(q) qdd + C(q, dq) dq + g(q) = tau + tau_E(q, dq)`, integrated by classic fourth-order
 /// Runge-Kutta at a fixed step `dt` (s) with `tau` held over the step and the contacts evaluated in
 /// every stage. The plant owns copies of its robot and environment (the controller may use another
 /// model). step() is noexcept and allocation-free.
@@ -38,41 +38,41 @@ class Plant {
   const Environment& environment() const noexcept { return environment_; }
   double dt() const noexcept { return dt_; }
 
-  /// qdd = H^-1 (tau - C qd - g + tau_E) at (q, qd). False if H cannot be factorised.
-  bool acceleration(const Vector& q, const Vector& qd, const Vector& tau, Vector& qdd) noexcept {
-    robot_.compute_forward_terms(q, qd, data_);  // H, C qd, g, J: not Jdot, not C itself
+  /// qdd = H^-1 (tau - C dq - g + tau_E) at (q, dq). False if H cannot be factorised.
+  bool acceleration(const Vector& q, const Vector& dq, const Vector& tau, Vector& qdd) noexcept {
+    robot_.compute_forward_terms(q, dq, data_);  // H, C dq, g, J: not Jdot, not C itself
     return acceleration_from(data_, tau, qdd);
   }
 
   /// One RK4 step in place. Returns Status::ok, or Status::factorization_failed (state left as the
   /// non-finite result, for the caller to detect divergence) when a stage fails. The later stages
   /// take their trigonometry from the first (PlanarRobot::compute_forward_terms_near).
-  Status step(Vector& q, Vector& qd, const Vector& tau) noexcept {
+  Status step(Vector& q, Vector& dq, const Vector& tau) noexcept {
     const double h = dt_;
-    Vector k1q = qd;
+    Vector k1q = dq;
     Vector k1v;
-    robot_.compute_forward_terms(q, qd, first_stage_);
+    robot_.compute_forward_terms(q, dq, first_stage_);
     bool ok = acceleration_from(first_stage_, tau, k1v);
-    Vector k2q = qd + 0.5 * h * k1v;
+    Vector k2q = dq + 0.5 * h * k1v;
     Vector k2v;
     robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k1q, k2q, data_);
     ok = acceleration_from(data_, tau, k2v) && ok;
-    Vector k3q = qd + 0.5 * h * k2v;
+    Vector k3q = dq + 0.5 * h * k2v;
     Vector k3v;
     robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k2q, k3q, data_);
     ok = acceleration_from(data_, tau, k3v) && ok;
-    Vector k4q = qd + h * k3v;
+    Vector k4q = dq + h * k3v;
     Vector k4v;
     robot_.compute_forward_terms_near(first_stage_, q + h * k3q, k4q, data_);
     ok = acceleration_from(data_, tau, k4v) && ok;
     q += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
-    qd += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-    return ok && q.allFinite() && qd.allFinite() ? Status::ok : Status::factorization_failed;
+    dq += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    return ok && q.allFinite() && dq.allFinite() ? Status::ok : Status::factorization_failed;
   }
 
-  /// The contact forces at (q, qd) (what a sensor would read at that state).
-  const ContactForces<N>& contacts(const Vector& q, const Vector& qd) noexcept {
-    robot_.compute_kinematics(q, qd, data_);
+  /// The contact forces at (q, dq) (what a sensor would read at that state).
+  const ContactForces<N>& contacts(const Vector& q, const Vector& dq) noexcept {
+    robot_.compute_kinematics(q, dq, data_);
     environment_.evaluate(robot_, data_, forces_);
     return forces_;
   }

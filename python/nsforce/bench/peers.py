@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from nsforce import _core
 from nsforce.bench.inputs import OSC_DAMPING, State, namespace
 from nsforce.bench.timing import Benchmark, make_benchmark
 from nsforce.control import Controller, ControllerGains
@@ -133,9 +134,9 @@ def pinocchio_osc_step(
         J, Jdot   computeJointJacobiansTimeVariation + frame Jacobian and its time variation
                   (LOCAL_WORLD_ALIGNED, rows x, y); x from the frame placement
         M       = (J H^-1 J^T)^-1,  Jbar = H^-1 J^T M
-        xdd_c   = xdd_d + Kv (xd_d - J qd) + Kp (x_d - x) + Kf (F_d - F_E)
-        tau_0   = -d qd
-        tau     = J^T (M (xdd_c - Jdot qd) + F_E) + C qd + g + (I - J^T Jbar^T) tau_0
+        xdd_c   = xdd_d + Kv (xd_d - J dq) + Kp (x_d - x) + Kf (F_d - F_E)
+        tau_0   = -d dq
+        tau     = J^T (M (xdd_c - Jdot dq) + F_E) + C dq + g + (I - J^T Jbar^T) tau_0
 
     the basic law of nsforce's ``Controller`` with ``null_space_law="posture"`` and zero posture
     stiffness (``J^T F_E`` is the force feed-forward of eq. 11).
@@ -183,7 +184,7 @@ def pinocchio_osc_step(
     return step
 
 
-def mujoco_mjcf(gravity: Sequence[float], timestep: float = 1e-4) -> str:
+def mujoco_mjcf(gravity: Sequence[float], timestep: float = _core.DEFAULT_PLANT_STEP) -> str:
     """The paper's arm as MJCF, from the paper's numbers (every number as Python's ``repr``).
 
     Nested bodies with one hinge about z each, the inertial at ``(l_i / 2, 0, 0)`` with mass ``m_i``
@@ -251,7 +252,7 @@ def pinocchio_benchmarks(
         for s, a in zip(states, qdd, strict=True)
     ]
     check_agreement(
-        "pin.rnea vs H qdd + C qd + g",
+        "pin.rnea vs H qdd + C dq + g",
         peer,
         (
             (pin.rnea(model, data, s.q, s.dq, a), tau)

@@ -126,7 +126,7 @@ def nsforce_benchmarks(
             "controller/basic_osc_step/nsforce",
             "Controller.step (basic OSC law)",
             "Controller.step, null_space_law='posture', posture_stiffness 0, posture_damping "
-            f"{OSC_DAMPING:g}: tau = J^T (M (xdd_c - Jdot qd) + F_E) + C qd + g + Nbar^T (-d qd)",
+            f"{OSC_DAMPING:g}: tau = J^T (M (xdd_c - Jdot dq) + F_E) + C dq + g + Nbar^T (-d dq)",
             "osc.step(q, dq, reference, force)",
             each(states, osc=osc),
         ),

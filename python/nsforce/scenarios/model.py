@@ -20,59 +20,25 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nsforce import _core
-from nsforce._core import InitialPoseError
-from nsforce._validation import FloatArray, as_array, as_float, as_int, validated, vector_length
+from nsforce._validation import FloatArray, as_float, validated
 from nsforce.control import Controller, ControllerGains, SecondaryTask, controller_options
 from nsforce.environment import Environment, Obstacle, Wall
+from nsforce.initial_pose import InitialPoseError, InitialPoseSettings, find_initial_pose
 from nsforce.path import TaskPath
 from nsforce.plant import Plant
 from nsforce.robot import PlanarRobot
+from nsforce.scenarios.schema import read_toml, scenario_arguments
 
 PAPER_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9)
 _GENERIC_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9, 0.6, -0.6, 0.3)
 
 # The defaults, read once from the extension (one place per value: the C++ structs).
 _SETTINGS = _core.SimulationSettings()
-_INITIAL = _core.InitialPoseSettings()
 _OPTIONS = _core.ControllerOptions4()  # the defaults do not depend on the number of joints
 
 
 class StiffContactWarning(UserWarning):
     """A contact is stiffer than the RK4 step can integrate accurately."""
-
-
-@dataclass(frozen=True)
-class InitialPoseSettings:
-    """How the initial pose is found (``docs/method.md#defaults``).
-
-    From ``seed`` alternate an IK correction onto the start point with steps ``q += gain phid(q)``
-    until ``|phid| < tolerance`` (at most ``max_iterations``), then polish the IK. An explicit ``q``
-    skips the search (it must then be finite; it is used as given). The values are checked by the
-    C++ ``InitialPoseSettings::validate`` (``ValueError`` naming ``initial.<field>``).
-    """
-
-    seed: tuple[float, ...] | None = None
-    gain: float = _INITIAL.gain
-    tolerance: float = _INITIAL.tolerance
-    max_iterations: int = _INITIAL.max_iterations
-    q: tuple[float, ...] | None = None
-    _core: Any = field(init=False, repr=False, compare=False)
-
-    def __post_init__(self) -> None:
-        if self.seed is not None:
-            seed = as_array("initial.seed", self.seed, (vector_length("initial.seed", self.seed),))
-            object.__setattr__(self, "seed", tuple(seed.tolist()))
-        if self.q is not None:
-            q = as_array("initial.q", self.q, (vector_length("initial.q", self.q),))
-            object.__setattr__(self, "q", tuple(q.tolist()))
-        values = {
-            "gain": as_float("initial.gain", self.gain),
-            "tolerance": as_float("initial.tolerance", self.tolerance),
-            "max_iterations": as_int("initial.max_iterations", self.max_iterations),
-        }
-        for name, value in values.items():
-            object.__setattr__(self, name, value)
-        object.__setattr__(self, "_core", validated(_core.InitialPoseSettings, "initial", values))
 
 
 @dataclass(frozen=True)
@@ -338,20 +304,9 @@ class Scenario:
         if self.initial.q is not None:
             return np.array(self.initial.q, dtype=float), 0
         # The pose optimises the dynamically consistent phid of the controller's model.
-        search = (
-            self.model._core,
-            self.secondary._core,
-            self.start_point,
-            np.array(self._seed(), dtype=float),
-            self.initial._core,
+        return find_initial_pose(
+            self.model, self.secondary, self.start_point, self._seed(), self.initial
         )
-        pose = _core.initial_pose(*search)  # the outcome, with the iteration count
-        if not pose.converged:
-            # The same (deterministic) search again, raising InitialPoseError with the
-            # extension's message; only a failed search runs twice.
-            _core.find_initial_pose(*search)
-            raise AssertionError("find_initial_pose accepted a failed search")  # pragma: no cover
-        return np.array(pose.q), int(pose.iterations)
 
     # ---- files ----
     def to_dict(self) -> dict[str, Any]:
@@ -429,10 +384,18 @@ class Scenario:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Scenario:
-        """Build a scenario from the TOML schema; errors name the offending key."""
-        from nsforce.scenarios.schema import scenario_from_dict
+        """Build a scenario from the TOML schema (a parsed file); errors name the offending key."""
+        return cls(**scenario_arguments(data))
 
-        return scenario_from_dict(data)
+
+def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
+    """Build a scenario from the TOML schema (a parsed file); errors name the offending key."""
+    return Scenario.from_dict(data)
+
+
+def load_scenario(path: str | FilePath) -> Scenario:
+    """Read a scenario from a TOML file (``docs/scenarios.md``); errors name the offending key."""
+    return Scenario.from_dict(read_toml(path))
 
 
 def _check_type(name: str, value: Any, expected: type) -> None:
@@ -455,4 +418,6 @@ __all__ = [
     "InitialPoseSettings",
     "Scenario",
     "StiffContactWarning",
+    "load_scenario",
+    "scenario_from_dict",
 ]

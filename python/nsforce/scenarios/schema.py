@@ -13,9 +13,9 @@ from typing import Any
 
 from nsforce.control import ControllerGains, SecondaryTask
 from nsforce.environment import Obstacle, Wall
+from nsforce.initial_pose import InitialPoseSettings
 from nsforce.path import TaskPath
 from nsforce.robot import PlanarRobot
-from nsforce.scenarios.model import InitialPoseSettings, Scenario
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -169,8 +169,12 @@ def _robot_from(table: dict[str, Any], name: str) -> PlanarRobot:
     )
 
 
-def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
-    """Build a scenario from the TOML schema (a parsed file); errors name the offending key."""
+def scenario_arguments(data: Mapping[str, Any]) -> dict[str, Any]:
+    """The keyword arguments of ``Scenario`` from the TOML schema (a parsed file).
+
+    Every table becomes its object (``Wall``, ``TaskPath``, ...), validated under the table's
+    name; an unknown key or a value of the wrong type raises an error naming it.
+    """
     if not isinstance(data, Mapping):
         raise TypeError(f"a scenario must be a table, got {type(data).__name__}")
     for key in data:
@@ -216,11 +220,11 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
             if key in initial:
                 initial[key] = tuple(initial[key])
         kwargs["initial"] = _named("initial", lambda: InitialPoseSettings(**initial))
-    return Scenario(**kwargs)
+    return kwargs
 
 
-def load_scenario(path: str | FilePath) -> Scenario:
-    """Read a scenario from a TOML file (schema in the README); errors name the offending key."""
+def read_toml(path: str | FilePath) -> dict[str, Any]:
+    """The parsed TOML file at ``path``; ``ValueError`` naming the file when it cannot be read."""
     file = FilePath(path)
     try:
         text = file.read_text(encoding="utf-8")
@@ -230,7 +234,7 @@ def load_scenario(path: str | FilePath) -> Scenario:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise ValueError(f"{file}: not valid TOML: {error}") from error
-    return Scenario.from_dict(data)
+    return data
 
 
-__all__ = ["load_scenario", "scenario_from_dict"]
+__all__ = ["read_toml", "scenario_arguments"]

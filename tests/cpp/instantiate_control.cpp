@@ -1,0 +1,34 @@
+// Part of the check test_instantiation (see test_instantiation.cpp): the controller, the plant, the
+// environment's contact model and the closed-loop types instantiated explicitly for the smallest
+// and the largest joint count the bindings compile (3 and 7), so that every member compiles under
+// the strict warnings, not only the members some test happens to call.
+#include "nsforce/controller.hpp"
+#include "nsforce/controller_options.hpp"
+#include "nsforce/environment.hpp"
+#include "nsforce/initial_pose.hpp"
+#include "nsforce/plant.hpp"
+#include "nsforce/simulation_log.hpp"
+
+template class nsforce::Controller<3>;
+template class nsforce::Controller<7>;
+template struct nsforce::ControllerOptions<3>;
+template struct nsforce::ControllerOptions<7>;
+template struct nsforce::ControlCommand<3>;
+template struct nsforce::ControlCommand<7>;
+
+template class nsforce::Plant<3>;
+template class nsforce::Plant<7>;
+
+template struct nsforce::ContactForces<3>;
+template struct nsforce::ContactForces<7>;
+template nsforce::ContactForces<3> nsforce::Environment::make_forces<3>() const;
+template nsforce::ContactForces<7> nsforce::Environment::make_forces<7>() const;
+template void nsforce::Environment::evaluate<3>(const PlanarRobot<3>&, const RobotData<3>&,
+                                                ContactForces<3>&) const noexcept;
+template void nsforce::Environment::evaluate<7>(const PlanarRobot<7>&, const RobotData<7>&,
+                                                ContactForces<7>&) const noexcept;
+
+template struct nsforce::SimulationLog<3>;
+template struct nsforce::SimulationLog<7>;
+template struct nsforce::InitialPose<3>;
+template struct nsforce::InitialPose<7>;
