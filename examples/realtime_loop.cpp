@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
   nsforce::VectorN<4> seed;
   seed << 1.2, 0.9, -0.6, -0.9;
   const nsforce::Vector2 start(path.x_start, wall.y + path.force(1) / wall.stiffness);
-  const nsforce::InitialPose<4> pose = nsforce::initial_pose(robot, nsforce::SecondaryTask{}, start, seed);
+  const nsforce::InitialPose<4> pose =
+      nsforce::initial_pose(robot, nsforce::SecondaryTask{}, start, seed);
   if (!pose.converged) {
     std::fprintf(stderr, "realtime_loop: initial pose: %s\n", pose.message);
     return 1;

@@ -43,11 +43,11 @@ struct LawSettings {
   Mat2 kv = Mat2::Zero();
   Mat2 kf = Mat2::Zero();
   double kn = 0.0;
-  double torque_weight = 0.0;          ///< w_tau
-  double manipulability_weight = 0.0;  ///< w_man
-  double step = 0.0;                   ///< k_o
-  Vec2 secondary_force = Vec2::Zero(); ///< F of the torque cost (= F_d)
-  double osc_damping = 0.0;            ///< joint damping of the basic OSC's null space (N m s/rad)
+  double torque_weight = 0.0;           ///< w_tau
+  double manipulability_weight = 0.0;   ///< w_man
+  double step = 0.0;                    ///< k_o
+  Vec2 secondary_force = Vec2::Zero();  ///< F of the torque cost (= F_d)
+  double osc_damping = 0.0;             ///< joint damping of the basic OSC's null space (N m s/rad)
 };
 
 /// The task reference and the measured force at one state.
@@ -104,7 +104,8 @@ struct PeerContext {
   std::size_t state_mask = 0;  ///< states.size() - 1 (a power of two)
 };
 
-// ---- Agreement check ------------------------------------------------------------------------------
+// ---- Agreement check
+// ------------------------------------------------------------------------------
 
 /// Norm-wise relative difference |a - b| / max(|a|, |b|) (Frobenius), 0 when both are zero.
 template <typename A, typename B>

@@ -1,9 +1,9 @@
 // nsforce C++ benchmarks (issue 5): the paper's arm, PlanarRobot<4>::paper().
 //
-// nsforce side: the dynamics (compute: H, C, g, J, Jdot in one call; and each convenience function),
-// Decomposition<4>::compute, secondary_task_terms, Controller<4>::step with the paper's defaults,
-// a basic operational-space step, Plant<4>::step (RK4) contact-free and with the wall and a bar in
-// contact, and the whole paper scenario through simulate(). Peers (bench_pinocchio.cpp,
+// nsforce side: the dynamics (compute: H, C, g, J, Jdot in one call; and each convenience
+// function), Decomposition<4>::compute, secondary_task_terms, Controller<4>::step with the paper's
+// defaults, a basic operational-space step, Plant<4>::step (RK4) contact-free and with the wall and
+// a bar in contact, and the whole paper scenario through simulate(). Peers (bench_pinocchio.cpp,
 // bench_mujoco.cpp) are compiled in when enabled and run in the same process: the same states, the
 // rounds interleaved, their results compared for agreement (1e-10 relative) before any timing.
 //
@@ -133,8 +133,8 @@ std::vector<State> make_states(const PaperSettings& paper) {
     if (decomposition.compute(data) != nsforce::Status::ok) continue;
     if (decomposition.task_conditioning() < 0.1) continue;
     if (eigen_ratio(data.jacobian * data.jacobian.transpose()) < 0.1) continue;
-    s.input.position = data.tcp_position + Vec2(random.uniform(-0.02, 0.02),
-                                                random.uniform(-0.02, 0.02));
+    s.input.position =
+        data.tcp_position + Vec2(random.uniform(-0.02, 0.02), random.uniform(-0.02, 0.02));
     s.input.velocity = Vec2(random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3));
     s.input.acceleration = Vec2(random.uniform(-2.0, 2.0), random.uniform(-2.0, 2.0));
     s.input.force = paper.path.force;
@@ -188,9 +188,10 @@ std::vector<Expected> expected_values(const Robot& robot, const PaperSettings& p
     e.full_torque = command.torque;
     e.null_space_velocity = command.null_space_velocity;
     e.null_space_acceleration = command.null_space_acceleration;
-    e.osc_torque = basic_osc_step<kJoints>(data.mass_matrix, e.coriolis_times_dq + data.gravity_torque,
-                                           data.jacobian, data.jacobian_dot, data.tcp_position,
-                                           s.dq, s.input, law);
+    e.osc_torque =
+        basic_osc_step<kJoints>(data.mass_matrix, e.coriolis_times_dq + data.gravity_torque,
+                                data.jacobian, data.jacobian_dot, data.tcp_position, s.dq, s.input,
+                                law);
     e.next_q = s.q;
     e.next_dq = s.dq;
     plant.step(e.next_q, e.next_dq, s.tau);
@@ -234,7 +235,8 @@ void check_reference_law(const Robot& robot, const ModelCase& model, const LawSe
   }
 }
 
-// ---- The paper scenario ---------------------------------------------------------------------------
+// ---- The paper scenario
+// ---------------------------------------------------------------------------
 
 struct Scenario {
   PaperSettings paper{};
@@ -294,7 +296,8 @@ std::vector<State> contact_states(const Scenario& scenario, std::size_t wanted) 
   return chosen;
 }
 
-// ---- nsforce benchmarks -----------------------------------------------------------------------------
+// ---- nsforce benchmarks
+// -----------------------------------------------------------------------------
 
 struct NsforceBench {
   PaperSettings paper{};
@@ -339,7 +342,9 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              });
   runner.add("dynamics", "mass_matrix", "nsforce",
              "PlanarRobot<4>::mass_matrix(q) (computes every term, returns H)",
-             [b, state](std::size_t i) { do_not_optimize(b->paper.robot.mass_matrix(state(i).q)); });
+             [b, state](std::size_t i) {
+               do_not_optimize(b->paper.robot.mass_matrix(state(i).q));
+             });
   runner.add("dynamics", "coriolis_matrix", "nsforce", "PlanarRobot<4>::coriolis_matrix(q, dq)",
              [b, state](std::size_t i) {
                const State& s = state(i);
@@ -371,8 +376,8 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              "Decomposition<4>::compute(data, dynamically_consistent, onset 3e-2)",
              [b, mask](std::size_t i) {
                const nsforce::RobotData<kJoints>& d = b->data_per_state[i & mask];
-               do_not_optimize(b->decomposition.compute(
-                   d, nsforce::InverseType::dynamically_consistent, 3e-2));
+               do_not_optimize(
+                   b->decomposition.compute(d, nsforce::InverseType::dynamically_consistent, 3e-2));
                do_not_optimize(b->decomposition);
              });
   runner.add("objectives", "secondary_task_terms", "nsforce",
@@ -387,20 +392,19 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              "Controller<4>::step: paper defaults, velocity null-space law with the secondary task",
              [b, mask](std::size_t i) {
                const State& s = b->states[i & mask];
-               const auto& command = b->controller->step(s.q, s.dq, b->references[i & mask],
-                                                         s.input.measured_force);
+               const auto& command =
+                   b->controller->step(s.q, s.dq, b->references[i & mask], s.input.measured_force);
                do_not_optimize(command);
              });
-  runner.add("controller", "basic_osc_step", "nsforce",
-             "compute + basic OSC law (reference_law.hpp basic_osc_step)",
-             [b, state](std::size_t i) {
-               const State& s = state(i);
-               const auto& d = b->paper.robot.compute(s.q, s.dq, b->data);
-               const Vec4 bias = d.coriolis_matrix * s.dq + d.gravity_torque;
-               do_not_optimize(basic_osc_step<kJoints>(d.mass_matrix, bias, d.jacobian,
-                                                       d.jacobian_dot, d.tcp_position, s.dq,
-                                                       s.input, b->law));
-             });
+  runner.add(
+      "controller", "basic_osc_step", "nsforce",
+      "compute + basic OSC law (reference_law.hpp basic_osc_step)", [b, state](std::size_t i) {
+        const State& s = state(i);
+        const auto& d = b->paper.robot.compute(s.q, s.dq, b->data);
+        const Vec4 bias = d.coriolis_matrix * s.dq + d.gravity_torque;
+        do_not_optimize(basic_osc_step<kJoints>(d.mass_matrix, bias, d.jacobian, d.jacobian_dot,
+                                                d.tcp_position, s.dq, s.input, b->law));
+      });
   runner.add("plant", "rk4_step", "nsforce",
              "Plant<4>::step, RK4 dt 0.1 ms, no contact (empty environment)",
              [b, state](std::size_t i) {
@@ -441,7 +445,8 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              });
 }
 
-// ---- Report ---------------------------------------------------------------------------------------
+// ---- Report
+// ---------------------------------------------------------------------------------------
 
 std::string format_ns(double ns) {
   char buffer[32];
@@ -458,7 +463,7 @@ std::string format_ns(double ns) {
 
 struct Comparison {
   std::string group;
-  std::string quantity;   ///< nsforce's
+  std::string quantity;  ///< nsforce's
   std::string peer;
   std::string peer_quantity;
   std::string note;
@@ -468,7 +473,8 @@ struct Comparison {
 /// to back), and the ratio of their best rounds.
 double paired_ratio(const Benchmark& ours, const Benchmark& peer) {
   std::vector<double> ratios;
-  const std::size_t rounds = std::min(ours.repetition_medians.size(), peer.repetition_medians.size());
+  const std::size_t rounds =
+      std::min(ours.repetition_medians.size(), peer.repetition_medians.size());
   for (std::size_t r = 0; r < rounds; ++r) {
     ratios.push_back(peer.repetition_medians[r] / ours.repetition_medians[r]);
   }
@@ -552,8 +558,8 @@ void print_table(const Runner& runner) {
   }
   const Summary share = summarize(others);
   std::cout << "\nCPU share other processes took on the watched CPU during the rounds: median "
-            << std::setprecision(2) << share.median << ", max " << share.max
-            << std::setprecision(6) << " (per benchmark and round in the JSON)\n";
+            << std::setprecision(2) << share.median << ", max " << share.max << std::setprecision(6)
+            << " (per benchmark and round in the JSON)\n";
   std::cout << "\nCross-quantity comparisons:\n";
   for (const Comparison& c : comparisons()) {
     if (c.note.empty()) continue;
@@ -614,8 +620,8 @@ int run(int argc, char** argv) {
     paper_case.label = "paper";
     paper_case.arm = parameters_of(bench->paper.robot);
     paper_case.states = bench->states;
-    paper_case.expected = expected_values(bench->paper.robot, bench->paper, bench->law,
-                                          bench->states);
+    paper_case.expected =
+        expected_values(bench->paper.robot, bench->paper, bench->law, bench->states);
     context.cases.push_back(paper_case);
     // The same arm under gravity (0, -9.81) m/s^2: makes g non-zero for the agreement check.
     const Robot& r = bench->paper.robot;
@@ -646,14 +652,16 @@ int run(int argc, char** argv) {
   const std::size_t expected_samples = 2184;
   const bool counts_ok = scenario->log.plant_steps == expected_plant_steps &&
                          scenario->log.samples == expected_samples && !scenario->log.diverged;
-  const nsforce::Metrics metrics = nsforce::compute_metrics(scenario->log, scenario->paper.path, scenario->settings);
+  const nsforce::Metrics metrics =
+      nsforce::compute_metrics(scenario->log, scenario->paper.path, scenario->settings);
   std::cout << "paper scenario: duration " << std::setprecision(6) << scenario->settings.duration
             << " s, " << scenario->log.plant_steps << " plant steps, " << scenario->log.samples
             << " controller steps (expected " << expected_plant_steps << ", " << expected_samples
             << "): " << (counts_ok ? "ok" : "MISMATCH") << "; initial pose after "
             << scenario->initial_pose_iterations << " iterations; tangential error rms "
-            << metrics.tangential_error_rms_mm << " mm, force error rms " << metrics.force_error_rms_n
-            << " N, bar force peak " << metrics.obstacle_force_peak_n << " N\n";
+            << metrics.tangential_error_rms_mm << " mm, force error rms "
+            << metrics.force_error_rms_n << " N, bar force peak " << metrics.obstacle_force_peak_n
+            << " N\n";
   bench->contacts = contact_states(*scenario, kStateCount);
   std::cout << "states: " << bench->states.size() << " seeded (seed " << kSeed << "), "
             << bench->contacts.size() << " with wall and bar contact from the paper run\n";

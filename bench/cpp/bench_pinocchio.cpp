@@ -7,9 +7,10 @@
 // is an operational frame at (l_4, 0, 0) of joint 4, and model.gravity is (g_x, g_y, 0).
 //
 // Every model quantity of the laws comes from Pinocchio:
-//   H      crba (upper triangle, symmetrised),      C  computeCoriolisMatrix (Christoffel; checked),
-//   g      computeGeneralizedGravity,               b = C dq + g  nonLinearEffects (basic OSC),
-//   J, Jdot computeJointJacobiansTimeVariation + getFrameJacobian / getFrameJacobianTimeVariation
+//   H      crba (upper triangle, symmetrised),      C  computeCoriolisMatrix (Christoffel;
+//   checked), g      computeGeneralizedGravity,               b = C dq + g  nonLinearEffects (basic
+//   OSC), J, Jdot computeJointJacobiansTimeVariation + getFrameJacobian /
+//   getFrameJacobianTimeVariation
 //          (LOCAL_WORLD_ALIGNED, rows x and y),
 //   dJ/dq_k computeJointKinematicHessians + getFrameKinematicHessian (LOCAL_WORLD_ALIGNED),
 //   d/dt dJ/dq_k (what phidd needs; Pinocchio has no kinematic third derivative): the time
@@ -145,8 +146,8 @@ class PinocchioArm {
   }
 
   /// The basic OSC's terms: H (symmetrised), b = nonLinearEffects, J, Jdot and x.
-  void osc_terms(const Vec4& q, const Vec4& dq, Mat4& mass, Vec4& bias, Mat24& jac,
-                 Mat24& jac_dot, Vec2& x) {
+  void osc_terms(const Vec4& q, const Vec4& dq, Mat4& mass, Vec4& bias, Mat24& jac, Mat24& jac_dot,
+                 Vec2& x) {
     pinocchio::Data& d = *data_;
     pinocchio::crba(model_, d, q);
     pinocchio::nonLinearEffects(model_, d, q, dq);
@@ -191,8 +192,7 @@ class PinocchioArm {
           rate += bracket_rate.linear() + bracket_rate.angular().cross(p) +
                   bracket.angular().cross(p_dot);
         }
-        quantities_.jacobian_derivative_rates[static_cast<std::size_t>(i)].col(k) =
-            rate.head<2>();
+        quantities_.jacobian_derivative_rates[static_cast<std::size_t>(i)].col(k) = rate.head<2>();
       }
     }
   }
@@ -203,7 +203,8 @@ class PinocchioArm {
   Matrix6x jacobian_ = Matrix6x::Zero();
   Matrix6x jacobian_dot_ = Matrix6x::Zero();
   pinocchio::Tensor<double, 3> hessian_;
-  Eigen::Matrix<bool, kJoints, kJoints> precedes_ = Eigen::Matrix<bool, kJoints, kJoints>::Constant(false);
+  Eigen::Matrix<bool, kJoints, kJoints> precedes_ =
+      Eigen::Matrix<bool, kJoints, kJoints>::Constant(false);
   ModelQuantities<kJoints> quantities_{};
 };
 

@@ -26,15 +26,16 @@ struct ModelQuantities {
   Eigen::Matrix<double, 2, N> jacobian = Eigen::Matrix<double, 2, N>::Zero();         ///< J
   Eigen::Matrix<double, 2, N> jacobian_dot = Eigen::Matrix<double, 2, N>::Zero();     ///< Jdot
   Eigen::Vector2d tcp_position = Eigen::Vector2d::Zero();                             ///< x
-  std::array<Eigen::Matrix<double, 2, N>, N> jacobian_derivatives{};  ///< dJ/dq_k
+  std::array<Eigen::Matrix<double, 2, N>, N> jacobian_derivatives{};                  ///< dJ/dq_k
   std::array<Eigen::Matrix<double, 2, N>, N> jacobian_derivative_rates{};  ///< d/dt dJ/dq_k
 };
 
 template <int N>
 struct FullLawResult {
   Eigen::Matrix<double, N, 1> torque = Eigen::Matrix<double, N, 1>::Zero();
-  Eigen::Matrix<double, N, 1> null_space_velocity = Eigen::Matrix<double, N, 1>::Zero();      ///< phid
-  Eigen::Matrix<double, N, 1> null_space_acceleration = Eigen::Matrix<double, N, 1>::Zero();  ///< phidd
+  Eigen::Matrix<double, N, 1> null_space_velocity = Eigen::Matrix<double, N, 1>::Zero();  ///< phid
+  Eigen::Matrix<double, N, 1> null_space_acceleration =
+      Eigen::Matrix<double, N, 1>::Zero();  ///< phidd
 };
 
 /// The full law of eq. (11), (16), (17) with the secondary task of eq. (25)-(28):
@@ -43,10 +44,10 @@ struct FullLawResult {
 ///   Bdot = H^-1 (Jdot^T - Hdot H^-1 J^T), Adot = Jdot H^-1 J^T + J Bdot
 ///   Jbar_dot = (Bdot - Jbar Adot) M, Nbar_dot = -(Jbar_dot J + Jbar Jdot)
 ///   psi = -w_tau grad p + w_man grad w,  p = |J^T F|^2,  w = sqrt(det J J^T)
-///   phid = k_o Nbar H^-1 psi,  phidd = k_o (Nbar_dot y + Nbar H^-1 (psi_dot - Hdot y)), y = H^-1 psi
-///   xdd_c = xdd_d + Kv (xd_d - J dq) + Kp (x_d - x) + Kf (F_d - F_E)
-///   en = Nbar (phid - dq),  phi = Nbar phidd + Nbar_dot phid + kn en + H^-1 C en
-///   tau = J^T (M (xdd_c - Jdot dq) + F_E) + Nbar^T H (phi + Jbar_dot J dq) + C dq + g
+///   phid = k_o Nbar H^-1 psi,  phidd = k_o (Nbar_dot y + Nbar H^-1 (psi_dot - Hdot y)), y = H^-1
+///   psi xdd_c = xdd_d + Kv (xd_d - J dq) + Kp (x_d - x) + Kf (F_d - F_E) en = Nbar (phid - dq),
+///   phi = Nbar phidd + Nbar_dot phid + kn en + H^-1 C en tau = J^T (M (xdd_c - Jdot dq) + F_E) +
+///   Nbar^T H (phi + Jbar_dot J dq) + C dq + g
 /// \endcode
 /// (exact inverses: the benchmark states stay away from singularities). False if H or J H^-1 J^T
 /// cannot be inverted or J J^T is singular.
@@ -132,8 +133,8 @@ template <int N>
 Eigen::Matrix<double, N, 1> basic_osc_step(const Eigen::Matrix<double, N, N>& H,
                                            const Eigen::Matrix<double, N, 1>& b,
                                            const Eigen::Matrix<double, 2, N>& J,
-                                           const Eigen::Matrix<double, 2, N>& Jdot,
-                                           const Vec2& x, const Eigen::Matrix<double, N, 1>& dq,
+                                           const Eigen::Matrix<double, 2, N>& Jdot, const Vec2& x,
+                                           const Eigen::Matrix<double, N, 1>& dq,
                                            const LawInput& in, const LawSettings& s) {
   using Vector = Eigen::Matrix<double, N, 1>;
   using MatrixN2 = Eigen::Matrix<double, N, 2>;

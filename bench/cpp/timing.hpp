@@ -1,11 +1,11 @@
-// nsforce benchmarks: a small timing harness (header-only, no dependency beyond the standard library
-// and Linux's /proc).
+// nsforce benchmarks: a small timing harness (header-only, no dependency beyond the standard
+// library and Linux's /proc).
 //
 // Each benchmark is a callable `f(i)` doing one call on input number i (benchmarks cycle through a
 // fixed set of inputs with `i & mask`). The runner
 //   1. warms it up (--warmup seconds) and picks a batch size: the smallest power of two whose batch
-//      takes at least --batch-ns nanoseconds (and 100 times the cost of one clock read), so the clock
-//      adds under 1 % to a batch;
+//      takes at least --batch-ns nanoseconds (and 100 times the cost of one clock read), so the
+//      clock adds under 1 % to a batch;
 //   2. times batches with std::chrono::steady_clock, in --repetitions short rounds that visit every
 //      benchmark in turn (a change of machine load hits all of them alike; the benchmarks of one
 //      quantity, nsforce's and its peers', run back to back), each round running a benchmark for
@@ -41,7 +41,8 @@
 
 namespace nsforce_bench {
 
-// ---- Optimisation barriers ------------------------------------------------------------------------
+// ---- Optimisation barriers
+// ------------------------------------------------------------------------
 
 /// Makes the compiler assume `value` is read: its address escapes into an asm statement that
 /// clobbers memory, so the value must be materialised and cannot be optimised away.
@@ -96,11 +97,21 @@ inline std::string json_string(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buffer[8];
@@ -170,7 +181,8 @@ inline std::string json_number_array(const std::vector<double>& values) {
   return out + "]";
 }
 
-// ---- Machine information --------------------------------------------------------------------------
+// ---- Machine information
+// --------------------------------------------------------------------------
 
 /// First "model name" of /proc/cpuinfo (empty if unavailable).
 inline std::string cpu_model() {
@@ -287,17 +299,17 @@ inline double others_load(const CpuTicks& before, const CpuTicks& after, int cpu
 // ---- Options ------------------------------------------------------------------------------------
 
 struct Options {
-  std::string json_path;      ///< --json FILE: write every result there
-  std::string filter;         ///< --filter REGEX: run the benchmarks whose id matches (ECMAScript)
-  double min_time = 0.05;     ///< --min-time S: per benchmark and round
-  double max_time = 2.0;      ///< --max-time S: per benchmark and round (caps --min-batches)
-  double warmup = 0.1;        ///< --warmup S: before the first round
-  double batch_ns = 2000.0;   ///< --batch-ns NS: least duration of one timed batch
+  std::string json_path;     ///< --json FILE: write every result there
+  std::string filter;        ///< --filter REGEX: run the benchmarks whose id matches (ECMAScript)
+  double min_time = 0.05;    ///< --min-time S: per benchmark and round
+  double max_time = 2.0;     ///< --max-time S: per benchmark and round (caps --min-batches)
+  double warmup = 0.1;       ///< --warmup S: before the first round
+  double batch_ns = 2000.0;  ///< --batch-ns NS: least duration of one timed batch
   std::size_t min_batches = 3;  ///< --min-batches K: per benchmark and round
-  int repetitions = 20;       ///< --repetitions R: rounds over all benchmarks
-  bool list = false;          ///< --list: print the benchmark ids and exit
-  bool check = true;          ///< --no-check: skip the agreement check
-  std::string profile;        ///< --profile ID: run exactly --calls calls of one benchmark, no timing
+  int repetitions = 20;         ///< --repetitions R: rounds over all benchmarks
+  bool list = false;            ///< --list: print the benchmark ids and exit
+  bool check = true;            ///< --no-check: skip the agreement check
+  std::string profile;  ///< --profile ID: run exactly --calls calls of one benchmark, no timing
   std::size_t profile_calls = 10000;  ///< --calls K
 };
 
@@ -369,7 +381,8 @@ inline Options parse_options(int argc, char** argv) {
   return options;
 }
 
-// ---- Benchmarks and the runner ---------------------------------------------------------------------
+// ---- Benchmarks and the runner
+// ---------------------------------------------------------------------
 
 using Clock = std::chrono::steady_clock;
 
@@ -379,8 +392,8 @@ using BatchFunction = std::function<void(std::size_t count, std::size_t& cursor)
 struct Benchmark {
   std::string group;
   std::string quantity;
-  std::string side;        ///< "nsforce", "pinocchio" or "mujoco"
-  std::string description; ///< what one call does
+  std::string side;         ///< "nsforce", "pinocchio" or "mujoco"
+  std::string description;  ///< what one call does
   BatchFunction batch;
   std::size_t batch_size = 1;
   std::size_t cursor = 0;

@@ -52,7 +52,8 @@ inline py::handle numpy() {
 /// Whether numpy turns `value` into a float array (no TypeError or ValueError).
 inline bool is_array(py::handle value) {
   try {
-    numpy().attr("asarray")(value, py::arg("dtype") = py::module_::import("builtins").attr("float"));
+    numpy().attr("asarray")(value,
+                            py::arg("dtype") = py::module_::import("builtins").attr("float"));
   } catch (py::error_already_set& error) {
     if (error.matches(PyExc_TypeError) || error.matches(PyExc_ValueError)) return false;
     throw;

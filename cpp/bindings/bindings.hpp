@@ -23,12 +23,14 @@ inline constexpr int kMaxJoints = 7;
 
 /// Calls `function(std::integral_constant<int, N>{})` for N = kMinJoints..kMaxJoints.
 template <typename Function, int... Offsets>
-void for_each_joint_count_impl(Function& function, std::integer_sequence<int, Offsets...> /*unused*/) {
+void for_each_joint_count_impl(Function& function,
+                               std::integer_sequence<int, Offsets...> /*unused*/) {
   (function(std::integral_constant<int, kMinJoints + Offsets>{}), ...);
 }
 template <typename Function>
 void for_each_joint_count(Function&& function) {
-  for_each_joint_count_impl(function, std::make_integer_sequence<int, kMaxJoints - kMinJoints + 1>{});
+  for_each_joint_count_impl(function,
+                            std::make_integer_sequence<int, kMaxJoints - kMinJoints + 1>{});
 }
 
 inline std::string suffixed(const char* name, int joints) {

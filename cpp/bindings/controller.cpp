@@ -41,8 +41,9 @@ void bind_controller_n(py::module_& module) {
       .def_readwrite("input_limits", &Options::input_limits)
       .def_readwrite("torque_limit", &Options::torque_limit)
       .def_readwrite("torque_rate_limit", &Options::torque_rate_limit)
-      .def("validate", &Options::validate, py::arg("name") = std::string(),
-           "Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.");
+      .def(
+          "validate", &Options::validate, py::arg("name") = std::string(),
+          "Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.");
 
   py::class_<Ctrl>(module, suffixed("Controller", N).c_str(),
                    "The paper's controller (compiled). Use nsforce.Controller.")
@@ -65,17 +66,17 @@ void bind_controller_n(py::module_& module) {
       .def(
           "noop_step",
           [](Ctrl& /*controller*/, py::handle /*q*/, py::handle /*dq*/,
-             const TaskReference& /*reference*/, py::handle /*measured_force*/) -> Command {
-            return Command{};
-          },
+             const TaskReference& /*reference*/,
+             py::handle /*measured_force*/) -> Command { return Command{}; },
           py::arg("q"), py::arg("dq"), py::arg("reference"), py::arg("measured_force"),
           "Does nothing, with step's signature and return type: the binding's own cost, for "
           "benchmarks.")
-      .def("set_gains",
-           [](Ctrl& c, const ControllerGains& gains) {
-             return static_cast<std::uint32_t>(c.set_gains(gains));
-           },
-           py::arg("gains"))
+      .def(
+          "set_gains",
+          [](Ctrl& c, const ControllerGains& gains) {
+            return static_cast<std::uint32_t>(c.set_gains(gains));
+          },
+          py::arg("gains"))
       .def("reset", py::overload_cast<const Vector&>(&Ctrl::reset), py::arg("applied_torque"))
       .def_property_readonly("options", &Ctrl::options)
       .def_property_readonly("gains", &Ctrl::gains)

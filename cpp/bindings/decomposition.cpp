@@ -27,7 +27,7 @@ void bind_decomposition_n(py::module_& module) {
       .def_property_readonly("task_conditioning", &Decomp::task_conditioning)
       .def_property_readonly("inverse", [](const Decomp& d) {
         return d.inverse() == InverseType::dynamically_consistent ? "dynamically_consistent"
-                                                                   : "moore_penrose";
+                                                                  : "moore_penrose";
       });
   module.def(
       "decompose",
@@ -48,7 +48,8 @@ void bind_decomposition_n(py::module_& module) {
 }  // namespace
 
 void bind_decomposition(py::module_& module) {
-  for_each_joint_count([&module](auto joints) { bind_decomposition_n<decltype(joints)::value>(module); });
+  for_each_joint_count(
+      [&module](auto joints) { bind_decomposition_n<decltype(joints)::value>(module); });
 }
 
 }  // namespace nsforce::bindings

@@ -66,9 +66,9 @@ void bind_initial_pose_n(py::module_& module) {
           throw InitialPoseFailure(
               std::string("initial pose: ") + pose.message + " (start point " +
               python_list(target) + ", seed " + python_list(seed) + ", " +
-              std::to_string(pose.iterations) + " iterations, |phid| = " +
-              three_digits(pose.null_space_velocity_norm) + " rad/s, position error " +
-              three_digits(pose.position_error) + " m)");
+              std::to_string(pose.iterations) +
+              " iterations, |phid| = " + three_digits(pose.null_space_velocity_norm) +
+              " rad/s, position error " + three_digits(pose.position_error) + " m)");
         }
         return pose.q;
       },

@@ -22,8 +22,9 @@ template <int N>
 void bind_robot_n(py::module_& module) {
   using Robot = PlanarRobot<N>;
   using Vector = typename Robot::Vector;
-  py::class_<Robot>(module, suffixed("PlanarRobot", N).c_str(),
-                    "Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.")
+  py::class_<Robot>(
+      module, suffixed("PlanarRobot", N).c_str(),
+      "Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.")
       .def(py::init<const Vector&, const Vector&, const Vector&, const Vector&, const Vector2&>(),
            py::arg("lengths"), py::arg("masses"), py::arg("com_distances"), py::arg("inertias"),
            py::arg("gravity"))

@@ -49,8 +49,9 @@ int main(int argc, char** argv) {
   const double error = (mass - expected).norm();
   const double relative = error / expected.norm();
   std::cout.precision(17);
-  std::cout << "H(q) =\n" << mass << "\nexpected =\n" << expected << "\nrelative error "
-            << relative << '\n';
+  std::cout << "H(q) =\n"
+            << mass << "\nexpected =\n"
+            << expected << "\nrelative error " << relative << '\n';
   const bool agree = relative <= 1e-12;
   std::cout << (agree ? "agree" : "DIFFER") << '\n';
   return agree ? 0 : 1;

@@ -180,8 +180,8 @@ void check_eq(const A& a, const B& b, const char* a_text, const char* b_text, co
   record_check();
   if (a == b) return;
   record_failure(file, line,
-                 std::string("CHECK_EQ(") + a_text + ", " + b_text + ")\n      left:  " +
-                     to_string(a) + "\n      right: " + to_string(b));
+                 std::string("CHECK_EQ(") + a_text + ", " + b_text +
+                     ")\n      left:  " + to_string(a) + "\n      right: " + to_string(b));
 }
 
 inline void check_near(double a, double b, double tol, const char* a_text, const char* b_text,
@@ -190,8 +190,8 @@ inline void check_near(double a, double b, double tol, const char* a_text, const
   const double difference = std::abs(a - b);
   if (difference <= tol) return;  // false for NaN
   record_failure(file, line,
-                 std::string("CHECK_NEAR(") + a_text + ", " + b_text + ")\n      left:  " +
-                     to_string(a) + "\n      right: " + to_string(b) +
+                 std::string("CHECK_NEAR(") + a_text + ", " + b_text +
+                     ")\n      left:  " + to_string(a) + "\n      right: " + to_string(b) +
                      "\n      |left - right| = " + to_string(difference) +
                      " > tol = " + to_string(tol));
 }
@@ -334,8 +334,8 @@ std::string what_of(const E& error) {
 /// Defines and registers the test `suite.name` (both plain identifiers).
 #define TEST(suite, name)                                                                          \
   static void NSFORCE_CHECK_TEST_FN(suite, name)();                                                \
-  [[maybe_unused]] static const ::nsforce_check::Registrar NSFORCE_CHECK_TEST_REG(                 \
-      suite, name)(#suite, #name, &NSFORCE_CHECK_TEST_FN(suite, name), __FILE__, __LINE__);        \
+  [[maybe_unused]] static const ::nsforce_check::Registrar NSFORCE_CHECK_TEST_REG(suite, name)(    \
+      #suite, #name, &NSFORCE_CHECK_TEST_FN(suite, name), __FILE__, __LINE__);                     \
   static void NSFORCE_CHECK_TEST_FN(suite, name)()
 
 #define NSFORCE_CHECK_CONCAT_INNER(a, b) a##b

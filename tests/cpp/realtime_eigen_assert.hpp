@@ -37,6 +37,6 @@ namespace nsforce_check_realtime {
 /// Lets the check sources verify that this header is in force.
 #define NSFORCE_CHECK_REALTIME_EIGEN_ASSERT 1
 
-#define eigen_assert(x)       \
-  ((x) ? static_cast<void>(0) \
+#define eigen_assert(x)                                                                            \
+  ((x) ? static_cast<void>(0)                                                                      \
        : ::nsforce_check_realtime::eigen_assert_failed(#x, __FILE__, __LINE__))

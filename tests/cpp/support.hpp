@@ -179,9 +179,7 @@ Arm make_arm(const ArmParameters& p) {
   arm.coriolis_matrix = [robot](const VectorX& q, const VectorX& dq) -> MatrixX {
     return robot->coriolis_matrix(V(q), V(dq));
   };
-  arm.gravity_torque = [robot](const VectorX& q) -> VectorX {
-    return robot->gravity_torque(V(q));
-  };
+  arm.gravity_torque = [robot](const VectorX& q) -> VectorX { return robot->gravity_torque(V(q)); };
   arm.forward_dynamics = [robot](const VectorX& q, const VectorX& dq,
                                  const VectorX& tau) -> VectorX {
     return robot->forward_dynamics(V(q), V(dq), V(tau));
@@ -206,7 +204,8 @@ Arm make_arm(const ArmParameters& p) {
   return arm;
 }
 
-// ---- Independent kinematics (written from docs/method.md#conventions, not from the library). ------------
+// ---- Independent kinematics (written from docs/method.md#conventions, not from the library).
+// ------------
 
 /// Position (m) of the material point at signed distance `distance` along link `link` (0-based):
 /// the sum over the links before it of l_a u_a, plus distance * u_link, u_a = (cos th_a, sin th_a).
@@ -273,8 +272,8 @@ inline VectorX symmetric_eigenvalues(const MatrixX& matrix) {
         if (a(p, q) == 0.0) continue;
         // Rotation in the (p, q) plane that zeroes a(p, q).
         const double theta = (a(q, q) - a(p, p)) / (2.0 * a(p, q));
-        const double t = (theta >= 0.0 ? 1.0 : -1.0) /
-                         (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        const double t =
+            (theta >= 0.0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
         const double c = 1.0 / std::sqrt(t * t + 1.0);
         const double s = t * c;
         for (Eigen::Index k = 0; k < n; ++k) {

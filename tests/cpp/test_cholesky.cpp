@@ -1,6 +1,7 @@
 // Checks of nsforce/cholesky.hpp (the mass matrix's factorisation) by its defining identities
-// (L D L^T = H, H H^-1 = I, H x = b), and of PlanarRobot::compute_forward_terms (the plant's reduced
-// dynamics) against compute(). No Eigen decomposition here: they would triple the compile time.
+// (L D L^T = H, H H^-1 = I, H x = b), and of PlanarRobot::compute_forward_terms (the plant's
+// reduced dynamics) against compute(). No Eigen decomposition here: they would triple the compile
+// time.
 #include <cmath>
 #include <limits>
 #include <random>
@@ -108,13 +109,15 @@ void check_forward_terms() {
     const double scale = full.mass_matrix.norm();
     EXPECT_EIGEN_NEAR(reduced.mass_matrix, full.mass_matrix, 1e-14 * scale);
     const nsforce::VectorN<N> coriolis_torque = full.coriolis_matrix * dq;
-    EXPECT_EIGEN_NEAR(full.coriolis_torque, coriolis_torque, 1e-13 * (1.0 + coriolis_torque.norm()));
+    EXPECT_EIGEN_NEAR(full.coriolis_torque, coriolis_torque,
+                      1e-13 * (1.0 + coriolis_torque.norm()));
     EXPECT_EIGEN_NEAR(reduced.coriolis_torque, coriolis_torque,
                       1e-13 * (1.0 + coriolis_torque.norm()));
     EXPECT_EIGEN_NEAR(reduced.gravity_torque, full.gravity_torque,
                       1e-14 * (1.0 + full.gravity_torque.norm()));
     EXPECT_EIGEN_NEAR(reduced.jacobian, full.jacobian, 1e-15 * (1.0 + full.jacobian.norm()));
-    EXPECT_EIGEN_NEAR(reduced.tcp_position, full.tcp_position, 1e-15 * (1.0 + parameters.lengths.sum()));
+    EXPECT_EIGEN_NEAR(reduced.tcp_position, full.tcp_position,
+                      1e-15 * (1.0 + parameters.lengths.sum()));
     // From a workspace at a nearby state (the RK4 stages): small offsets use the Taylor series,
     // offsets beyond 1e-2 rad std::sin/cos; both agree with the direct computation.
     for (const double spread : {1e-6, 3e-3, 0.2}) {

@@ -1,6 +1,7 @@
-// Checks of nsforce/decomposition.hpp: the paper's identities (eq. 7, 8, 10 and docs/method.md#equations),
-// with references computed in the test from H and J by Eigen's own dense LU (no Cholesky), and the
-// exact time derivatives against central differences in time along q(t) = q0 + t dq0.
+// Checks of nsforce/decomposition.hpp: the paper's identities (eq. 7, 8, 10 and
+// docs/method.md#equations), with references computed in the test from H and J by Eigen's own dense
+// LU (no Cholesky), and the exact time derivatives against central differences in time along q(t) =
+// q0 + t dq0.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -187,8 +188,8 @@ void for_random_states(unsigned seed, const StateCheck& body) {
       const VectorX dq = nsforce_test::random_rates(generator, n);
       const MatrixX jac = subject.robot_state(q, dq).jacobian;
       if (eigenvalue_ratio(jac * jac.transpose()) < 1e-4) continue;
-      SCOPED_CONTEXT("N = ", n, ", arm ", index, ", state ", state, ", q = ", text(q), ", dq = ",
-                     text(dq));
+      SCOPED_CONTEXT("N = ", n, ", arm ", index, ", state ", state, ", q = ", text(q),
+                     ", dq = ", text(dq));
       body(subject, q, dq);
       ++state;
     }
@@ -394,8 +395,7 @@ TEST(decomposition, status_ok_and_task_conditioning_elsewhere) {
 nsforce::Matrix2 symmetric_2x2(double angle, double largest, double ratio) {
   nsforce::Matrix2 rotation;
   rotation << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-  return rotation * nsforce::Vector2(largest, ratio * largest).asDiagonal() *
-         rotation.transpose();
+  return rotation * nsforce::Vector2(largest, ratio * largest).asDiagonal() * rotation.transpose();
 }
 
 TEST(decomposition, regularized_inverse_2x2_follows_its_documented_formula) {
@@ -426,8 +426,8 @@ TEST(decomposition, regularized_inverse_2x2_follows_its_documented_formula) {
       const nsforce::Matrix2 matrix = symmetric_2x2(angle, largest, ratio);
       REQUIRE(nsforce::detail::regularized_inverse_2x2(matrix, kOnset, inverse, damped));
       CHECK(damped);
-      const double mu_sq = (1.0 - (ratio / kOnset) * (ratio / kOnset)) * kOnset * kOnset *
-                           largest * largest;
+      const double mu_sq =
+          (1.0 - (ratio / kOnset) * (ratio / kOnset)) * kOnset * kOnset * largest * largest;
       const double smallest = ratio * largest;
       const nsforce::Matrix2 expected =
           largest / (largest * largest + mu_sq) * major * major.transpose() +
@@ -440,8 +440,8 @@ TEST(decomposition, regularized_inverse_2x2_follows_its_documented_formula) {
     const nsforce::Matrix2 singular = symmetric_2x2(angle, largest, 0.0);
     REQUIRE(nsforce::detail::regularized_inverse_2x2(singular, kOnset, inverse, damped));
     EXPECT_EIGEN_NEAR_FLOOR(inverse * minor, nsforce::Vector2::Zero(), 1e-9, 1.0 / largest);
-    CHECK(!nsforce::detail::regularized_inverse_2x2(nsforce::Matrix2::Zero(), 0.0, inverse,
-                                                    damped));
+    CHECK(
+        !nsforce::detail::regularized_inverse_2x2(nsforce::Matrix2::Zero(), 0.0, inverse, damped));
   }
 }
 

@@ -32,8 +32,8 @@ std::vector<Arm> random_arms(unsigned seed, bool with_gravity) {
     constexpr int N = decltype(dof)::value;
     std::mt19937 generator(seed + static_cast<unsigned>(N));
     for (int k = 0; k < kArmsPerDof; ++k) {
-      arms.push_back(nsforce_test::make_arm<N>(
-          nsforce_test::random_parameters(generator, N, with_gravity)));
+      arms.push_back(
+          nsforce_test::make_arm<N>(nsforce_test::random_parameters(generator, N, with_gravity)));
     }
   });
   return arms;
@@ -101,7 +101,7 @@ void check_invalid_parameters() {
   const std::vector<Bad> not_finite = {{nan, "got nan"}, {inf, "got inf"}, {-inf, "got -inf"}};
   struct Field {
     const char* name;
-    VectorX ArmParameters::*member;
+    VectorX ArmParameters::* member;
     const std::vector<Bad>* bad;  // com_distances may be any finite value
   };
   const Field fields[] = {{"lengths", &ArmParameters::lengths, &not_positive},

@@ -318,10 +318,10 @@ std::string names(const std::string& field) { return field + " must be"; }
 
 /// CHECK_THROWS_WITH(expr, std::invalid_argument, "<field> must be"); the expected message is a
 /// named string, alive for the whole check.
-#define CHECK_THROWS_NAMING(expr, field)                                      \
-  do {                                                                        \
-    const std::string expected_message = names(field);                        \
-    CHECK_THROWS_WITH(expr, std::invalid_argument, expected_message.c_str()); \
+#define CHECK_THROWS_NAMING(expr, field)                                                           \
+  do {                                                                                             \
+    const std::string expected_message = names(field);                                             \
+    CHECK_THROWS_WITH(expr, std::invalid_argument, expected_message.c_str());                      \
   } while (false)
 
 Vector paper_lengths() { return Vector::Constant(0.25); }
@@ -362,9 +362,9 @@ TEST(realtime_validation, planar_robot_parameters) {
     for (const double bad : {kNaN, kInf}) {
       Vector2 gravity = Vector2::Zero();
       gravity(k) = bad;
-      CHECK_THROWS_NAMING(
-          Robot(paper_lengths(), paper_masses(), paper_com_distances(), paper_inertias(), gravity),
-          "gravity[" + std::to_string(k) + "]");
+      CHECK_THROWS_NAMING(Robot(paper_lengths(), paper_masses(), paper_com_distances(),
+                                paper_inertias(), gravity),
+                          "gravity[" + std::to_string(k) + "]");
     }
   }
 }

@@ -14,8 +14,8 @@
 #include "nsforce/controller.hpp"
 #include "nsforce/decomposition.hpp"
 #include "nsforce/environment.hpp"
-#include "nsforce/plant.hpp"
 #include "nsforce/planar_robot.hpp"
+#include "nsforce/plant.hpp"
 
 namespace {
 
@@ -155,8 +155,7 @@ double stretch_and_back(const Vector2& target, bool with_secondary_task) {
       const auto& command = controller.step(q, dq, reference, Vector2::Zero());
       warned = warned || nsforce::has(command.status, Status::near_singular);
       healthy = healthy && !nsforce::has(command.status, Status::factorization_failed) &&
-                !nsforce::has(command.status, Status::invalid_input) &&
-                command.torque.allFinite();
+                !nsforce::has(command.status, Status::invalid_input) && command.torque.allFinite();
       tau = command.torque;
       largest_torque = std::max(largest_torque, tau.cwiseAbs().maxCoeff());
     }
@@ -173,7 +172,7 @@ double stretch_and_back(const Vector2& target, bool with_secondary_task) {
 
 TEST(singularity, reference_beyond_reach_and_back_keeps_the_torque_bounded) {
   // The reach of the paper robot is 1 m; each target is 0.2 to 1 m beyond it.
-  const Vector2 targets[] = {{1.2, 0.3}, {1.5, 1.5},   {0.0, 1.2},  {-1.2, 0.2},
+  const Vector2 targets[] = {{1.2, 0.3},  {1.5, 1.5}, {0.0, 1.2},  {-1.2, 0.2},
                              {0.3, -1.3}, {2.0, 0.0}, {0.0, -2.0}, {-0.5, 1.5}};
   for (const Vector2& target : targets) {
     for (const bool with_secondary_task : {true, false}) {

@@ -97,7 +97,8 @@ TEST(validation, defaults_are_valid) {
 TEST(validation, wall_names_each_field) {
   using nsforce::Wall;
   check_cases({
-      field_case<Wall>("y", [](Wall& w) { w.y = kNan; }, "wall.y must be finite, got nan", "wall"),
+      field_case<Wall>(
+          "y", [](Wall& w) { w.y = kNan; }, "wall.y must be finite, got nan", "wall"),
       field_case<Wall>(
           "stiffness", [](Wall& w) { w.stiffness = -1.0; },
           "wall.stiffness must be finite and non-negative, got -1", "wall"),
@@ -111,7 +112,8 @@ TEST(validation, wall_names_each_field) {
           "v_eps", [](Wall& w) { w.v_eps = 0.0; }, "wall.v_eps must be positive and finite, got 0",
           "wall"),
       field_case<Wall>(
-          "unnamed", [](Wall& w) { w.v_eps = 0.0; }, "v_eps must be positive and finite, got 0", ""),
+          "unnamed", [](Wall& w) { w.v_eps = 0.0; }, "v_eps must be positive and finite, got 0",
+          ""),
   });
 }
 
@@ -134,8 +136,7 @@ TEST(validation, obstacles_are_named_with_their_index_by_the_environment) {
   Obstacle bad{};
   bad.radius = -0.5;
   check_cases({
-      {"second bar",
-       [bad] { nsforce::Environment(true, nsforce::Wall{}, {Obstacle{}, bad}); },
+      {"second bar", [bad] { nsforce::Environment(true, nsforce::Wall{}, {Obstacle{}, bad}); },
        "obstacles[1].radius must be positive and finite, got -0.5"},
       {"wall of the environment",
        [] {
@@ -201,7 +202,8 @@ TEST(validation, controller_options_name_each_field_and_index) {
           "inverse", [](Options& o) { o.inverse = static_cast<nsforce::InverseType>(7); },
           "inverse must be dynamically_consistent (0) or moore_penrose (1), got 7", ""),
       field_case<Options>(
-          "null_space_law", [](Options& o) { o.null_space_law = static_cast<nsforce::NullSpaceLaw>(3); },
+          "null_space_law",
+          [](Options& o) { o.null_space_law = static_cast<nsforce::NullSpaceLaw>(3); },
           "null_space_law must be velocity (0), posture (1) or none (2), got 3", ""),
       field_case<Options>(
           "safe_mode", [](Options& o) { o.safe_mode = static_cast<nsforce::SafeMode>(9); },
@@ -348,11 +350,9 @@ TEST(validation, constructions_and_runs_name_what_they_check) {
                                 options);
        },
        "torque_limit[1] must be positive (inf = off), got 0"},
-      {"plant step",
-       [&robot] { nsforce::Plant<4>(robot, nsforce::Environment{}, -1e-4); },
+      {"plant step", [&robot] { nsforce::Plant<4>(robot, nsforce::Environment{}, -1e-4); },
        "dt must be positive and finite, got -1e-04"},
-      {"decimation",
-       [] { nsforce::control_decimation(1.5e-3, 1e-3); },
+      {"decimation", [] { nsforce::control_decimation(1.5e-3, 1e-3); },
        "control_period must be a whole multiple of the plant step dt = 0.001, got 0.0015"},
       {"run settings",
        [] {

@@ -26,12 +26,12 @@ namespace nsforce {
 /// can be run again with the same result.
 template <int N>
 struct BatchJob {
-  Controller<N> controller;       ///< copied as is for each run (not reset): give a fresh one
-  Plant<N> plant;                 ///< the plant with its environment
-  TaskPath path;                  ///< the reference path
+  Controller<N> controller;             ///< copied as is for each run (not reset): give a fresh one
+  Plant<N> plant;                       ///< the plant with its environment
+  TaskPath path;                        ///< the reference path
   VectorN<N> q0 = VectorN<N>::Zero();   ///< initial joint angles (rad)
   VectorN<N> dq0 = VectorN<N>::Zero();  ///< initial joint velocities (rad/s)
-  SimulationSettings settings;    ///< duration, control period, divergence speed, metrics window
+  SimulationSettings settings;  ///< duration, control period, divergence speed, metrics window
 };
 
 /// How a batch job ended.
@@ -45,12 +45,12 @@ enum class BatchStatus : std::uint8_t {
 template <int N>
 struct BatchResult {
   BatchStatus status = BatchStatus::failed;
-  Metrics metrics{};             ///< over the logged samples (partial for a diverged run)
-  std::size_t samples = 0;       ///< controller samples logged
-  std::size_t plant_steps = 0;   ///< plant steps taken
-  double end_time = 0.0;         ///< time of the last logged sample (s)
-  SimulationLog<N> log{};        ///< the full log (keep_logs) or empty
-  std::string error;             ///< what() of the exception of a failed job
+  Metrics metrics{};            ///< over the logged samples (partial for a diverged run)
+  std::size_t samples = 0;      ///< controller samples logged
+  std::size_t plant_steps = 0;  ///< plant steps taken
+  double end_time = 0.0;        ///< time of the last logged sample (s)
+  SimulationLog<N> log{};       ///< the full log (keep_logs) or empty
+  std::string error;            ///< what() of the exception of a failed job
 };
 
 /// Options of simulate_batch().
@@ -73,8 +73,7 @@ namespace detail {
 /// Runs one job on copies of its controller and plant, logging into `log` (`result.log` or a
 /// thread's scratch log); fills `result`. Never throws.
 template <int N>
-void run_batch_job(const BatchJob<N>& job, BatchResult<N>& result,
-                   SimulationLog<N>& log) noexcept {
+void run_batch_job(const BatchJob<N>& job, BatchResult<N>& result, SimulationLog<N>& log) noexcept {
   try {
     Controller<N> controller = job.controller;
     Plant<N> plant = job.plant;
@@ -101,9 +100,9 @@ void run_batch_job(const BatchJob<N>& job, BatchResult<N>& result,
 /// them) and writes `results[i]` for `jobs[i]`. Work is handed out one job at a time through an
 /// atomic counter, so threads that draw short jobs take more of them; each thread owns its
 /// controller, plant and log copies, and nothing mutable is shared but the counter and each job's
-/// own result slot. A job that throws is reported as BatchStatus::failed, never rethrown, so one bad
-/// scenario cannot stop the batch. Each result is bit-identical to simulate() + compute_metrics() on
-/// a copy of the same job, whatever the number of threads.
+/// own result slot. A job that throws is reported as BatchStatus::failed, never rethrown, so one
+/// bad scenario cannot stop the batch. Each result is bit-identical to simulate() +
+/// compute_metrics() on a copy of the same job, whatever the number of threads.
 ///
 /// Not real-time: allocates the results and, with keep_logs, a log per job. If the system refuses
 /// to start a thread, the batch runs on the threads it has (at least the calling one).

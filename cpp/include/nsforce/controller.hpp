@@ -21,14 +21,14 @@ namespace nsforce {
 /// What one controller step produced: the joint torque and diagnostics (all at the step's state).
 template <int N>
 struct ControlCommand {
-  VectorN<N> torque = VectorN<N>::Zero();               ///< tau (N m)
-  Status status = Status::ok;                           ///< what happened in this step
-  Vector2 task_acceleration = Vector2::Zero();          ///< xdd_c (m/s^2), eq. (16)
-  VectorN<N> null_space_velocity = VectorN<N>::Zero();  ///< phid (rad/s), eq. (27)
+  VectorN<N> torque = VectorN<N>::Zero();                   ///< tau (N m)
+  Status status = Status::ok;                               ///< what happened in this step
+  Vector2 task_acceleration = Vector2::Zero();              ///< xdd_c (m/s^2), eq. (16)
+  VectorN<N> null_space_velocity = VectorN<N>::Zero();      ///< phid (rad/s), eq. (27)
   VectorN<N> null_space_acceleration = VectorN<N>::Zero();  ///< phidd (rad/s^2)
-  VectorN<N> null_space_error = VectorN<N>::Zero();     ///< en_dot = Nbar (phid - dq) (rad/s)
-  double task_conditioning = 0.0;                       ///< sigma_min/sigma_max of J H^-1 J^T
-  double manipulability = 0.0;                          ///< w at the step's state (m^2)
+  VectorN<N> null_space_error = VectorN<N>::Zero();         ///< en_dot = Nbar (phid - dq) (rad/s)
+  double task_conditioning = 0.0;                           ///< sigma_min/sigma_max of J H^-1 J^T
+  double manipulability = 0.0;                              ///< w at the step's state (m^2)
 };
 
 /// The paper's controller (eq. 11 with 16 and 17, corrected in docs/method.md#equations):

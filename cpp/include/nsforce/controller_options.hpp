@@ -25,7 +25,8 @@ struct ControllerGains {
   double kn = 5.0;
 
   /// Throws std::invalid_argument naming the gain and showing its value and why it is refused:
-  /// `gains.kp must be symmetric positive semi-definite, got [[1, 0], [0, -1]] (eigenvalues -1, 1)`.
+  /// `gains.kp must be symmetric positive semi-definite, got [[1, 0], [0, -1]] (eigenvalues -1,
+  /// 1)`.
   inline void validate(const std::string& name = "gains") const;
 };
 
@@ -158,7 +159,8 @@ struct ControllerOptions {
   InverseType inverse = InverseType::dynamically_consistent;
   NullSpaceLaw null_space_law = NullSpaceLaw::velocity;
   double control_period = 1e-3;  ///< s (used by the torque-rate limit)
-  /// Posture law: tau_0 = posture_stiffness (posture - q) - posture_damping dq, projected by Nbar^T.
+  /// Posture law: tau_0 = posture_stiffness (posture - q) - posture_damping dq, projected by
+  /// Nbar^T.
   VectorN<N> posture = VectorN<N>::Zero();
   double posture_stiffness = 20.0;  ///< N m / rad
   double posture_damping = 2.0;     ///< N m s / rad

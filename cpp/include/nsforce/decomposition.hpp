@@ -40,11 +40,11 @@ inline double conditioning_2x2(const Matrix2& matrix) noexcept {
 }
 
 /// Regularised inverse of a symmetric positive semi-definite 2 x 2 matrix A with eigenvalues
-/// `l_max >= l_min >= 0` and ratio `r = l_min / l_max`. At or above `onset` it is the exact inverse.
-/// Below, it is the damped inverse `A (A^2 + mu^2 I)^-1` with the variable damping
-/// `mu^2 = (1 - (r / onset)^2) (onset l_max)^2`: continuous at the onset, bounded by `1 / (2 mu)`,
-/// and zero along the singular direction at `r = 0`. `damped` tells whether it was active.
-/// With onset = 0 this is the exact inverse (and fails on a singular matrix).
+/// `l_max >= l_min >= 0` and ratio `r = l_min / l_max`. At or above `onset` it is the exact
+/// inverse. Below, it is the damped inverse `A (A^2 + mu^2 I)^-1` with the variable damping `mu^2 =
+/// (1 - (r / onset)^2) (onset l_max)^2`: continuous at the onset, bounded by `1 / (2 mu)`, and zero
+/// along the singular direction at `r = 0`. `damped` tells whether it was active. With onset = 0
+/// this is the exact inverse (and fails on a singular matrix).
 inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2& inverse,
                                     bool& damped) noexcept {
   damped = false;
@@ -68,8 +68,7 @@ inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2
   const Vector2 major(std::cos(angle), std::sin(angle));
   const Vector2 minor(-major(1), major(0));
   inverse.noalias() = (largest / (largest * largest + damping_sq)) * major * major.transpose();
-  inverse.noalias() +=
-      (smallest / (smallest * smallest + damping_sq)) * minor * minor.transpose();
+  inverse.noalias() += (smallest / (smallest * smallest + damping_sq)) * minor * minor.transpose();
   return inverse.allFinite();
 }
 
@@ -82,7 +81,8 @@ inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2
 ///     H_n = \bar N^T H \bar N = H - J^T M J,\ H_n^+ = \bar N H^{-1} \bar N^T = \bar N H^{-1} \f$
 /// and the exact time derivatives of \f$\bar J\f$ and \f$\bar N\f$ (with \f$\dot H = C + C^T\f$).
 /// For the Moore-Penrose inverse `jbar` is \f$J^+ = J^T (J J^T)^{-1}\f$, `nbar` is \f$I - J^+ J\f$,
-/// the task inertia is still `M`, and the null-space inertias are \f$N^T H N\f$ and \f$N H^{-1} N^T\f$.
+/// the task inertia is still `M`, and the null-space inertias are \f$N^T H N\f$ and \f$N H^{-1}
+/// N^T\f$.
 ///
 /// compute() is exact by default (`regularization_onset = 0`), noexcept and allocation-free: one
 /// Cholesky factorisation of H per state. It reports `factorization_failed` when H is not positive
@@ -92,9 +92,11 @@ inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2
 /// With `regularization_onset = r > 0` (the controller's choice, never `nsforce.decompose`'s), the
 /// inverse of `J H^-1 J^T` (and of `J J^T` for the Moore-Penrose inverse) becomes a damped inverse
 /// when the ratio of its eigenvalues falls below `r` (detail::regularized_inverse_2x2), so M stays
-/// bounded through singularities. The price: where the damping is active, `Jbar` is no longer the exact dynamically consistent inverse
-/// (`J Jbar != I` along the singular direction, `J H^-1 Nbar^T != 0`), and the derivatives are those
-/// of the regularised expressions only approximately. `regularized()` says when it was active.
+/// bounded through singularities. The price: where the damping is active, `Jbar` is no longer the
+/// exact dynamically consistent inverse
+/// (`J Jbar != I` along the singular direction, `J H^-1 Nbar^T != 0`), and the derivatives are
+/// those of the regularised expressions only approximately. `regularized()` says when it was
+/// active.
 template <int N>
 class Decomposition {
  public:
@@ -116,11 +118,11 @@ class Decomposition {
     if (!mass_factor_.compute(mass)) return fail();
     mass_factor_.inverse(mass_inverse_);
     mass_inverse_jacobian_t_.noalias() = mass_inverse_ * jac.transpose();  // H^-1 J^T
-    task_inertia_inverse_.noalias() = jac * mass_inverse_jacobian_t_;     // J H^-1 J^T
+    task_inertia_inverse_.noalias() = jac * mass_inverse_jacobian_t_;      // J H^-1 J^T
     task_conditioning_ = detail::conditioning_2x2(task_inertia_inverse_);
     bool clamped = false;
-    if (!detail::regularized_inverse_2x2(task_inertia_inverse_, regularization_onset,
-                                         task_inertia_, clamped)) {
+    if (!detail::regularized_inverse_2x2(task_inertia_inverse_, regularization_onset, task_inertia_,
+                                         clamped)) {
       return fail();
     }
     regularized_ = clamped;
@@ -140,8 +142,7 @@ class Decomposition {
       weighted_right_ = jac.transpose();
       Matrix2 gram;
       gram.noalias() = jac * jac.transpose();
-      if (!detail::regularized_inverse_2x2(gram, regularization_onset, weighted_inverse,
-                                           clamped)) {
+      if (!detail::regularized_inverse_2x2(gram, regularization_onset, weighted_inverse, clamped)) {
         return fail();
       }
       regularized_ = regularized_ || clamped;

@@ -17,17 +17,18 @@ namespace nsforce {
 /// A wall occupying `y > y`, touched at the TCP. Normal force `fn = max(0, k pen + b ydot)` where
 /// `pen = y_tcp - y > 0`; optional Coulomb-like friction `ft = -mu fn tanh(xdot / v_eps)`.
 struct Wall {
-  double y = 0.65;            ///< m
-  double stiffness = 1e4;     ///< N/m
-  double damping = 20.0;      ///< N s/m
-  double friction = 0.0;      ///< mu (dimensionless)
-  double v_eps = 1e-3;        ///< m/s, smoothing of the friction sign
+  double y = 0.65;         ///< m
+  double stiffness = 1e4;  ///< N/m
+  double damping = 20.0;   ///< N s/m
+  double friction = 0.0;   ///< mu (dimensionless)
+  double v_eps = 1e-3;     ///< m/s, smoothing of the friction sign
 
   /// Throws std::invalid_argument naming the field (`<name>.stiffness`) and the value.
   void validate(const std::string& name = "wall") const {
     detail::require(std::isfinite(y), detail::field_name(name, "y"), -1, "finite", y);
-    detail::require(detail::is_non_negative_finite(stiffness), detail::field_name(name, "stiffness"),
-                    -1, "finite and non-negative", stiffness);
+    detail::require(detail::is_non_negative_finite(stiffness),
+                    detail::field_name(name, "stiffness"), -1, "finite and non-negative",
+                    stiffness);
     detail::require(detail::is_non_negative_finite(damping), detail::field_name(name, "damping"),
                     -1, "finite and non-negative", damping);
     detail::require(detail::is_non_negative_finite(friction), detail::field_name(name, "friction"),
@@ -52,8 +53,9 @@ struct Obstacle {
     detail::require_each(center, detail::is_finite, detail::field_name(name, "center"), "finite");
     detail::require(detail::is_positive_finite(radius), detail::field_name(name, "radius"), -1,
                     "positive and finite", radius);
-    detail::require(detail::is_non_negative_finite(stiffness), detail::field_name(name, "stiffness"),
-                    -1, "finite and non-negative", stiffness);
+    detail::require(detail::is_non_negative_finite(stiffness),
+                    detail::field_name(name, "stiffness"), -1, "finite and non-negative",
+                    stiffness);
     detail::require(detail::is_non_negative_finite(damping), detail::field_name(name, "damping"),
                     -1, "finite and non-negative", damping);
   }
@@ -63,7 +65,7 @@ struct Obstacle {
 template <int N>
 struct ContactForces {
   VectorN<N> joint_torque = VectorN<N>::Zero();  ///< tau_E = sum_c J_c^T f_c (N m)
-  Vector2 tcp_force = Vector2::Zero();  ///< F_E: the force the TCP exerts ON the wall (N)
+  Vector2 tcp_force = Vector2::Zero();           ///< F_E: the force the TCP exerts ON the wall (N)
   Vector2 obstacle_force = Vector2::Zero();  ///< sum of the forces on the robot from every bar (N)
   std::vector<Vector2> obstacle_forces;      ///< force on the robot from each bar (N)
   bool wall_contact = false;

@@ -33,11 +33,17 @@ struct Metrics {
 };
 
 /// The metric names in column order (BatchResults.metrics, Python's METRIC_NAMES): one list.
-inline constexpr std::array<const char*, 11> metric_names = {
-    "tangential_error_rms_mm", "tangential_error_max_mm",       "force_error_rms_n",
-    "force_error_max_n",       "obstacle_force_peak_n",         "obstacle_force_mean_contact_n",
-    "contact_time_s",          "wall_contact_lost_s",           "null_space_error_rms",
-    "min_manipulability",      "stable"};
+inline constexpr std::array<const char*, 11> metric_names = {"tangential_error_rms_mm",
+                                                             "tangential_error_max_mm",
+                                                             "force_error_rms_n",
+                                                             "force_error_max_n",
+                                                             "obstacle_force_peak_n",
+                                                             "obstacle_force_mean_contact_n",
+                                                             "contact_time_s",
+                                                             "wall_contact_lost_s",
+                                                             "null_space_error_rms",
+                                                             "min_manipulability",
+                                                             "stable"};
 
 /// The metrics as numbers in the order of metric_names (`stable` as 0 or 1).
 inline std::array<double, metric_names.size()> metric_values(const Metrics& m) noexcept {
@@ -55,8 +61,8 @@ Metrics compute_metrics(const SimulationLog<N>& log, const TaskPath& path,
   const double control_period = settings.control_period;
   const double start = settings.metrics_start;
   Metrics metrics;
-  metrics.stable = !log.diverged && log.q.allFinite() && log.dq.allFinite() &&
-                   log.torque.allFinite();
+  metrics.stable =
+      !log.diverged && log.q.allFinite() && log.dq.allFinite() && log.torque.allFinite();
   double tangential_sq = 0.0;
   double force_sq = 0.0;
   double null_sq = 0.0;
@@ -74,7 +80,8 @@ Metrics compute_metrics(const SimulationLog<N>& log, const TaskPath& path,
     tangential_sq += tangential * tangential;
     force_sq += force_error * force_error;
     null_sq += log.null_space_error(r) * log.null_space_error(r);
-    metrics.tangential_error_max_mm = std::max(metrics.tangential_error_max_mm, std::abs(tangential));
+    metrics.tangential_error_max_mm =
+        std::max(metrics.tangential_error_max_mm, std::abs(tangential));
     metrics.force_error_max_n = std::max(metrics.force_error_max_n, std::abs(force_error));
     metrics.obstacle_force_peak_n = std::max(metrics.obstacle_force_peak_n, bar);
     if (bar > 0.0) {
@@ -100,7 +107,8 @@ Metrics compute_metrics(const SimulationLog<N>& log, const TaskPath& path,
     metrics.min_manipulability = nan;
   }
   if (contact_samples > 0) {
-    metrics.obstacle_force_mean_contact_n = contact_force_sum / static_cast<double>(contact_samples);
+    metrics.obstacle_force_mean_contact_n =
+        contact_force_sum / static_cast<double>(contact_samples);
   }
   metrics.contact_time_s = static_cast<double>(contact_samples) * control_period;
   metrics.wall_contact_lost_s = static_cast<double>(lost_samples) * control_period;

@@ -1,4 +1,5 @@
-// nsforce: the secondary task of paper section VI (eq. 25-28): joint-torque cost and manipulability.
+// nsforce: the secondary task of paper section VI (eq. 25-28): joint-torque cost and
+// manipulability.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,8 +29,9 @@ struct SecondaryTask {
   /// Throws std::invalid_argument naming the field (`<name>.w_man`, `<name>.force[1]`) and the
   /// value unless the weights and the step are finite and >= 0 and the force is finite.
   void validate(const std::string& name = "secondary") const {
-    detail::require(detail::is_non_negative_finite(torque_weight), detail::field_name(name, "w_tau"),
-                    -1, "finite and non-negative", torque_weight);
+    detail::require(detail::is_non_negative_finite(torque_weight),
+                    detail::field_name(name, "w_tau"), -1, "finite and non-negative",
+                    torque_weight);
     detail::require(detail::is_non_negative_finite(manipulability_weight),
                     detail::field_name(name, "w_man"), -1, "finite and non-negative",
                     manipulability_weight);
@@ -90,9 +92,9 @@ void contract_with_tails(const MatrixN2<N>& rows, const Matrix2N<N>& tails,
 /// inverse of detail::regularized_inverse_2x2 when the eigenvalue ratio of `J J^T` falls below the
 /// onset: the rate of `grad w` otherwise grows like 1 / sigma_min near a singularity.
 template <int N>
-bool secondary_task_terms(const RobotData<N>& data, const Vector2& force,
-                          const SecondaryTask& task, bool with_rate,
-                          SecondaryTaskTerms<N>& terms, double regularization_onset = 0.0) noexcept {
+bool secondary_task_terms(const RobotData<N>& data, const Vector2& force, const SecondaryTask& task,
+                          bool with_rate, SecondaryTaskTerms<N>& terms,
+                          double regularization_onset = 0.0) noexcept {
   Matrix2N<N> tails;
   Matrix2N<N> tail_rates;
   detail::chain_tails(data, tails, tail_rates);
@@ -131,7 +133,8 @@ bool secondary_task_terms(const RobotData<N>& data, const Vector2& force,
   detail::contract_with_tails(pinv, tails, pinv_contraction);
   const VectorN<N> manip_gradient = -manip * pinv_contraction;
 
-  terms.gradient = -task.torque_weight * torque_gradient + task.manipulability_weight * manip_gradient;
+  terms.gradient =
+      -task.torque_weight * torque_gradient + task.manipulability_weight * manip_gradient;
   if (!with_rate) {
     terms.gradient_rate.setZero();
     return true;
@@ -161,14 +164,15 @@ bool secondary_task_terms(const RobotData<N>& data, const Vector2& force,
   const VectorN<N> manip_gradient_rate =
       -manip_rate * pinv_contraction - manip * (part + part_rate);
 
-  terms.gradient_rate = -task.torque_weight * torque_gradient_rate +
-                        task.manipulability_weight * manip_gradient_rate;
+  terms.gradient_rate =
+      -task.torque_weight * torque_gradient_rate + task.manipulability_weight * manip_gradient_rate;
   return true;
 }
 
 /// Joint-torque cost `p = |J^T F|^2` at q for the TCP force F (N^2 m^2).
 template <int N>
-double torque_cost(const PlanarRobot<N>& robot, const VectorN<N>& q, const Vector2& force) noexcept {
+double torque_cost(const PlanarRobot<N>& robot, const VectorN<N>& q,
+                   const Vector2& force) noexcept {
   return (robot.jacobian(q).transpose() * force).squaredNorm();
 }
 

@@ -37,19 +37,20 @@ struct RobotData {
   VectorN<N> gravity_torque = VectorN<N>::Zero();     ///< g(q) (N m)
 };
 
-/// Planar serial arm: N revolute joints about z moving in the x-y plane (docs/method.md#conventions).
+/// Planar serial arm: N revolute joints about z moving in the x-y plane
+/// (docs/method.md#conventions).
 ///
-/// `q_i` are relative angles, `th_i = q_1 + ... + q_i`, the base is at the origin and `q = 0` is the arm
-/// stretched along +x. Link i has length `l_i > 0` (m), mass `m_i > 0` (kg), centre of mass at signed
-/// distance `lc_i` along the link (m) and rotational inertia `I_i > 0` about it (kg m^2). Gravity is an
-/// in-plane acceleration vector (m/s^2), `g(q) = -sum_i m_i Jc_i^T g_vec`.
+/// `q_i` are relative angles, `th_i = q_1 + ... + q_i`, the base is at the origin and `q = 0` is
+/// the arm stretched along +x. Link i has length `l_i > 0` (m), mass `m_i > 0` (kg), centre of mass
+/// at signed distance `lc_i` along the link (m) and rotational inertia `I_i > 0` about it (kg m^2).
+/// Gravity is an in-plane acceleration vector (m/s^2), `g(q) = -sum_i m_i Jc_i^T g_vec`.
 ///
-/// The model is constant after construction (validated once, throws std::invalid_argument naming the
-/// field). Every per-state function is allocation-free and noexcept.
+/// The model is constant after construction (validated once, throws std::invalid_argument naming
+/// the field). Every per-state function is allocation-free and noexcept.
 ///
-/// Closed forms: with `E_ab(th) = P_ab cos(th_a - th_b) + delta_ab I_a` (the mass matrix in absolute
-/// angles) and `S` the upper-triangular matrix of ones (`dq -> thd` is `S^T`), `H = S E S^T` and the
-/// Christoffel matrix is `C = S F S^T` with `F_ab = P_ab sin(th_a - th_b) thd_b`.
+/// Closed forms: with `E_ab(th) = P_ab cos(th_a - th_b) + delta_ab I_a` (the mass matrix in
+/// absolute angles) and `S` the upper-triangular matrix of ones (`dq -> thd` is `S^T`), `H = S E
+/// S^T` and the Christoffel matrix is `C = S F S^T` with `F_ab = P_ab sin(th_a - th_b) thd_b`.
 template <int N>
 class PlanarRobot {
   static_assert(N >= 2 && N <= 16, "PlanarRobot<N>: N must be between 2 and 16");
@@ -61,7 +62,8 @@ class PlanarRobot {
   using JointPositions = Eigen::Matrix<double, N + 1, 2>;
   static constexpr int dof = N;
 
-  /// Validates and stores the parameters. Throws std::invalid_argument naming the field and the value.
+  /// Validates and stores the parameters. Throws std::invalid_argument naming the field and the
+  /// value.
   PlanarRobot(const Vector& lengths, const Vector& masses, const Vector& com_distances,
               const Vector& inertias, const Vector2& gravity = Vector2::Zero())
       : lengths_(lengths),
@@ -92,8 +94,8 @@ class PlanarRobot {
                        (masses.array() * lengths.array().square() / 12.0).matrix(), gravity);
   }
 
-  /// The paper's robot (docs/method.md#defaults): 4 links of 0.25 m, masses (1.0, 0.8, 0.6, 0.5) kg,
-  /// uniform rods, no gravity (the arm moves in a horizontal plane).
+  /// The paper's robot (docs/method.md#defaults): 4 links of 0.25 m, masses (1.0, 0.8, 0.6, 0.5)
+  /// kg, uniform rods, no gravity (the arm moves in a horizontal plane).
   template <int Joints = N, typename = std::enable_if_t<Joints == 4>>
   static PlanarRobot paper() {
     static_assert(Joints == N, "PlanarRobot<N>::paper() exists for N = 4 only");
@@ -111,7 +113,8 @@ class PlanarRobot {
 
   /// Fills every quantity of `data` at (q, dq): kinematics, J, Jdot, H, C, C dq, g. One sin/cos
   /// per joint.
-  const RobotData<N>& compute(const Vector& q, const Vector& dq, RobotData<N>& data) const noexcept {
+  const RobotData<N>& compute(const Vector& q, const Vector& dq,
+                              RobotData<N>& data) const noexcept {
     compute_kinematics(q, dq, data);
     compute_dynamics(data);
     return data;
@@ -164,7 +167,8 @@ class PlanarRobot {
     }
     const double square = angle * angle;
     sine = angle * (1.0 - square / 6.0 * (1.0 - square / 20.0 * (1.0 - square / 42.0)));
-    cosine = 1.0 - square / 2.0 * (1.0 - square / 12.0 * (1.0 - square / 30.0 * (1.0 - square / 56.0)));
+    cosine =
+        1.0 - square / 2.0 * (1.0 - square / 12.0 * (1.0 - square / 30.0 * (1.0 - square / 56.0)));
   }
 
   /// H, C dq, g, the TCP and J from the trigonometry of `data`.
@@ -271,17 +275,17 @@ class PlanarRobot {
   }
 
  public:
-
   /// Fills H, C and g of `data` from its kinematic part (call compute_kinematics first).
   void compute_dynamics(RobotData<N>& data) const noexcept {
-    // E (absolute-angle mass matrix) and F (absolute-angle Christoffel matrix), then the suffix sums
-    // H = S E S^T, C = S F S^T.
+    // E (absolute-angle mass matrix) and F (absolute-angle Christoffel matrix), then the suffix
+    // sums H = S E S^T, C = S F S^T.
     Matrix absolute_mass;
     Matrix absolute_coriolis;
     for (int b = 0; b < N; ++b) {
       for (int a = 0; a < N; ++a) {
         absolute_mass(a, b) = coupling_(a, b) * data.cos_relative(a, b);
-        absolute_coriolis(a, b) = coupling_(a, b) * data.sin_relative(a, b) * data.absolute_rates(b);
+        absolute_coriolis(a, b) =
+            coupling_(a, b) * data.sin_relative(a, b) * data.absolute_rates(b);
       }
       absolute_mass(b, b) += inertias_(b);
     }

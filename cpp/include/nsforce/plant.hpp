@@ -1,4 +1,5 @@
-// nsforce: the simulated robot: eq. (9) with the environment's contacts, classic RK4 at a fixed step.
+// nsforce: the simulated robot: eq. (9) with the environment's contacts, classic RK4 at a fixed
+// step.
 #pragma once
 
 #include <Eigen/Core>

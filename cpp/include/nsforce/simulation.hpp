@@ -21,10 +21,10 @@ namespace nsforce {
 /// Closed-loop settings: how long to run, the controller period (a whole multiple of the plant
 /// step), the joint speed that counts as divergence, and where the metrics window starts.
 struct SimulationSettings {
-  double duration = 0.0;          ///< simulated time (s)
-  double control_period = 1e-3;   ///< controller period (s)
-  double max_joint_speed = 200.0; ///< |dq_i| at which a run counts as diverged (rad/s)
-  double metrics_start = 0.2;     ///< the metrics use the samples with t >= metrics_start (s)
+  double duration = 0.0;           ///< simulated time (s)
+  double control_period = 1e-3;    ///< controller period (s)
+  double max_joint_speed = 200.0;  ///< |dq_i| at which a run counts as diverged (rad/s)
+  double metrics_start = 0.2;      ///< the metrics use the samples with t >= metrics_start (s)
 
   /// Throws std::invalid_argument naming the field (`<name>.duration`) and the value.
   void validate(const std::string& name = "settings") const {

@@ -14,17 +14,17 @@ template <int N>
 struct SimulationLog {
   using RowsN = Eigen::Matrix<double, Eigen::Dynamic, N, Eigen::RowMajor>;
   using Rows2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
-  Eigen::VectorXd time;          ///< t (s)
-  RowsN q, dq, torque;           ///< rad, rad/s, N m
-  Rows2 x, x_desired;            ///< TCP and desired TCP position (m)
-  Rows2 force;                   ///< F_E sampled at the controller instants (N)
-  Rows2 obstacle_force;          ///< summed bar force on the robot (N)
+  Eigen::VectorXd time;              ///< t (s)
+  RowsN q, dq, torque;               ///< rad, rad/s, N m
+  Rows2 x, x_desired;                ///< TCP and desired TCP position (m)
+  Rows2 force;                       ///< F_E sampled at the controller instants (N)
+  Rows2 obstacle_force;              ///< summed bar force on the robot (N)
   Eigen::VectorXd null_space_error;  ///< |en_dot| (rad/s)
   Eigen::VectorXd manipulability;    ///< w (m^2)
   Eigen::Matrix<std::uint32_t, Eigen::Dynamic, 1> status;  ///< controller Status bits
-  std::size_t samples = 0;       ///< rows filled
-  std::size_t plant_steps = 0;   ///< plant steps taken
-  bool diverged = false;         ///< non-finite state or |dq| >= max_joint_speed
+  std::size_t samples = 0;                                 ///< rows filled
+  std::size_t plant_steps = 0;                             ///< plant steps taken
+  bool diverged = false;  ///< non-finite state or |dq| >= max_joint_speed
 
   void allocate(std::size_t rows) {
     const auto k = static_cast<Eigen::Index>(rows);

@@ -15,13 +15,13 @@ namespace nsforce {
 /// cosine velocity ramps `v (1 - cos(pi t / ramp_time)) / 2` at both ends, then hold. The desired
 /// force is constant (the paper's experiment: docs/method.md#defaults).
 struct TaskPath {
-  double x_start = -0.35;  ///< m
-  double x_end = 0.25;     ///< m
-  double y = 0.65;         ///< m (the wall surface)
-  double speed = 0.45;     ///< m/s
-  double ramp_time = 0.15; ///< s
-  double wait = 0.2;       ///< s before the motion
-  double hold = 0.5;       ///< s after the motion
+  double x_start = -0.35;              ///< m
+  double x_end = 0.25;                 ///< m
+  double y = 0.65;                     ///< m (the wall surface)
+  double speed = 0.45;                 ///< m/s
+  double ramp_time = 0.15;             ///< s
+  double wait = 0.2;                   ///< s before the motion
+  double hold = 0.5;                   ///< s after the motion
   Vector2 force = Vector2(0.0, 10.0);  ///< F_d (N)
 
   /// Throws std::invalid_argument naming the field (`<name>.speed`, `<name>.force[1]`) and the
