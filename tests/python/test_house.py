@@ -15,6 +15,8 @@
 - The README and ``docs/`` hold no placeholder text, and every relative link in them, and every
   ``docs/<page>.md#<anchor>`` cited anywhere in the repository, points to a file and a heading that
   exist.
+- The README's layout section lists every header of ``cpp/include/nsforce/`` and every module and
+  subpackage of ``python/nsforce/``, and nothing that is not there.
 - The top-level CMake project builds as a subproject of another (``add_subdirectory``), adding
   nothing but the ``nsforce::nsforce`` target.
 """
@@ -517,6 +519,23 @@ def test_every_relative_link_of_the_documentation_resolves():
             if problem:
                 broken.append(f"{page.relative_to(ROOT)}: {problem}")
     assert not broken, "broken links:\n" + "\n".join(broken)
+
+
+def _readme_layout() -> str:
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = text.split("\n## Layout\n", 1)[1].split("\n## ", 1)[0]
+    return section.split("```", 2)[1]
+
+
+def test_the_readme_layout_lists_the_tree():
+    layout = _readme_layout()
+    listed = set(re.findall(r"^  ([A-Za-z_][\w.]*\.(?:hpp|py)\b|[a-z_]+/)", layout, re.MULTILINE))
+    headers = {path.name for path in (ROOT / "cpp" / "include" / "nsforce").glob("*.hpp")}
+    modules = {path.name for path in PACKAGE.glob("*.py")}
+    packages = {f"{path.parent.name}/" for path in PACKAGE.glob("*/__init__.py")}
+    expected = headers | modules | packages
+    assert expected - listed == set(), f"README layout lacks {sorted(expected - listed)}"
+    assert listed - expected == set(), f"README layout lists {sorted(listed - expected)}: gone"
 
 
 def test_every_cited_docs_anchor_exists():
