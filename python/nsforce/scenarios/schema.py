@@ -223,18 +223,21 @@ def scenario_arguments(data: Mapping[str, Any]) -> dict[str, Any]:
     return kwargs
 
 
-def read_toml(path: str | FilePath) -> dict[str, Any]:
-    """The parsed TOML file at ``path``; ``ValueError`` naming the file when it cannot be read."""
+def read_toml(path: str | FilePath, what: str = "scenario") -> dict[str, Any]:
+    """The parsed TOML file at ``path``.
+
+    ``ValueError`` naming the file when it cannot be read (``cannot read <what> file ...``) or is
+    not valid TOML.
+    """
     file = FilePath(path)
     try:
         text = file.read_text(encoding="utf-8")
     except OSError as error:
-        raise ValueError(f"cannot read scenario file {str(file)!r}: {error}") from error
+        raise ValueError(f"cannot read {what} file {str(file)!r}: {error}") from error
     try:
-        data = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise ValueError(f"{file}: not valid TOML: {error}") from error
-    return data
 
 
 __all__ = ["read_toml", "scenario_arguments"]

@@ -13,7 +13,6 @@ import copy
 import itertools
 import math
 import os
-import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path as FilePath
@@ -22,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from nsforce.scenarios import Scenario, load_scenario, paper_scenario
+from nsforce.scenarios.schema import read_toml
 from nsforce.simulation import METRIC_NAMES
 from nsforce.sweeps._paths import (
     apply_point,
@@ -32,11 +32,6 @@ from nsforce.sweeps._paths import (
     plain,
     shape_of,
 )
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - exercised on Python 3.10 only
-    import tomli as tomllib
 
 COMBINE_MODES: tuple[str, ...] = ("grid", "zip")
 DISTRIBUTIONS: tuple[str, ...] = ("uniform", "normal", "loguniform")
@@ -493,14 +488,7 @@ def load_sweep(path: str | FilePath) -> Sweep:
     Errors name the file and the offending key or axis.
     """
     file = FilePath(path)
-    try:
-        text = file.read_text(encoding="utf-8")
-    except OSError as error:
-        raise ValueError(f"cannot read sweep file {str(file)!r}: {error}") from error
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise ValueError(f"{file}: not valid TOML: {error}") from error
+    data = read_toml(file, "sweep")
     try:
         return Sweep.from_dict(data, directory=file.parent)
     except (TypeError, ValueError) as error:
