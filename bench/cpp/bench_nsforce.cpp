@@ -29,6 +29,8 @@
 #include "nsforce/controller.hpp"
 #include "nsforce/decomposition.hpp"
 #include "nsforce/environment.hpp"
+#include "nsforce/initial_pose.hpp"
+#include "nsforce/metrics.hpp"
 #include "nsforce/objectives.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/plant.hpp"
