@@ -1,4 +1,4 @@
-"""The ``nsforce`` command line: run the paper's experiment, compare variants.
+"""The ``nsforce`` command line (parser and handlers only): run, compare, sweep, bench.
 
 ::
 

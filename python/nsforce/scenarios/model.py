@@ -1,4 +1,4 @@
-"""Scenarios: everything one closed-loop run needs, the paper's experiment, and TOML files.
+"""The scenario (``nsforce.Scenario``): everything one closed-loop run needs, and its files.
 
 A scenario holds the plant's robot, the controller's own model of it (default: the same), the
 environment, the path, the gains, the secondary task, the rates and the variants. Building one
