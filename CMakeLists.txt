@@ -75,7 +75,8 @@ add_library(nsforce::nsforce ALIAS nsforce)
 target_include_directories(nsforce INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(nsforce INTERFACE Eigen3::Eigen)
+find_package(Threads REQUIRED)  # simulate_batch()'s thread pool (batch.hpp)
+target_link_libraries(nsforce INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(nsforce INTERFACE cxx_std_17)
 
 # Warnings and optional native code generation for the targets we build ourselves; warnings are
@@ -119,6 +120,10 @@ if(NSFORCE_INSTALL)
   install(DIRECTORY cpp/include/nsforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   set(NSFORCE_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/nsforce/cmake)
   install(EXPORT nsforceTargets NAMESPACE nsforce:: DESTINATION ${NSFORCE_CMAKE_DIR})
+  # Where this configuration found Eigen: the installed config looks there when a consumer's own
+  # search (CMAKE_PREFIX_PATH, the system) finds none, e.g. the cmeel-eigen wheel of the Python
+  # that configured nsforce.
+  set(NSFORCE_EIGEN3_DIR "${Eigen3_DIR}")
   configure_package_config_file(cmake/nsforceConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/nsforceConfig.cmake INSTALL_DESTINATION ${NSFORCE_CMAKE_DIR})
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nsforceConfigVersion.cmake

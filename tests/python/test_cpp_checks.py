@@ -164,16 +164,6 @@ def _run_ok(command: Sequence[str | os.PathLike[str]], *, cwd: Path | None = Non
     return ran
 
 
-def _cmeel_prefixes() -> list[str]:
-    """Every importable ``cmeel.prefix`` (where the cmeel-eigen wheel puts Eigen's CMake files)."""
-    found = []
-    for entry in sys.path:
-        prefix = Path(entry or ".") / "cmeel.prefix"
-        if prefix.is_dir() and str(prefix) not in found:
-            found.append(str(prefix))
-    return found
-
-
 def _configure_arguments(configuration: str) -> list[str]:
     """Generator, build type and flags shared by every configure step here."""
     arguments = [
@@ -555,7 +545,8 @@ def test_install_and_find_package_consumer(tmp_path: Path):
     assert installed == headers
 
     consumer_dir = tmp_path / "consumer"
-    prefix_path = ";".join([str(prefix), *_cmeel_prefixes()])
+    # The installed prefix only: the package finds Eigen by itself (where nsforce was configured).
+    prefix_path = str(prefix)
     _run_ok(
         [
             cmake,
