@@ -15,7 +15,13 @@ import numpy as np
 
 from nsforce import _core
 from nsforce.scenarios import Scenario
-from nsforce.simulation import METRIC_NAMES, SimulationResult, result_from_log
+from nsforce.simulation import (
+    METRIC_NAMES,
+    SimulationResult,
+    presses_wall,
+    result_from_log,
+    run_status,
+)
 
 BATCH_OK, BATCH_DIVERGED, BATCH_FAILED = (
     int(code.value)
@@ -131,8 +137,9 @@ def simulate_batch_metrics(
     Returns
     -------
     dict of ndarray, each (K,)
-        ``status`` (``"ok"`` or ``"diverged"``), ``t_end_s`` (time of the last sample, s) and
-        one array per name of :data:`nsforce.simulation.METRIC_NAMES` (``stable`` as bool).
+        ``status`` (:data:`nsforce.simulation.RUN_STATUSES`), ``t_end_s`` (time of the last
+        sample, s) and one array per name of :data:`nsforce.simulation.METRIC_NAMES`
+        (``stable`` as bool).
     """
     scenarios = _checked(scenarios)
     count = thread_count(threads)
@@ -146,8 +153,12 @@ def simulate_batch_metrics(
         for k, index in enumerate(indices):
             if codes[k] == BATCH_FAILED:
                 raise RuntimeError(f"scenarios[{index}]: the run failed: {errors[k]}")
-            status[index] = "diverged" if codes[k] == BATCH_DIVERGED else "ok"
         metrics[indices] = out.metrics
+        for k, index in enumerate(indices):
+            row = dict(zip(METRIC_NAMES, out.metrics[k], strict=True))
+            status[index] = run_status(
+                codes[k] == BATCH_DIVERGED, row, presses_wall(scenarios[index])
+            )
         t_end[indices] = out.end_time
     columns: dict[str, np.ndarray] = {"status": status.astype(str), "t_end_s": t_end}
     for number, name in enumerate(METRIC_NAMES):

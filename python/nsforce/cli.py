@@ -36,6 +36,7 @@ from nsforce.scenarios.variants import (
     figure_runs,
     run_variants,
 )
+from nsforce.simulation import LEFT_PATH_MM, LEFT_WALL_S
 
 if TYPE_CHECKING:
     from nsforce.scenarios import Scenario
@@ -116,11 +117,21 @@ def _run(args: argparse.Namespace) -> int:
     print(f"nsforce run {args.scenario}: status {result.status}, {len(result.t)} samples")
     print(metrics_table(metrics))
     print(f"wrote {len(written)} files to {out}")
-    if result.status != "ok":
+    if result.status == "diverged":
         end = float(result.t[-1]) if len(result.t) else 0.0
         print(f"{PROG}: warning: the run diverged at t = {end:.4g} s", file=sys.stderr)
         return EXIT_DIVERGED
+    if result.status != "ok":
+        print(f"{PROG}: warning: {_STATUS_NOTES[result.status]}", file=sys.stderr)
     return EXIT_OK
+
+
+_STATUS_NOTES = {
+    "left_wall": f"the run finished off the wall (status left_wall: no contact for more than "
+    f"{LEFT_WALL_S:g} s)",
+    "left_path": f"the run finished off the path (status left_path: path error above "
+    f"{LEFT_PATH_MM:g} mm)",
+}
 
 
 def _compare(args: argparse.Namespace) -> int:
@@ -143,9 +154,9 @@ def _compare(args: argparse.Namespace) -> int:
         figure = plotting.plot_comparison(selected, title=title, styles=styles)
         plotting.save_figure(figure, out / file_name)
     print(table)
-    diverged = [name for name, result in results.items() if result.status != "ok"]
-    if diverged:
-        print(f"{PROG}: warning: diverged: {', '.join(diverged)}", file=sys.stderr)
+    not_ok = [f"{name} ({run.status})" for name, run in results.items() if run.status != "ok"]
+    if not_ok:
+        print(f"{PROG}: warning: not ok: {', '.join(not_ok)}", file=sys.stderr)
     print(f"wrote {3 + len(COMPARISON_FIGURES)} files to {out}")
     return EXIT_OK
 

@@ -14,6 +14,51 @@ from nsforce._validation import FloatArray
 from nsforce.scenarios.model import Scenario
 
 METRIC_NAMES: tuple[str, ...] = tuple(_core.METRIC_NAMES)  # the one list, in column order
+
+LEFT_PATH_MM: float = 50.0
+"""A finished run whose path error (max, over the metrics window) exceeds this is ``left_path``."""
+LEFT_WALL_S: float = 0.1
+"""A finished run with a wall and a desired normal force that spends longer than this off the wall
+(``wall_contact_lost_s``, over the metrics window) is ``left_wall``."""
+RUN_STATUSES: tuple[str, ...] = ("ok", "left_wall", "left_path", "diverged")
+"""How a closed-loop run ended: ``ok``; finished, but off the wall (``left_wall``) or off the path
+(``left_path``), its log and metrics complete; or ``diverged`` (stopped early, partial metrics)."""
+FINISHED_STATUSES: tuple[str, ...] = ("ok", "left_wall", "left_path")
+"""The statuses of the runs that reached the end (their metrics cover the whole window)."""
+
+
+def run_status(diverged: bool, metrics: dict[str, Any], presses_wall: bool) -> str:
+    """The status of a run (:data:`RUN_STATUSES`): the one rule, for simulate, batch and sweeps.
+
+    Parameters
+    ----------
+    diverged : bool
+        The run stopped early (non-finite state, or joint speed at ``max_joint_speed``).
+    metrics : dict
+        Its metrics (:data:`METRIC_NAMES`).
+    presses_wall : bool
+        The scenario has a wall and a positive desired normal force (``path.force[1] > 0``).
+
+    Returns
+    -------
+    str
+        ``diverged``, else ``left_path`` when the path error exceeds :data:`LEFT_PATH_MM`, else
+        ``left_wall`` when the TCP was off the wall longer than :data:`LEFT_WALL_S`, else ``ok``.
+    """
+    if diverged:
+        return "diverged"
+    if float(metrics["tangential_error_max_mm"]) > LEFT_PATH_MM:
+        return "left_path"
+    if presses_wall and float(metrics["wall_contact_lost_s"]) > LEFT_WALL_S:
+        return "left_wall"
+    return "ok"
+
+
+def presses_wall(scenario: Scenario) -> bool:
+    """Whether ``scenario`` asks the TCP to press a wall (a wall and ``path.force[1] > 0``)."""
+    return scenario.wall is not None and float(scenario.path.force[1]) > 0.0
+
+
 _ARRAYS = (
     "t",
     "q",
@@ -36,7 +81,9 @@ class SimulationResult:
     Attributes
     ----------
     status : str
-        ``"ok"``, or ``"diverged"`` (the log then stops where the run did).
+        One of :data:`RUN_STATUSES`: ``"ok"``; ``"left_wall"`` or ``"left_path"`` (the run
+        finished, off the wall or the path by more than the documented bound); ``"diverged"``
+        (the log then stops where the run did).
     t : ndarray (K,)
         Time (s).
     q, dq, torque : ndarray (K, n)
@@ -131,7 +178,7 @@ def simulate(scenario: Scenario) -> SimulationResult:
 def result_from_log(scenario: Scenario, log: Any, metrics: dict[str, Any]) -> SimulationResult:
     """A :class:`SimulationResult` from a compiled log and its metrics (shared with the batch)."""
     return SimulationResult(
-        status="diverged" if log.diverged else "ok",
+        status=run_status(bool(log.diverged), metrics, presses_wall(scenario)),
         t=np.array(log.time),
         q=np.array(log.q),
         dq=np.array(log.dq),
@@ -149,4 +196,16 @@ def result_from_log(scenario: Scenario, log: Any, metrics: dict[str, Any]) -> Si
     )
 
 
-__all__ = ["METRIC_NAMES", "SimulationResult", "load_result", "result_from_log", "simulate"]
+__all__ = [
+    "FINISHED_STATUSES",
+    "LEFT_PATH_MM",
+    "LEFT_WALL_S",
+    "METRIC_NAMES",
+    "RUN_STATUSES",
+    "SimulationResult",
+    "load_result",
+    "presses_wall",
+    "result_from_log",
+    "run_status",
+    "simulate",
+]

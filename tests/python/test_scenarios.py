@@ -11,6 +11,7 @@ import nsforce as nf
 import numpy as np
 import pytest
 import tomli_w
+from nsforce.initial_pose import find_initial_pose
 
 LOG_ARRAYS = (
     "t",
@@ -411,8 +412,14 @@ def test_max_joint_speed_stops_the_run(paper):
 
 
 def test_unreachable_start_raises(paper):
-    with pytest.raises(nf.InitialPoseError, match="reach"):
+    # Refused by the reach check, before the search, naming the field...
+    with pytest.raises(ValueError, match=r"^path\.x_start = -2\.0 m: .* beyond the arm's reach"):
         paper.with_changes(path=nf.TaskPath(x_start=-2.0))
+    # ... and the C++ search refuses an unreachable target by itself too.
+    with pytest.raises(nf.InitialPoseError, match="out of reach"):
+        find_initial_pose(
+            paper.robot, paper.secondary, (-2.0, 0.65), paper.initial_q, nf.InitialPoseSettings()
+        )
     assert issubclass(nf.InitialPoseError, ValueError)
 
 

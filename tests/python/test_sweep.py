@@ -282,7 +282,7 @@ def test_failed_points_are_rows_not_exceptions():
     sweep = nf.Sweep(
         nf.paper_scenario(),
         [
-            {"name": "path.x_start", "values": [-0.35, -3.0]},  # -3 m: out of reach
+            {"name": "initial.max_iterations", "values": [20000, 3]},  # 3: no convergence
             {"name": "rates.control_rate", "values": [1000.0, 300.0]},  # 1/300 s: not k * 0.1 ms
         ],
         metrics=["tangential_error_max_mm", "stable"],
@@ -295,7 +295,7 @@ def test_failed_points_are_rows_not_exceptions():
         "invalid_scenario",
     ]
     assert "rates.control_rate" in frame.loc[1, "message"]
-    assert "out of reach" in frame.loc[2, "message"]
+    assert "did not converge" in frame.loc[2, "message"]
     assert np.isfinite(frame.loc[0, "tangential_error_max_mm"])
     assert frame.loc[1:, "tangential_error_max_mm"].isna().all()
     assert frame["stable"].dtype == "boolean"

@@ -154,6 +154,7 @@ class Scenario:
         if self.initial.q is not None and len(self.initial.q) != self.dof:
             raise ValueError(f"initial.q must have {self.dof} entries, got {len(self.initial.q)}")
         self._seed()  # checks the length of initial.seed
+        self._check_reach()
         self._check_stiffness()
         q0, iterations = self._find_initial_pose()
         q0.setflags(write=False)
@@ -256,6 +257,31 @@ class Scenario:
         return replace(self, **changes)
 
     # ---- checks ----
+    def _check_reach(self) -> None:
+        """Refuse a scenario whose path or wall lies beyond the arm's reach.
+
+        The TCP can reach the points closer to the base than the sum of the link lengths. With a
+        wall and a desired normal force the TCP runs along the wall (at the penetration that gives
+        ``F_d``), else along ``path.y``; both ends of the line must be within reach, and so must
+        the wall itself (``docs/scenarios.md#feasibility``).
+        """
+        reach = float(np.sum(self.robot.lengths))
+        if self.wall is not None and abs(self.wall.y) >= reach:
+            raise ValueError(
+                f"wall.y = {self.wall.y} m: the TCP can never touch the wall, {abs(self.wall.y)} m "
+                f"from the base, beyond the arm's reach of {reach} m"
+            )
+        height = float(self.start_point[1])
+        along = "the wall" if height != self.path.y else "path.y"
+        for name in ("x_start", "x_end"):
+            x = float(getattr(self.path, name))
+            distance = math.hypot(x, height)
+            if distance >= reach:
+                raise ValueError(
+                    f"path.{name} = {x} m: the TCP would be at ({x}, {height:.6g}) m along "
+                    f"{along}, {distance:.6g} m from the base, beyond the arm's reach of {reach} m"
+                )
+
     def _check_stiffness(self) -> None:
         """Warn when a contact's natural frequency is too high for the RK4 step.
 
@@ -394,8 +420,17 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
 
 
 def load_scenario(path: str | FilePath) -> Scenario:
-    """Read a scenario from a TOML file (``docs/scenarios.md``); errors name the offending key."""
-    return Scenario.from_dict(read_toml(path))
+    """Read a scenario from a TOML file (``docs/scenarios.md``); errors name the offending key.
+
+    An empty file is refused (it would run the defaults, not what its author meant).
+    """
+    data = read_toml(path)
+    if not data:
+        raise ValueError(
+            f"{path}: the scenario file is empty (give at least one table, see "
+            "docs/scenarios.md; the paper's experiment is `nsforce run paper`)"
+        )
+    return Scenario.from_dict(data)
 
 
 def _check_type(name: str, value: Any, expected: type) -> None:

@@ -489,6 +489,11 @@ def load_sweep(path: str | FilePath) -> Sweep:
     """
     file = FilePath(path)
     data = read_toml(file, "sweep")
+    if not data.get("axes"):
+        raise ValueError(
+            f"{file}: the sweep has no [[axes]] (an empty sweep file would run the base scenario "
+            "once; see docs/scenarios.md#sweep-files)"
+        )
     try:
         return Sweep.from_dict(data, directory=file.parent)
     except (TypeError, ValueError) as error:
