@@ -24,6 +24,7 @@ import dataclasses
 import json
 import math
 import sys
+import warnings
 from collections.abc import Iterator, Sequence
 from pathlib import Path as FilePath
 from typing import TYPE_CHECKING, Any, TextIO
@@ -138,15 +139,16 @@ def _compare(args: argparse.Namespace) -> int:
         writer.writerows(rows)
     table = markdown_table(rows, columns)
     (out / "metrics.md").write_text(table + "\n", encoding="utf-8")
+    written = [out / "metrics.csv", out / "metrics.md"]
     for file_name in COMPARISON_FIGURES:
         title, selected, styles = figure_runs(file_name, results)
         figure = plotting.plot_comparison(selected, title=title, styles=styles)
-        plotting.save_figure(figure, out / file_name)
+        written.append(plotting.save_figure(figure, out / file_name))
     print(table)
     diverged = [name for name, result in results.items() if result.status != "ok"]
     if diverged:
         print(f"{PROG}: warning: diverged: {', '.join(diverged)}", file=sys.stderr)
-    print(f"wrote {3 + len(COMPARISON_FIGURES)} files to {out}")
+    print(f"wrote {len(written)} files to {out}: {', '.join(path.name for path in written)}")
     return EXIT_OK
 
 
@@ -259,7 +261,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog=PROG,
         description=(
             "Force control of a redundant planar arm along a wall, with an unknown obstacle "
-            "(Nemec and Zlajpah): run the paper's experiment and compare variants."
+            "(Nemec and Zlajpah): run the paper's experiment or a scenario file, compare the "
+            "variants, run parameter sweeps and time the library."
         ),
         epilog=(
             "exit codes: 0 success, 1 the run diverged (outputs still written), "
@@ -311,7 +314,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     sweep = commands.add_parser(
         "sweep",
-        help="run a parameter sweep file",
+        help="run a parameter sweep file (a table and its plots)",
         description=(
             "Run every scenario of a sweep TOML file (a base scenario plus axes) on C++ threads "
             "(default: all cores) or on Dask, with a progress bar on stderr; write results.csv "
@@ -351,7 +354,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     bench = commands.add_parser(
         "bench",
-        help="run the Python benchmarks",
+        help="time the public API (beside Pinocchio and MuJoCo when installed)",
         description=(
             "Time the public API per call (Controller.step and the do-nothing binding, "
             "PlanarRobot.mass_matrix, decompose, Plant.step, simulate of the paper scenario, ...) "
@@ -393,12 +396,33 @@ def _exit_code(error: SystemExit) -> int:
     return code if isinstance(code, int) else EXIT_USAGE
 
 
+def _show_warning(
+    message: Warning | str,
+    category: type[Warning],
+    filename: str,
+    lineno: int,
+    file: TextIO | None = None,
+    line: str | None = None,
+) -> None:
+    """:func:`warnings.showwarning` of the command line: ``nsforce: warning: <message>``."""
+    text = " ".join(str(message).split())
+    print(f"{PROG}: warning: {text}", file=sys.stderr if file is None else file)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``nsforce`` command with ``argv`` (default ``sys.argv[1:]``); return the exit code.
 
     Never raises for user errors: they are printed as ``nsforce: error: <message>`` on stderr
-    with exit code 2 (``--help`` and ``--version`` return 0).
+    with exit code 2 (``--help`` and ``--version`` return 0). Warnings (e.g.
+    :class:`~nsforce.scenarios.StiffContactWarning`) are printed as ``nsforce: warning:
+    <message>`` on one line while the command runs; library users keep Python's format.
     """
+    with warnings.catch_warnings():
+        warnings.showwarning = _show_warning
+        return _main(argv)
+
+
+def _main(argv: Sequence[str] | None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

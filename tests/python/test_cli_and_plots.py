@@ -528,3 +528,14 @@ def test_importing_the_package_leaves_matplotlib_and_pandas_out():
         [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=60
     )
     assert done.stdout.strip() == "[]", done.stdout
+
+
+def test_compare_counts_and_lists_the_files_it_wrote(compare_run):
+    out, code, stdout, stderr = compare_run
+    assert code == 0, stderr
+    written = sorted(path.name for path in out.iterdir())
+    line = stdout.splitlines()[-1]
+    assert line == f"wrote {len(written)} files to {out}: " + ", ".join(
+        ["metrics.csv", "metrics.md", *variants.COMPARISON_FIGURES]
+    )
+    assert len(written) == 2 + len(variants.COMPARISON_FIGURES)
