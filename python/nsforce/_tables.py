@@ -1,7 +1,8 @@
-"""Plain-text and markdown tables, and values made ready for strict JSON (the command's output)."""
+"""Plain-text, markdown and HTML tables, short reprs, and values made ready for strict JSON."""
 
 from __future__ import annotations
 
+import html
 import math
 from collections.abc import Sequence
 from typing import Any
@@ -77,3 +78,18 @@ def json_ready(value: Any) -> Any:
     if isinstance(value, np.generic):
         return json_ready(value.item())
     return value
+
+
+def summary_repr(name: str, items: Sequence[tuple[str, str]]) -> str:
+    """A one-line repr ``name(key=value, ...)`` of already formatted values."""
+    return f"{name}(" + ", ".join(f"{key}={value}" for key, value in items) + ")"
+
+
+def html_table(title: str, items: Sequence[tuple[str, str]]) -> str:
+    """A small two-column HTML table (a notebook's ``_repr_html_``), every cell escaped."""
+    rows = "".join(
+        f"<tr><th style='text-align:left'>{html.escape(key)}</th>"
+        f"<td style='text-align:left'>{html.escape(value)}</td></tr>"
+        for key, value in items
+    )
+    return f"<table><caption>{html.escape(title)}</caption>{rows}</table>"

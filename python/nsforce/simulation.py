@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from nsforce import _core
+from nsforce._tables import format_value, html_table, summary_repr
 from nsforce._validation import FloatArray
 from nsforce.scenarios.model import Scenario
 
@@ -26,6 +27,12 @@ _ARRAYS = (
     "null_space_error",
     "manipulability",
     "controller_status",
+)
+_KEY_METRICS = (  # shown by the repr
+    "tangential_error_rms_mm",
+    "force_error_rms_n",
+    "obstacle_force_peak_n",
+    "null_space_error_rms",
 )
 
 
@@ -72,6 +79,28 @@ class SimulationResult:
     scenario: dict[str, Any] = field(repr=False)
     _metrics: dict[str, Any] = field(repr=False)
     plant_steps: int = 0
+
+    def __repr__(self) -> str:
+        """A one-line summary: status, samples, duration, joints and the key metrics."""
+        return summary_repr(type(self).__name__, self._summary(_KEY_METRICS))
+
+    def _repr_html_(self) -> str:
+        """A small HTML table for notebooks: the summary and every metric."""
+        return html_table("nsforce.SimulationResult", self._summary(tuple(self._metrics)))
+
+    def _summary(self, metrics: tuple[str, ...]) -> list[tuple[str, str]]:
+        t = np.asarray(self.t, dtype=float)
+        duration = float(t[-1] - t[0]) if t.size else 0.0
+        items = [
+            ("status", repr(self.status)),
+            ("samples", str(t.size)),
+            ("duration", f"{duration:.4g} s"),
+            ("dof", str(np.shape(self.q)[1] if np.ndim(self.q) == 2 else 0)),
+        ]
+        items += [
+            (name, format_value(self._metrics[name])) for name in metrics if name in self._metrics
+        ]
+        return items
 
     def metrics(self) -> dict[str, Any]:
         """The run's metrics (keys :data:`METRIC_NAMES`, errors max unless named RMS).

@@ -88,3 +88,44 @@ def test_top_level_help_lists_every_command_with_a_description(capsys):
     head = " ".join(text.split("positional arguments")[0].split())
     assert "sweep" in head
     assert "time the library" in head
+
+
+# ---- reprs (a notebook's first look) ----
+def test_result_repr_is_one_short_line(short_result):
+    text = repr(short_result)
+    assert "\n" not in text
+    assert len(text) < 300, text
+    assert text.startswith("SimulationResult(status='ok', samples=")
+    assert f"samples={len(short_result.t)}" in text
+    assert f"duration={short_result.t[-1] - short_result.t[0]:.4g} s" in text
+    assert "dof=4" in text
+    assert "tangential_error_rms_mm=" in text
+    assert "array" not in text
+
+
+def test_result_html_repr_is_a_small_table_of_every_metric(short_result):
+    text = short_result._repr_html_()
+    assert text.startswith("<table>")
+    assert text.endswith("</table>")
+    assert len(text) < 3000
+    assert "&#x27;ok&#x27;" in text
+    for name in short_result.metrics():
+        assert f"<th style='text-align:left'>{name}</th>" in text
+
+
+def test_scenario_repr_summarises_the_scenario(short_scenario):
+    text = repr(short_scenario)
+    assert "\n" not in text
+    assert len(text) < 400, text
+    assert text.startswith("Scenario(dof=4, wall=y 0.65 m")
+    assert "bars=1 [(-0.085, 0.085) m r 0.02 m]" in text
+    assert "path=x -0.35 -> -0.2 m" in text
+    assert "bars=0," in repr(nf.paper_scenario(obstacle=False))
+    assert "<table>" in short_scenario._repr_html_()
+    assert "wall" in short_scenario._repr_html_()
+
+
+def test_reprs_keep_dataclass_equality(short_scenario, short_result):
+    assert short_scenario == nf.paper_scenario().with_changes(path=short_scenario.path)
+    assert short_scenario != short_scenario.with_changes(gains=nf.ControllerGains(kn=1.0))
+    assert short_result == short_result

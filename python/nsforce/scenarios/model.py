@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nsforce import _core
+from nsforce._tables import html_table, summary_repr
 from nsforce._validation import FloatArray, as_float, validated
 from nsforce.control import Controller, ControllerGains, SecondaryTask, controller_options
 from nsforce.environment import Environment, Obstacle, Wall
@@ -250,6 +251,37 @@ class Scenario:
         serves every run of the scenario.
         """
         return self._job  # type: ignore[return-value]
+
+    # ---- display ----
+    def __repr__(self) -> str:
+        """A one-line summary: joints, wall, bars, path, inverse, null-space law and rates."""
+        return summary_repr(type(self).__name__, self._summary())
+
+    def _repr_html_(self) -> str:
+        """A small HTML table for notebooks (the summary of :meth:`__repr__`)."""
+        return html_table("nsforce.Scenario", self._summary())
+
+    def _summary(self) -> list[tuple[str, str]]:
+        wall = self.wall
+        bars = ", ".join(
+            f"({bar.center[0]:.4g}, {bar.center[1]:.4g}) m r {bar.radius:.4g} m"
+            for bar in self.obstacles
+        )
+        p = self.path
+        return [
+            ("dof", str(self.dof)),
+            ("wall", "none" if wall is None else f"y {wall.y:.4g} m, {wall.stiffness:.4g} N/m"),
+            ("bars", f"{len(self.obstacles)}" + (f" [{bars}]" if bars else "")),
+            (
+                "path",
+                f"x {p.x_start:.4g} -> {p.x_end:.4g} m at {p.speed:.4g} m/s, "
+                f"F_d {p.force[1]:.4g} N, {self.duration:.4g} s",
+            ),
+            ("inverse", repr(self.inverse)),
+            ("null_space_law", repr(self.null_space_law)),
+            ("kn", f"{self.gains.kn:.4g}"),
+            ("control_rate", f"{self.control_rate:.4g} Hz"),
+        ]
 
     def with_changes(self, **changes: Any) -> Scenario:
         """A copy with some fields replaced (validated and its initial pose found again)."""
