@@ -10,6 +10,7 @@ import warnings
 from pathlib import Path
 
 import nsforce as nf
+import numpy as np
 import pytest
 import tomli_w
 from nsforce import cli
@@ -129,3 +130,38 @@ def test_reprs_keep_dataclass_equality(short_scenario, short_result):
     assert short_scenario == nf.paper_scenario().with_changes(path=short_scenario.path)
     assert short_scenario != short_scenario.with_changes(gains=nf.ControllerGains(kn=1.0))
     assert short_result == short_result
+
+
+# ---- the paper's figures ----
+def test_fig4_of_a_scenario_without_a_bar_says_so(short_scenario):
+    from nsforce import plotting
+
+    result = nf.simulate(short_scenario.with_changes(obstacles=()))
+    ax = plotting.plot_obstacle_force(result)
+    assert [text.get_text() for text in ax.texts] == [plotting.NO_OBSTACLE_TEXT]
+    assert not ax.get_lines()
+    assert ax.get_legend() is None
+    assert ax.get_title().startswith("Fig. 4")
+    with_bar = plotting.plot_obstacle_force(nf.simulate(short_scenario))
+    assert not with_bar.texts
+    assert len(with_bar.get_lines()) == 1
+
+
+def test_fig5_legend_lists_what_is_drawn(short_scenario, short_result):
+    from nsforce import plotting
+
+    ax = plotting.plot_poses(short_result, short_scenario)
+    legend = ax.get_legend()
+    labels = [text.get_text() for text in legend.get_texts()]
+    assert labels == ["wall", "obstacle bar", "TCP path"]
+    (path,) = [line for line in ax.get_lines() if line.get_label() == "TCP path"]
+    assert path.get_visible()
+    np.testing.assert_array_equal(path.get_xydata(), short_result.x)
+    # Visible: above the wall's surface line and the poses, in a colour none of them has.
+    others = [line for line in ax.get_lines() if line is not path]
+    assert all(path.get_zorder() > line.get_zorder() for line in others)
+    assert all(path.get_color() != line.get_color() for line in others)
+    assert path.get_linewidth() >= max(line.get_linewidth() for line in others)
+    (handle,) = [h for h, t in zip(legend.legend_handles, labels, strict=True) if t == "TCP path"]
+    assert handle.get_color() == path.get_color()
+    assert handle.get_linestyle() == path.get_linestyle()

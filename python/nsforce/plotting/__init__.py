@@ -16,6 +16,7 @@ mm, forces in N and positions in m.
 from nsforce.plotting._figure import DPI, save_figure
 from nsforce.plotting.animation import animate, frame_indices
 from nsforce.plotting.paper import (
+    NO_OBSTACLE_TEXT,
     PAPER_FIGURES,
     TITLES,
     desired_normal_force,
@@ -43,6 +44,7 @@ __all__ = [
     "DISTRIBUTION_METRICS",
     "DPI",
     "HEATMAP_METRICS",
+    "NO_OBSTACLE_TEXT",
     "PAPER_FIGURES",
     "TITLES",
     "animate",

@@ -40,7 +40,11 @@ TITLES: dict[str, str] = {
 }
 """Titles of the paper's figures, by plot."""
 
+NO_OBSTACLE_TEXT = "no obstacle in this scenario"
+"""What Fig. 4 says when the scenario has no bar."""
+
 _TIME_LABEL = "time $t$ (s)"
+_TCP_PATH_COLOR = "magenta"
 _ERROR_LABEL = r"tangential error $e_x = x_d - x$ (mm)"
 _FORCE_LABEL = r"normal force $F_{E,y}$ (N)"
 _OBSTACLE_LABEL = r"obstacle force $|f_{obs}|$ (N)"
@@ -216,6 +220,8 @@ def plot_obstacle_force(
     """Fig. 4: magnitude of the obstacle contact force ``|f_obs|`` (N) over time (s).
 
     The force is the bars' force on the arm summed over the links (the controller never sees it).
+    When the result's scenario has no bar, the axes say :data:`NO_OBSTACLE_TEXT` instead (a text
+    with ``gid == "no_obstacle"``, no line and no legend).
 
     Parameters
     ----------
@@ -231,6 +237,25 @@ def plot_obstacle_force(
     matplotlib.axes.Axes
     """
     ax = new_axes(ax)
+    if not _has_obstacles(result):
+        # Nothing to draw: say so on the axes rather than show a flat line at 0.
+        ax.text(
+            0.5,
+            0.5,
+            NO_OBSTACLE_TEXT,
+            transform=ax.transAxes,
+            ha="center",
+            va="center",
+            color="0.3",
+            gid="no_obstacle",
+        )
+        t = np.asarray(result.t, dtype=float)
+        if t.size > 1:
+            ax.set_xlim(float(t[0]), float(t[-1]))
+        ax.set_ylim(0.0, 1.0)
+        ax.set_yticks([])
+        _finish(ax, TITLES["obstacle_force"], _OBSTACLE_LABEL)
+        return ax
     line_kwargs.setdefault("label", "$|f_{obs}|$")
     line_kwargs.setdefault("linewidth", 1.2)
     line_kwargs.setdefault("color", "tab:red")
@@ -239,6 +264,11 @@ def plot_obstacle_force(
     ax.set_ylim(bottom=0.0)
     ax.legend(loc="best", fontsize="small")
     return ax
+
+
+def _has_obstacles(result: SimulationResult) -> bool:
+    """False when the result's scenario is known and has no bar (an unknown one may have)."""
+    return not result.scenario or bool(result.scenario.get("obstacles"))
 
 
 # ---- Fig. 5: poses ----
@@ -253,8 +283,9 @@ def plot_poses(
     """Fig. 5: the arm drawn every ``interval`` s, coloured by time, with the wall and the bars.
 
     Links are lines and joints dots (the base is a black square); a colorbar gives the time. The
-    wall is the hatched band ``y > y_w``; each bar is a circle. The TCP's path is a thin grey line.
-    The aspect ratio is equal.
+    wall is the hatched band ``y > y_w``; each bar is a circle. The TCP's path is a dashed magenta
+    line (``gid == "tcp_path"``) drawn above the wall's surface and the poses. The aspect ratio is
+    equal; the legend lists what is drawn (the wall, the bar, the TCP path).
 
     Parameters
     ----------
@@ -288,7 +319,6 @@ def plot_poses(
     draw_scene(ax, scenario, y_hi)
     colormap = colormaps[cmap]
     norm = Normalize(vmin=float(t[0]) if t.size else 0.0, vmax=float(t[-1]) if t.size else 1.0)
-    ax.plot(result.x[:, 0], result.x[:, 1], color="0.4", linewidth=0.8, label="TCP path", zorder=2)
     for i, pose in zip(indices, poses, strict=True):
         ax.plot(
             pose[:, 0],
@@ -301,6 +331,17 @@ def plot_poses(
             zorder=2,
             gid="pose",
         )
+    # Above the wall's surface line and the poses (the TCP runs along the wall): a visible line.
+    ax.plot(
+        result.x[:, 0],
+        result.x[:, 1],
+        color=_TCP_PATH_COLOR,
+        linestyle="--",
+        linewidth=1.6,
+        label="TCP path",
+        zorder=5,
+        gid="tcp_path",
+    )
     ax.set_xlim(x_lo, x_hi)
     ax.set_ylim(y_lo, y_hi)
     ax.set_aspect("equal", adjustable="box")
@@ -410,6 +451,7 @@ def save_paper_figures(
 
 
 __all__ = [
+    "NO_OBSTACLE_TEXT",
     "PAPER_FIGURES",
     "TITLES",
     "desired_normal_force",
