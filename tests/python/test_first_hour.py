@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import itertools
 import subprocess
 import sys
 import warnings
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import nsforce as nf
 import numpy as np
+import pandas as pd
 import pytest
 import tomli_w
 from nsforce import cli
@@ -165,3 +167,140 @@ def test_fig5_legend_lists_what_is_drawn(short_scenario, short_result):
     (handle,) = [h for h, t in zip(legend.legend_handles, labels, strict=True) if t == "TCP path"]
     assert handle.get_color() == path.get_color()
     assert handle.get_linestyle() == path.get_linestyle()
+
+
+# ---- the sweep figures, on tables made up for them ----
+def made_up_table(axes: dict[str, list[float]], samples: int = 0) -> pd.DataFrame:
+    """A run_sweep-like table: the grid ``axes`` (x ``samples`` random masses), all ok."""
+    rows = []
+    for values in itertools.product(*axes.values(), range(max(samples, 1))):
+        row = dict(zip(axes, values[:-1], strict=True))
+        if samples:
+            row.update({f"controller_robot.masses[{j}]": 1.0 + 0.01 * values[-1] for j in range(4)})
+        rows.append(row)
+    frame = pd.DataFrame(rows)
+    kn = frame.get("gains.kn", 1.0)
+    spread = frame.get("controller_robot.masses[0]", 1.0)
+    frame["status"] = "ok"
+    frame["obstacle_force_mean_contact_n"] = 1.0 + kn / 10.0 + spread
+    frame["null_space_error_rms"] = 0.02 + 0.01 * np.tanh(kn / 10.0)  # low kn: points crowd
+    frame["tangential_error_max_mm"] = 2.0 + kn / 50.0
+    frame["tangential_error_rms_mm"] = 1.0 + kn / 50.0
+    frame["force_error_max_n"] = 0.5 + spread
+    frame["force_error_rms_n"] = 0.2 + spread
+    frame["t_end_s"] = 2.0
+    frame["message"] = ""
+    return frame
+
+
+KN = list(np.geomspace(0.2, 100.0, 16))
+
+
+def test_tradeoff_labels_never_overlap():
+    from nsforce import plotting
+
+    figure = plotting.plot_tradeoff(made_up_table({"gains.kn": KN}))
+    figure.draw_without_rendering()
+    renderer = figure.canvas.get_renderer()
+    main = figure.axes[0]
+    boxes = [text.get_window_extent(renderer) for text in main.texts]
+    assert len(boxes) >= 4
+    assert main.texts[0].get_text() == "0.2"
+    for i, box in enumerate(boxes):
+        for other in boxes[:i]:
+            assert not box.overlaps(other), (main.texts[i].get_text(), box, other)
+
+
+def test_tradeoff_draws_no_empty_panel():
+    from nsforce import plotting
+
+    table = made_up_table({"gains.kn": KN})
+    assert len(plotting.plot_tradeoff(table).axes) == 4  # main, its colorbar, 2 panels
+    no_path = table.drop(columns=["tangential_error_max_mm", "tangential_error_rms_mm"])
+    figure = plotting.plot_tradeoff(no_path)
+    assert len(figure.axes) == 3
+    titles = [ax.get_title() for ax in figure.axes]
+    assert "force error" in titles
+    assert "path error" not in titles
+    panels = [ax for ax in figure.axes if ax.get_title() in ("force error", "path error")]
+    assert all(ax.has_data() for ax in panels)
+    neither = no_path.drop(columns=["force_error_max_n", "force_error_rms_n"])
+    assert len(plotting.plot_tradeoff(neither).axes) == 2
+
+
+def test_heatmap_labels_bar_position_with_unit_and_says_how_cells_aggregate():
+    from nsforce import plotting
+
+    axes = {"gains.kn": [1.0, 5.0, 20.0], "obstacles[0].center[0]": [-0.12, -0.085, -0.05]}
+    table = made_up_table(axes, samples=5)
+    figure = plotting.plot_heatmap(
+        table, "obstacles[0].center[0]", "gains.kn", metrics=["obstacle_force_mean_contact_n"]
+    )
+    panel, colorbar = figure.axes
+    assert panel.get_xlabel() == "bar x position (m)"
+    assert panel.get_ylabel() == "$k_n$ (1/s)"
+    title = figure.get_suptitle()
+    assert "median over the 5 runs of each cell (ok runs only)" in title
+    assert "obstacles[0]" not in title
+    assert "median of 5 runs" in colorbar.get_ylabel()
+    cell = table[(table["gains.kn"] == 5.0) & (table["obstacles[0].center[0]"] == -0.085)]
+    median = float(np.median(cell["obstacle_force_mean_contact_n"]))
+    assert f"{median:.3g}" in [text.get_text() for text in panel.texts]
+    single = plotting.plot_heatmap(
+        made_up_table(axes), "obstacles[0].center[0]", "gains.kn", metrics=["force_error_max_n"]
+    )
+    assert "one run per cell" in single.get_suptitle()
+
+
+def test_distributions_hold_the_other_grid_axes_fixed():
+    from nsforce import plotting
+
+    bar_x = list(np.linspace(-0.12, -0.05, 7))
+    table = made_up_table({"gains.kn": [1.0, 5.0, 20.0], "obstacles[0].center[0]": bar_x}, 5)
+    figure = plotting.plot_distributions(
+        table,
+        metrics=["obstacle_force_mean_contact_n"],
+        by="gains.kn",
+        grid=["gains.kn", "obstacles[0].center[0]"],
+    )
+    points = [line for line in figure.axes[0].get_lines() if line.get_marker() == "."]
+    assert [len(line.get_xdata()) for line in points] == [5, 5, 5]  # the random samples only
+    title = figure.get_suptitle()
+    assert "over the random parameters (controller_robot.masses), per $k_n$ (1/s)" in title
+    assert f"held fixed: bar x position (m) = {bar_x[3]:.3g}" in title
+    pooled = plotting.plot_distributions(table, metrics=["obstacle_force_mean_contact_n"])
+    assert "obstacles[0].center, controller_robot.masses" in pooled.get_suptitle()
+
+
+def test_sweep_plots_never_pool_the_grid_axes(tmp_path, monkeypatch):
+    from nsforce import plotting
+    from nsforce.plotting import sweep as sweep_plots
+
+    axes = {"gains.kn": [1.0, 5.0, 20.0], "obstacles[0].center[0]": [-0.12, -0.085, -0.05]}
+    sweep = nf.Sweep(
+        nf.paper_scenario(),
+        [
+            *({"name": name, "values": values} for name, values in axes.items()),
+            {
+                "name": "controller_robot.masses",
+                "distribution": "uniform",
+                "relative": 0.1,
+                "samples": 4,
+                "seed": 1,
+            },
+        ],
+    )
+    drawn = []
+    original = sweep_plots.plot_distributions
+
+    def spy(*args: object, **kwargs: object) -> object:
+        drawn.append(original(*args, **kwargs))
+        return drawn[-1]
+
+    monkeypatch.setattr(sweep_plots, "plot_distributions", spy)
+    written = plotting.save_sweep_plots(made_up_table(axes, samples=4), sweep, tmp_path)
+    assert [path.name for path in written][-1] == "distributions.png"
+    (figure,) = drawn
+    points = [line for line in figure.axes[0].get_lines() if line.get_marker() == "."]
+    assert [len(line.get_xdata()) for line in points] == [4, 4, 4]
+    assert "held fixed: bar x position (m) = -0.085" in figure.get_suptitle()

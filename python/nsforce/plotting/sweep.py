@@ -40,6 +40,9 @@ _AXIS_LABELS: dict[str, str] = {
     "gains.kn": "$k_n$ (1/s)",
     "wall.stiffness": "$k_w$ (N/m)",
     "rates.control_rate": "control rate (Hz)",
+    "wall.y": "wall position $y_w$ (m)",
+    "path.force[0]": "desired force $F_{d,x}$ (N)",
+    "path.force[1]": "desired force $F_{d,y}$ (N)",
 }
 DISTRIBUTION_METRICS: tuple[str, ...] = (
     "obstacle_force_mean_contact_n",
@@ -65,8 +68,56 @@ def _label(metric: str) -> str:
     return _LABELS.get(metric, metric)
 
 
+_FIELD_LABELS: dict[str, tuple[str, str]] = {  # field -> (words, unit) of a sweep axis
+    "center[0]": ("x position", "m"),
+    "center[1]": ("y position", "m"),
+    "radius": ("radius", "m"),
+    "stiffness": ("stiffness", "N/m"),
+    "damping": ("damping", "N s/m"),
+    "friction": ("friction coefficient", ""),
+    "y": ("$y$", "m"),
+    "x_start": ("start $x$", "m"),
+    "x_end": ("end $x$", "m"),
+    "speed": ("speed", "m/s"),
+    "ramp_time": ("ramp time", "s"),
+    "masses": ("mass", "kg"),
+    "lengths": ("length", "m"),
+    "com_distances": ("centre of mass distance", "m"),
+    "inertias": ("inertia", "kg m$^2$"),
+    "plant_dt": ("plant step", "s"),
+}
+_OWNERS: dict[str, str] = {
+    "wall": "wall",
+    "path": "path",
+    "robot": "link",
+    "controller_robot": "model link",
+    "rates": "",
+}
+
+
 def _axis_label(name: str) -> str:
-    return _AXIS_LABELS.get(name, name)
+    """A human label with its unit for a sweep axis column (the column name if unknown)."""
+    if name in _AXIS_LABELS:
+        return _AXIS_LABELS[name]
+    match = re.fullmatch(r"obstacles\[(\d+)\]\.(.+)", name)
+    if match:
+        index, field = int(match[1]), match[2]
+        owner = "bar" if index == 0 else f"bar {index + 1}"
+    else:
+        match = re.fullmatch(r"(\w+)\.(\w+)(\[(\d+)\])?", name)
+        if match is None or match[1] not in _OWNERS:
+            return name
+        owner, field = _OWNERS[match[1]], match[2]
+        if match[4] is not None:
+            if match[1] in ("robot", "controller_robot"):
+                owner = f"{owner} {int(match[4]) + 1}"
+            else:
+                field = f"{field}[{match[4]}]"
+    if field not in _FIELD_LABELS:
+        return name
+    words, unit = _FIELD_LABELS[field]
+    text = f"{owner} {words}".strip()
+    return f"{text} ({unit})" if unit else text
 
 
 def _log_scale(values: np.ndarray) -> bool:
@@ -84,7 +135,9 @@ def plot_tradeoff(frame: pd.DataFrame, axis: str = "gains.kn") -> Figure:
 
     Main panel: ``obstacle_force_mean_contact_n`` against ``null_space_error_rms``, one point per
     value of ``axis`` (coloured by it, joined in its order); side panels: the path error and the
-    force error (max solid, RMS dashed) against ``axis``. Rows that are not ``ok`` are left out.
+    force error (max solid, RMS dashed) against ``axis``, each only when the table has its metrics
+    (a sweep that keeps neither gets no empty panel). The points are labelled with their ``axis``
+    value, except where a label would overlap another. Rows that are not ``ok`` are left out.
     Other axes are shown as separate curves (up to 6 combinations of at most 2 columns), else as
     the median over them with 5-95 % bars (always for random vector axes). Needs the columns
     ``axis``, ``obstacle_force_mean_contact_n`` and ``null_space_error_rms``.
@@ -98,13 +151,22 @@ def plot_tradeoff(frame: pd.DataFrame, axis: str = "gains.kn") -> Figure:
             raise ValueError(f"plot_tradeoff needs the column {column!r}")
     ok = frame[frame["status"] == "ok"]
     others = [c for c in _axis_columns(frame) if c != axis]
-    figure = _constrained_figure((12.8, 4.4))
-    grid = figure.add_gridspec(1, 3, width_ratios=(1.6, 1.0, 1.0))
+    panels = [
+        (prefix, ylabel)
+        for prefix, ylabel in (
+            ("tangential_error", "path error (mm)"),
+            ("force_error", "force error (N)"),
+        )
+        if _has_values(ok, _side_metrics(prefix))
+    ]
+    figure = _constrained_figure((5.6 + 3.6 * len(panels), 4.4))
+    grid = figure.add_gridspec(1, 1 + len(panels), width_ratios=(1.6, *([1.0] * len(panels))))
     main = figure.add_subplot(grid[0, 0])
     sides = {
-        "path": (figure.add_subplot(grid[0, 1]), "tangential_error", "path error (mm)"),
-        "force": (figure.add_subplot(grid[0, 2]), "force_error", "force error (N)"),
+        prefix: (figure.add_subplot(grid[0, 1 + number]), prefix, ylabel)
+        for number, (prefix, ylabel) in enumerate(panels)
     }
+    labelled: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
     log = _log_scale(frame[axis].to_numpy(dtype=float))
     values = ok[axis].to_numpy(dtype=float)
     values = values[np.isfinite(values)]
@@ -135,10 +197,10 @@ def plot_tradeoff(frame: pd.DataFrame, axis: str = "gains.kn") -> Figure:
                 zorder=0,
             )
         if number == 0:
-            _annotate(main, x, y, keys)
+            labelled = (x, y, keys)
         for ax, prefix, _ in sides.values():
-            for suffix, style in (("max", "-"), ("rms", "--")):
-                metric = f"{prefix}_{suffix}_{'mm' if prefix.startswith('t') else 'n'}"
+            pairs = (("max", "-"), ("rms", "--"))
+            for (suffix, style), metric in zip(pairs, _side_metrics(prefix), strict=True):
                 if metric not in curve.columns:
                     continue
                 ax.plot(
@@ -170,7 +232,23 @@ def plot_tradeoff(frame: pd.DataFrame, axis: str = "gains.kn") -> Figure:
             ax.legend(fontsize="small")
     main.grid(True, alpha=0.3)
     figure.suptitle(f"{_axis_label(axis)} trade-off ({_summary(frame)})")
+    if labelled is not None:
+        _annotate(main, *labelled)
     return figure
+
+
+def _side_metrics(prefix: str) -> tuple[str, str]:
+    """The max and RMS metric columns of a side panel of the trade-off."""
+    unit = "mm" if prefix.startswith("t") else "n"
+    return f"{prefix}_max_{unit}", f"{prefix}_rms_{unit}"
+
+
+def _has_values(frame: pd.DataFrame, columns: Sequence[str]) -> bool:
+    """True when one of ``columns`` is in ``frame`` with a finite value."""
+    return any(
+        column in frame.columns and bool(np.isfinite(frame[column].to_numpy(dtype=float)).any())
+        for column in columns
+    )
 
 
 def _bars(center: np.ndarray, low: Any, high: Any) -> np.ndarray:
@@ -216,12 +294,27 @@ def _short(value: Any) -> str:
     return f"{value:.3g}" if isinstance(value, (float, np.floating)) else str(value)
 
 
-def _annotate(ax: Axes, x: np.ndarray, y: np.ndarray, keys: np.ndarray) -> None:
-    step = max(1, len(keys) // 6)
-    for i in range(0, len(keys), step):
-        ax.annotate(
-            _short(keys[i]), (x[i], y[i]), textcoords="offset points", xytext=(5, 5), fontsize=7
-        )
+def _annotate(ax: Axes, x: np.ndarray, y: np.ndarray, keys: np.ndarray, pad: float = 4.0) -> None:
+    """Label the points with their keys, leaving out a label that would overlap a kept one.
+
+    The figure is laid out first, so the labels are compared in display space (their boxes grown
+    by ``pad`` pixels on each side); the first point is always labelled.
+    """
+    labels = [
+        ax.annotate(_short(key), (xi, yi), textcoords="offset points", xytext=(5, 5), fontsize=7)
+        for xi, yi, key in zip(x, y, keys, strict=True)
+        if np.isfinite(xi) and np.isfinite(yi)
+    ]
+    figure = ax.figure
+    figure.draw_without_rendering()
+    renderer = figure.canvas.get_renderer()
+    kept: list[Any] = []
+    for label in labels:
+        box = label.get_window_extent(renderer).padded(pad)
+        if any(box.overlaps(other) for other in kept):
+            label.remove()
+        else:
+            kept.append(box)
 
 
 def plot_heatmap(
@@ -229,8 +322,10 @@ def plot_heatmap(
 ) -> Figure:
     """Heat maps of ``metrics`` over two axes (one panel each); not-``ok`` cells are grey.
 
-    Further axes are reduced to their median per cell. The cells are laid out by value order (tick
-    labels give the values), so log and irregular grids show evenly.
+    Further axes (other grid axes, random samples) are reduced to the median over the ``ok`` runs
+    of each cell; the title and the colorbars say over how many runs. The axes are labelled with
+    their meaning and unit (``obstacles[0].center[0]`` is "bar x position (m)"). The cells are
+    laid out by value order (tick labels give the values), so log and irregular grids show evenly.
     """
     from matplotlib import colormaps
 
@@ -248,6 +343,7 @@ def plot_heatmap(
     masked = frame.copy()
     masked.loc[masked["status"] != "ok", metrics] = np.nan
     cmap = colormaps["magma"].with_extremes(bad="0.8")
+    per_cell = _cell_note(frame.groupby([y, x]).size().to_numpy())
     for number, metric in enumerate(metrics):
         ax = figure.add_subplot(rows, columns, number + 1)
         table = masked.pivot_table(
@@ -256,7 +352,7 @@ def plot_heatmap(
         table = table.reindex(index=ys, columns=xs)
         data = np.ma.masked_invalid(table.to_numpy(dtype=float))
         mesh = ax.pcolormesh(data, cmap=cmap, shading="flat")
-        figure.colorbar(mesh, ax=ax, label=_label(metric))
+        figure.colorbar(mesh, ax=ax, label=f"{_label(metric)}, {per_cell[0]}")
         if data.size <= 144:
             for (i, j), value in np.ndenumerate(data.filled(np.nan)):
                 if np.isfinite(value):
@@ -274,8 +370,19 @@ def plot_heatmap(
         ax.set_xlabel(_axis_label(x))
         ax.set_ylabel(_axis_label(y))
         ax.set_title(_label(metric))
-    figure.suptitle(f"{_axis_label(y)} x {_axis_label(x)} ({_summary(frame)}; grey: no ok run)")
+    figure.suptitle(
+        f"{_axis_label(y)} x {_axis_label(x)}: {per_cell[1]}\n({_summary(frame)}; grey: no ok run)"
+    )
     return figure
+
+
+def _cell_note(sizes: np.ndarray) -> tuple[str, str]:
+    """How a heat map's cells aggregate the runs: (colorbar note, title note)."""
+    low, high = (int(sizes.min()), int(sizes.max())) if sizes.size else (1, 1)
+    if high <= 1:
+        return "one run per cell", "one run per cell"
+    runs = f"{low}" if low == high else f"{low}-{high}"
+    return f"median of {runs} runs", f"median over the {runs} runs of each cell (ok runs only)"
 
 
 def _ticks(set_ticks: Callable[..., Any], set_labels: Callable[..., Any], values: Any) -> None:
@@ -286,7 +393,11 @@ def _ticks(set_ticks: Callable[..., Any], set_labels: Callable[..., Any], values
 
 
 def plot_distributions(
-    frame: pd.DataFrame, metrics: Sequence[str] = DISTRIBUTION_METRICS, by: str | None = None
+    frame: pd.DataFrame,
+    metrics: Sequence[str] = DISTRIBUTION_METRICS,
+    by: str | None = None,
+    *,
+    grid: Sequence[str] | None = None,
 ) -> Figure:
     """The distribution of ``metrics`` over the ``ok`` runs (random-parameter sweeps).
 
@@ -294,13 +405,36 @@ def plot_distributions(
     quantiles (dotted). With ``by`` (a grid-axis column, at most 12 values): per metric, one box
     per value of ``by`` (median, quartiles, whiskers to the 5 % and 95 % quantiles) over the runs
     drawn as points, so tunings whose spreads lie far apart stay readable.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        The table of :func:`nsforce.run_sweep`.
+    metrics : sequence of str
+        The metric columns, one panel each (those missing from ``frame`` are skipped).
+    by : str, optional
+        A grid-axis column to split the runs by.
+    grid : sequence of str, optional
+        The grid-axis (not random) columns of the sweep. Those other than ``by`` are held fixed at
+        their middle grid point, so that each distribution is over the random parameters only; the
+        title says at which values. Without ``grid``, every axis column but ``by`` is pooled, and
+        the title names them.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     from matplotlib.ticker import MaxNLocator
 
     metrics = [m for m in metrics if m in frame.columns]
     if not metrics:
         raise ValueError("plot_distributions: none of the metrics is in the table")
+    grid_columns = [c for c in (grid or ()) if c in frame.columns and c != by]
+    held = _middle_grid_point(frame, grid_columns)
     ok = frame[frame["status"] == "ok"]
+    for column, value in held.items():
+        ok = ok[ok[column] == value]
+    pooled = [c for c in _axis_columns(frame) if c != by and c not in grid_columns]
     keys = None
     if by is not None:
         keys = np.sort(ok[by].unique())
@@ -352,16 +486,41 @@ def plot_distributions(
         if keys is None
         else "boxes: quartiles, whiskers 5-95 %, points: runs"
     )
-    figure.suptitle(f"distribution over the random parameters ({_summary(frame)}; {note})")
+    title = f"distribution over {_pooled_text(pooled)}"
+    if by is not None:
+        title += f", per {_axis_label(by)}"
+    if held:
+        fixed = ", ".join(f"{_axis_label(c)} = {_short(v)}" for c, v in held.items())
+        title += f"; held fixed: {fixed}"
+    figure.suptitle(f"{title}\n({len(ok)} ok runs shown of {_summary(frame)}; {note})")
     return figure
+
+
+def _middle_grid_point(frame: pd.DataFrame, columns: Sequence[str]) -> dict[str, Any]:
+    """The middle one of the sorted grid points over ``columns`` ({} without columns)."""
+    if not columns:
+        return {}
+    points = frame[list(columns)].drop_duplicates().sort_values(list(columns))
+    middle = points.iloc[len(points) // 2]
+    return {column: middle[column] for column in columns}
+
+
+def _pooled_text(columns: Sequence[str]) -> str:
+    """What a distribution pools: the random parameters, named (vector entries merged)."""
+    names = list(dict.fromkeys(re.sub(r"\[\d+\]$", "", column) for column in columns))
+    if not names:
+        return "the runs"
+    shown = ", ".join(names[:3]) + (f" and {len(names) - 3} more" if len(names) > 3 else "")
+    return f"the random parameters ({shown})"
 
 
 def save_sweep_plots(frame: pd.DataFrame, sweep: Sweep, directory: str | FilePath) -> list:
     """The plots that suit the sweep's axes; returns the paths written.
 
     ``tradeoff_kn.png`` when ``gains.kn`` is an axis; ``heatmap_<x>_<y>.png`` over the first two
-    scalar grid axes when there are two or more; ``distributions.png`` when an axis is random
-    (grouped by the grid axis when there is exactly one with at most 12 values).
+    scalar grid axes when there are two or more; ``distributions.png`` when an axis is random:
+    over the random parameters only, split by the first scalar grid axis with at most 12 values
+    and with the other grid axes held fixed at their middle grid point (never pooled).
     """
     out = FilePath(directory)
     out.mkdir(parents=True, exist_ok=True)
@@ -382,8 +541,10 @@ def save_sweep_plots(frame: pd.DataFrame, sweep: Sweep, directory: str | FilePat
     if any(axis.is_random for axis in sweep.axes) and any(
         m in frame.columns for m in DISTRIBUTION_METRICS
     ):
-        by = grid[0] if len(grid) == 1 and frame[grid[0]].nunique() <= 12 else None
-        written.append(save_figure(plot_distributions(frame, by=by), out / "distributions.png"))
+        by = next((name for name in grid if frame[name].nunique() <= 12), None)
+        fixed = [c for axis in sweep.axes if not axis.is_random for c in axis.columns()]
+        figure = plot_distributions(frame, by=by, grid=fixed)
+        written.append(save_figure(figure, out / "distributions.png"))
     return written
 
 
