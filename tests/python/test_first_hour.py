@@ -304,3 +304,20 @@ def test_sweep_plots_never_pool_the_grid_axes(tmp_path, monkeypatch):
     points = [line for line in figure.axes[0].get_lines() if line.get_marker() == "."]
     assert [len(line.get_xdata()) for line in points] == [4, 4, 4]
     assert "held fixed: bar x position (m) = -0.085" in figure.get_suptitle()
+
+
+# ---- the README's plotting example runs ----
+def test_readme_plotting_example_runs(tmp_path, monkeypatch):
+    text = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    section = text.split("### Figures from Python", 1)[1].split("\n## ", 1)[0]
+    code = section.split("```python\n", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(tmp_path)
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(compile(code, "README.md", "exec"), {})
+    assert out.getvalue().startswith("SimulationResult(status='ok', samples=2184, duration=2.183 s")
+    assert sorted(path.name for path in (tmp_path / "figures").iterdir()) == sorted(
+        nf.plotting.PAPER_FIGURES
+    )
+    assert (tmp_path / "fig2.png").is_file()
+    assert (tmp_path / "run.npz").is_file()
