@@ -514,7 +514,9 @@ def _pooled_text(columns: Sequence[str]) -> str:
     return f"the random parameters ({shown})"
 
 
-def save_sweep_plots(frame: pd.DataFrame, sweep: Sweep, directory: str | FilePath) -> list:
+def save_sweep_plots(
+    frame: pd.DataFrame, sweep: Sweep, directory: str | FilePath
+) -> list[FilePath]:
     """The plots that suit the sweep's axes; returns the paths written.
 
     ``tradeoff_kn.png`` when ``gains.kn`` is an axis; ``heatmap_<x>_<y>.png`` over the first two
@@ -524,7 +526,7 @@ def save_sweep_plots(frame: pd.DataFrame, sweep: Sweep, directory: str | FilePat
     """
     out = FilePath(directory)
     out.mkdir(parents=True, exist_ok=True)
-    written = []
+    written: list[FilePath] = []
     if not (frame["status"] == "ok").any():
         return written
     grid = [a.name for a in sweep.axes if not a.is_random and a.columns() == [a.name]]
