@@ -240,7 +240,7 @@ def test_heatmap_labels_bar_position_with_unit_and_says_how_cells_aggregate():
     assert panel.get_xlabel() == "bar x position (m)"
     assert panel.get_ylabel() == "$k_n$ (1/s)"
     title = figure.get_suptitle()
-    assert "median over the 5 runs of each cell (ok runs only)" in title
+    assert "median over the 5 runs of each cell (finished runs)" in title
     assert "obstacles[0]" not in title
     assert "median of 5 runs" in colorbar.get_ylabel()
     cell = table[(table["gains.kn"] == 5.0) & (table["obstacles[0].center[0]"] == -0.085)]

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from nsforce.plotting._figure import new_figure, save_figure
+from nsforce.simulation import FINISHED_STATUSES
 from nsforce.sweeps.results import status_counts
 
 if TYPE_CHECKING:
@@ -149,7 +150,7 @@ def plot_tradeoff(frame: pd.DataFrame, axis: str = "gains.kn") -> Figure:
     for column in (axis, "obstacle_force_mean_contact_n", "null_space_error_rms"):
         if column not in frame.columns:
             raise ValueError(f"plot_tradeoff needs the column {column!r}")
-    ok = frame[frame["status"] == "ok"]
+    ok = frame[frame["status"].isin(FINISHED_STATUSES)]
     others = [c for c in _axis_columns(frame) if c != axis]
     panels = [
         (prefix, ylabel)
@@ -341,7 +342,7 @@ def plot_heatmap(
     rows = math.ceil(len(metrics) / columns)
     figure = _constrained_figure((5.2 * columns, 4.0 * rows))
     masked = frame.copy()
-    masked.loc[masked["status"] != "ok", metrics] = np.nan
+    masked.loc[~masked["status"].isin(FINISHED_STATUSES), metrics] = np.nan
     cmap = colormaps["magma"].with_extremes(bad="0.8")
     per_cell = _cell_note(frame.groupby([y, x]).size().to_numpy())
     for number, metric in enumerate(metrics):
@@ -382,7 +383,7 @@ def _cell_note(sizes: np.ndarray) -> tuple[str, str]:
     if high <= 1:
         return "one run per cell", "one run per cell"
     runs = f"{low}" if low == high else f"{low}-{high}"
-    return f"median of {runs} runs", f"median over the {runs} runs of each cell (ok runs only)"
+    return f"median of {runs} runs", f"median over the {runs} runs of each cell (finished runs)"
 
 
 def _ticks(set_ticks: Callable[..., Any], set_labels: Callable[..., Any], values: Any) -> None:
@@ -431,7 +432,7 @@ def plot_distributions(
         raise ValueError("plot_distributions: none of the metrics is in the table")
     grid_columns = [c for c in (grid or ()) if c in frame.columns and c != by]
     held = _middle_grid_point(frame, grid_columns)
-    ok = frame[frame["status"] == "ok"]
+    ok = frame[frame["status"].isin(FINISHED_STATUSES)]
     for column, value in held.items():
         ok = ok[ok[column] == value]
     pooled = [c for c in _axis_columns(frame) if c != by and c not in grid_columns]
@@ -492,7 +493,7 @@ def plot_distributions(
     if held:
         fixed = ", ".join(f"{_axis_label(c)} = {_short(v)}" for c, v in held.items())
         title += f"; held fixed: {fixed}"
-    figure.suptitle(f"{title}\n({len(ok)} ok runs shown of {_summary(frame)}; {note})")
+    figure.suptitle(f"{title}\n({len(ok)} finished runs shown of {_summary(frame)}; {note})")
     return figure
 
 
@@ -527,7 +528,7 @@ def save_sweep_plots(
     out = FilePath(directory)
     out.mkdir(parents=True, exist_ok=True)
     written: list[FilePath] = []
-    if not (frame["status"] == "ok").any():
+    if not frame["status"].isin(FINISHED_STATUSES).any():
         return written
     grid = [a.name for a in sweep.axes if not a.is_random and a.columns() == [a.name]]
     grid = [name for name in grid if _is_numeric_column(frame, name)]
