@@ -37,7 +37,7 @@ from nsforce.scenarios import (
 )
 from nsforce.simulation import SimulationResult, load_result, simulate
 from nsforce.status import Status
-from nsforce.sweeps import Sweep, SweepAxis, load_sweep, run_sweep
+from nsforce.sweeps import Sweep, SweepAxis, SweepInterrupted, load_sweep, run_sweep
 
 __all__ = [
     "Contacts",
@@ -58,6 +58,7 @@ __all__ = [
     "StiffContactWarning",
     "Sweep",
     "SweepAxis",
+    "SweepInterrupted",
     "TaskPath",
     "TaskReference",
     "Wall",

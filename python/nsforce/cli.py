@@ -5,7 +5,7 @@
     nsforce run paper [--out DIR] [--no-animation]     the paper's experiment (Figs. 2-5)
     nsforce run FILE.toml [--out DIR] [--no-animation] a scenario file
     nsforce compare [--out DIR]                        the variants side by side
-    nsforce sweep FILE [--out DIR] [--threads N | --dask-workers N | --scheduler ADDRESS]
+    nsforce sweep FILE [--out DIR | --resume DIR] [--threads N | --dask-workers N | ...]
                                                        a parameter sweep (table and plots)
     nsforce bench [--quick] [--json FILE] [--cpp-json FILE] [--rounds N] [--min-time S]
                                                        the Python benchmarks (and the C++ ones'
@@ -13,7 +13,8 @@
 
 Exit codes: 0 success; 1 the run (``nsforce run``) diverged (its outputs are still written), or a
 benchmark peer disagrees with nsforce (``nsforce bench``; the table is still printed); 2 a usage
-error, an unreadable or invalid scenario or C++ benchmark file.
+error, an unreadable or invalid scenario or C++ benchmark file; 130 interrupted (Ctrl-C: ``nsforce
+sweep`` writes the rows finished so far, and ``--resume DIR`` runs the rest).
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ import csv
 import dataclasses
 import json
 import math
+import shlex
 import sys
 from collections.abc import Iterator, Sequence
 from pathlib import Path as FilePath
@@ -48,6 +50,7 @@ DEFAULT_SWEEP_OUT = "./nsforce-sweep"
 EXIT_OK = 0
 EXIT_DIVERGED = 1
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a process stopped by Ctrl-C
 
 
 class CliError(Exception):
@@ -181,23 +184,56 @@ def _sweep(args: argparse.Namespace) -> int:
             if args.scheduler is not None
             else f"a local Dask cluster of {args.dask_workers} workers"
         )
-    out = FilePath(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    print(f"nsforce sweep {args.file}: {len(sweep)} scenarios on {where}", file=sys.stderr)
+    resume = args.resume is not None
+    out = FilePath(args.resume if resume else (args.out or DEFAULT_SWEEP_OUT))
+    already = 0
+    if resume:
+        try:
+            already = len(sweeps.read_checkpoint(out, sweep))
+        except ValueError as error:
+            raise CliError(f"cannot resume: {error}") from error
+        print(
+            f"nsforce sweep {args.file}: resuming {out}: {len(sweep) - already} of {len(sweep)} "
+            f"scenarios to run ({already} already done) on {where}",
+            file=sys.stderr,
+        )
+    else:
+        print(f"nsforce sweep {args.file}: {len(sweep)} scenarios on {where}", file=sys.stderr)
     start = time.perf_counter()
     try:
-        frame = sweeps.run_sweep(sweep, chunk_size=args.chunk_size, progress=True, **options)
+        frame = sweeps.run_sweep(
+            sweep,
+            chunk_size=args.chunk_size,
+            progress=True,
+            checkpoint=out,
+            resume=resume,
+            **options,
+        )
     except ImportError as error:
         raise CliError(f"{error}") from error
+    except sweeps.SweepInterrupted as interrupted:
+        saved = sweeps.save_results(interrupted.results, out)
+        again = f"{PROG} sweep {shlex.quote(args.file)} --resume {shlex.quote(str(out))}"
+        print(
+            f"{PROG}: interrupted: {interrupted.done} of {interrupted.total} scenarios done; "
+            f"results so far in {saved[0]} (resume with: {again})",
+            file=sys.stderr,
+        )
+        return EXIT_INTERRUPTED
     elapsed = time.perf_counter() - start
     written = sweeps.save_results(frame, out)
-    sweep.to_toml(out / "sweep.toml")
-    written.append(out / "sweep.toml")
+    written += [out / sweeps.checkpoint.SWEEP_FILE, out / sweeps.checkpoint.CHECKPOINT_FILE]
     if not args.no_plots:
         written += save_sweep_plots(frame, sweep, out)
     counts = sweeps.status_counts(frame)
     summary = ", ".join(f"{count} {status}" for status, count in counts.items())
-    print(f"{len(frame)} scenarios in {elapsed:.3g} s: {summary}")
+    if resume:
+        print(
+            f"ran {len(frame) - already} scenarios in {elapsed:.3g} s ({already} were already "
+            f"done); {len(frame)} scenarios: {summary}"
+        )
+    else:
+        print(f"{len(frame)} scenarios in {elapsed:.3g} s: {summary}")
     print(f"wrote {len(written)} files to {out}: {', '.join(path.name for path in written)}")
     if counts.get("ok", 0) != len(frame):
         print(
@@ -318,15 +354,24 @@ def build_parser() -> argparse.ArgumentParser:
             "(and results.parquet when pyarrow is installed), sweep.toml and the plots that "
             "suit the axes: tradeoff_kn.png (a gains.kn axis), heatmap_<x>_<y>.png (two grid "
             "axes), distributions.png (random axes). Exit code 0 even when some runs diverge "
-            "(their rows say so)."
+            "(their rows say so). The finished rows are kept in checkpoint.jsonl as the sweep "
+            "runs; Ctrl-C stops after the chunk in flight and writes the rows finished so far "
+            "(exit code 130), and --resume DIR runs the rest."
         ),
     )
     sweep.add_argument("file", metavar="FILE", help="a sweep TOML file")
-    sweep.add_argument(
+    into = sweep.add_mutually_exclusive_group()
+    into.add_argument(
         "--out",
-        default=DEFAULT_SWEEP_OUT,
         metavar="DIR",
-        help=f"output directory ({DEFAULT_SWEEP_OUT})",
+        help=f"output directory ({DEFAULT_SWEEP_OUT}); the finished rows are kept there as the "
+        "sweep runs (checkpoint.jsonl)",
+    )
+    into.add_argument(
+        "--resume",
+        metavar="DIR",
+        help="run only the scenarios missing from DIR, the output directory of an interrupted "
+        "run of the same sweep, and write the complete results there",
     )
     where = sweep.add_mutually_exclusive_group()
     where.add_argument(
@@ -410,6 +455,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         message = str(error)
     except (ValueError, OSError) as error:
         message = str(error) or type(error).__name__
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     print(f"{PROG}: error: {message}", file=sys.stderr)
     return EXIT_USAGE
 

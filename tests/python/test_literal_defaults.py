@@ -38,6 +38,7 @@ ALLOW: dict[tuple[str, float | int], str] = {
     ("bench/inputs.py", 2.0): "the joint damping of the peers' basic OSC law, not a C++ value",
     ("bench/timing.py", 0.2): "the timing harness: minimum time per round (s)",
     ("bench/timing.py", 0.002): "the timing harness: target time of one batch (s)",
+    ("sweeps/backends.py", 0.5): "the run time a sweep chunk is sized for (Ctrl-C latency, s)",
     ("bench/timing.py", 10): "the timing harness: batch sizes 1, 2, 5 times powers of 10",
 }
 

@@ -452,6 +452,7 @@ def test_cli_sweep_writes_table_and_plots(tmp_path, capsys):
     expected = {
         "results.csv",
         "sweep.toml",
+        "checkpoint.jsonl",
         "tradeoff_kn.png",
         "heatmap_gains_kn_obstacles_0_center_0.png",
     }

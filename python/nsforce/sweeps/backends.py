@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import asyncio
 import concurrent.futures
+import contextlib
 import math
 import os
 import sys
+import time
 import uuid
 import warnings
 from collections.abc import Callable, Iterator, Mapping, Sequence
@@ -25,6 +27,7 @@ from nsforce.batch import BATCH_DIVERGED, BATCH_FAILED, by_dof, compile_jobs, th
 from nsforce.scenarios import InitialPoseError, Scenario, StiffContactWarning
 from nsforce.simulation import METRIC_NAMES
 from nsforce.sweeps._paths import apply_point
+from nsforce.sweeps.checkpoint import Checkpoint, SweepInterrupted
 from nsforce.sweeps.results import results_frame
 from nsforce.sweeps.spec import Sweep, load_sweep
 
@@ -128,10 +131,6 @@ def _lost(size: int, status: str, reason: str) -> dict[str, Any]:
     }
 
 
-def _chunks(size: int, chunk_size: int) -> list[range]:
-    return [range(start, min(start + chunk_size, size)) for start in range(0, size, chunk_size)]
-
-
 def _chunk_size(chunk_size: int | None, default: int) -> int:
     if chunk_size is None:
         return max(1, default)
@@ -169,23 +168,74 @@ class _Progress:
             self._bar.close()
 
 
+_CHUNK_SECONDS = 0.5
+"""The run time a threads chunk is sized for: Ctrl-C waits for the chunk in flight, at most this."""
+_MAX_CHUNK = 256
+
+
+class _ChunkSizes:
+    """Chunk sizes of the threads back end: fixed, or sized from the last chunk's run time."""
+
+    def __init__(self, fixed: int | None, threads: int) -> None:
+        self.fixed = fixed
+        self.threads = threads
+        self.per_run: float | None = None
+
+    def next(self) -> int:
+        if self.fixed is not None:
+            return self.fixed
+        if self.per_run is None or self.per_run <= 0.0:
+            return 2 * self.threads
+        return int(min(_MAX_CHUNK, max(self.threads, _CHUNK_SECONDS / self.per_run)))
+
+    def record(self, runs: int, seconds: float) -> None:
+        self.per_run = seconds / max(1, runs)
+
+
+def _timed(prepared: _Prepared, threads: int) -> tuple[dict[str, Any], float]:
+    start = time.perf_counter()
+    part = _execute(prepared, threads)
+    return part, time.perf_counter() - start
+
+
 def _run_threads(
-    sweep: Sweep, points: list[Any], threads: int, chunk_size: int, report: _Progress
-) -> Iterator[tuple[range, dict[str, Any]]]:
-    """Chunks on the C++ pool; the next chunk's scenarios are built while the current one runs."""
+    sweep: Sweep,
+    points: list[Any],
+    todo: list[int],
+    threads: int,
+    chunk_size: int | None,
+    report: _Progress,
+) -> Iterator[tuple[list[int], dict[str, Any]]]:
+    """Chunks on the C++ pool; the next chunk's scenarios are built while the current one runs.
+
+    On ``KeyboardInterrupt`` the chunk in flight (the C++ pool cannot be stopped) is waited for
+    and yielded before the interrupt goes on.
+    """
     paths = [axis.path for axis in sweep.axes]
-    chunks = _chunks(len(points), chunk_size)
+    sizes = _ChunkSizes(chunk_size, threads)
     with concurrent.futures.ThreadPoolExecutor(max_workers=1) as executor:
-        pending: tuple[range, concurrent.futures.Future[dict[str, Any]]] | None = None
-        for chunk in chunks:
-            prepared = _prepare(sweep.base, paths, [points[i] for i in chunk])
+        pending: tuple[list[int], concurrent.futures.Future[Any]] | None = None
+        start = 0
+        try:
+            while start < len(todo) or pending is not None:
+                following = None
+                if start < len(todo):
+                    chunk = todo[start : start + sizes.next()]
+                    start += len(chunk)
+                    following = (chunk, _prepare(sweep.base, paths, [points[i] for i in chunk]))
+                if pending is not None:
+                    finished, future = pending
+                    part, seconds = future.result()
+                    pending = None
+                    sizes.record(len(finished), seconds)
+                    yield finished, part
+                    report.update(len(finished))
+                if following is not None:
+                    pending = (following[0], executor.submit(_timed, following[1], threads))
+        except KeyboardInterrupt:
             if pending is not None:
-                yield pending[0], pending[1].result()
-                report.update(len(pending[0]))
-            pending = (chunk, executor.submit(_execute, prepared, threads))
-        if pending is not None:
-            yield pending[0], pending[1].result()
-            report.update(len(pending[0]))
+                yield pending[0], pending[1].result()[0]
+            raise
 
 
 def _is_worker_loss(error: BaseException) -> bool:
@@ -206,22 +256,22 @@ def _is_worker_loss(error: BaseException) -> bool:
 def _run_dask(
     sweep: Sweep,
     points: list[Any],
+    todo: list[int],
     dask_workers: int | None,
     scheduler: Any,
     chunk_size: int | None,
     report: _Progress,
-) -> Iterator[tuple[range, dict[str, Any]]]:
-    """Chunks as Dask tasks (each runs the C++ batch on one thread)."""
+) -> Iterator[tuple[list[int], dict[str, Any]]]:
+    """Chunks as Dask tasks (each runs the C++ batch on one thread); cancelled on Ctrl-C."""
     try:
         from distributed import Client, LocalCluster, as_completed
     except ImportError as error:
         raise ImportError(
             "backend='dask' needs dask.distributed: pip install 'nsforce[sweep]'"
         ) from error
-    from contextlib import ExitStack
 
     paths = [list(axis.path) for axis in sweep.axes]
-    with ExitStack() as stack:
+    with contextlib.ExitStack() as stack:
         if scheduler is None:
             workers = thread_count(dask_workers, "dask_workers")
             cluster = stack.enter_context(
@@ -239,8 +289,8 @@ def _run_dask(
         else:
             client = stack.enter_context(Client(scheduler))
         workers = max(1, len(client.scheduler_info().get("workers", {})))
-        size = _chunk_size(chunk_size, min(64, math.ceil(len(points) / (16 * workers))))
-        chunks = _chunks(len(points), size)
+        size = _chunk_size(chunk_size, min(64, math.ceil(len(todo) / (16 * workers))))
+        chunks = [todo[start : start + size] for start in range(0, len(todo), size)]
         token = uuid.uuid4().hex[:12]
         futures = {}
         for number, chunk in enumerate(chunks):
@@ -255,17 +305,22 @@ def _run_dask(
                 retries=1,
             )
             futures[future.key] = (chunk, future)
-        for future in as_completed([future for _, future in futures.values()]):
-            chunk = futures[future.key][0]
-            try:
-                part = future.result()
-            except (Exception, asyncio.CancelledError) as error:
-                status = "worker_lost" if _is_worker_loss(error) else "error"
-                part = _lost(len(chunk), status, f"{type(error).__name__}: {error}")
-            finally:
-                future.release()
-            yield chunk, part
-            report.update(len(chunk))
+        try:
+            for future in as_completed([future for _, future in futures.values()]):
+                chunk = futures[future.key][0]
+                try:
+                    part = future.result()
+                except (Exception, asyncio.CancelledError) as error:
+                    status = "worker_lost" if _is_worker_loss(error) else "error"
+                    part = _lost(len(chunk), status, f"{type(error).__name__}: {error}")
+                finally:
+                    future.release()
+                yield chunk, part
+                report.update(len(chunk))
+        except KeyboardInterrupt:
+            with contextlib.suppress(Exception):
+                client.cancel([future for _, future in futures.values()])
+            raise
 
 
 def _as_sweep(sweep: Any) -> Sweep:
@@ -288,6 +343,8 @@ def run_sweep(
     scheduler: Any = None,
     chunk_size: int | None = None,
     progress: bool | Callable[[int, int], Any] = False,
+    checkpoint: str | os.PathLike[str] | None = None,
+    resume: bool = False,
 ) -> pd.DataFrame:
     """Run every scenario of a sweep and gather one table.
 
@@ -310,10 +367,20 @@ def run_sweep(
         (``"tcp://10.0.0.5:8786"``), a ``distributed.Client`` (left open) or a cluster object.
         Its workers need nsforce installed.
     chunk_size : int, optional
-        Scenarios per chunk (per Dask task). Default: about 25 chunks for threads; for Dask, 16
+        Scenarios per chunk (per Dask task). Default: for threads, chunks sized to run about half
+        a second each (from the last chunk's run time; at most 256 scenarios), so that Ctrl-C,
+        which waits for the chunk in flight, is answered within about a second; for Dask, 16
         chunks per worker, at most 64 scenarios each.
     progress : bool or callable, optional
-        ``True``: a tqdm bar on stderr; a callable gets ``(done, total)`` after each chunk.
+        ``True``: a tqdm bar on stderr; a callable gets ``(done, total)`` after each chunk (counts
+        of the scenarios this call runs).
+    checkpoint : str or path-like, optional
+        A folder that keeps the finished rows as the sweep runs (:mod:`nsforce.sweeps.checkpoint`:
+        ``sweep.toml`` and ``checkpoint.jsonl``, appended after each chunk), so that an
+        interrupted or killed sweep can be resumed. Without ``resume`` it starts afresh.
+    resume : bool
+        Run only the scenarios that ``checkpoint`` does not hold yet (``ValueError`` when it holds
+        another sweep or none); the table is the same as an uninterrupted run's, bit for bit.
 
     Returns
     -------
@@ -341,28 +408,57 @@ def run_sweep(
         raise ValueError("threads is an option of backend='threads' (Dask workers use one each)")
     if dask_workers is not None and scheduler is not None:
         raise ValueError("give dask_workers (embedded LocalCluster) or scheduler, not both")
+    if resume and checkpoint is None:
+        raise ValueError("resume needs the checkpoint folder to resume from")
+    count = thread_count(threads)
+    size = None if chunk_size is None else _chunk_size(chunk_size, 1)
+    if dask_workers is not None:
+        thread_count(dask_workers, "dask_workers")
     points = sweep.points()
     total = len(points)
     status: list[str] = [""] * total
     message: list[str] = [""] * total
     t_end = np.full(total, np.nan)
     metrics = np.full((total, len(METRIC_NAMES)), np.nan)
-    report = _Progress(progress, total)
+    store = None if checkpoint is None else Checkpoint(checkpoint, sweep, resume)
+    done: set[int] = set()
+    for index, row in ({} if store is None else store.rows).items():
+        status[index], message[index], t_end[index] = row.status, row.message, row.t_end_s
+        metrics[index] = row.metrics
+        done.add(index)
+    todo = [index for index in range(total) if index not in done]
+    report = _Progress(progress, len(todo))
+    parts: Iterator[tuple[list[int], dict[str, Any]]] = iter(())
     try:
-        if backend == "threads":
-            count = thread_count(threads)
-            size = _chunk_size(chunk_size, max(4 * count, min(256, math.ceil(total / 25))))
-            parts = _run_threads(sweep, points, count, size, report)
-        else:
-            if dask_workers is not None:
-                thread_count(dask_workers, "dask_workers")
-            parts = _run_dask(sweep, points, dask_workers, scheduler, chunk_size, report)
+        if todo and backend == "threads":
+            parts = _run_threads(sweep, points, todo, count, size, report)
+        elif todo:
+            parts = _run_dask(sweep, points, todo, dask_workers, scheduler, chunk_size, report)
         for chunk, part in parts:
             for k, row in enumerate(chunk):
                 status[row] = part["status"][k]
                 message[row] = part["message"][k]
-            t_end[chunk.start : chunk.stop] = part["t_end_s"]
-            metrics[chunk.start : chunk.stop] = part["metrics"]
+            t_end[chunk] = part["t_end_s"]
+            metrics[chunk] = part["metrics"]
+            done.update(chunk)
+            if store is not None:
+                store.append(chunk, part)
+    except KeyboardInterrupt:
+        if hasattr(parts, "close"):
+            parts.close()
+        report.close()
+        rows = sorted(done)
+        if store is not None:  # the interrupt may have cut an append short
+            kept = {
+                "status": [status[i] for i in rows],
+                "message": [message[i] for i in rows],
+                "t_end_s": t_end[rows],
+                "metrics": metrics[rows],
+            }
+            store.rewrite(rows, kept)
+        frame = results_frame(sweep, status, message, t_end, metrics).loc[rows]
+        where = None if store is None else store.directory
+        raise SweepInterrupted(frame, len(done), total, where) from None
     finally:
         report.close()
     frame = results_frame(sweep, status, message, t_end, metrics)
