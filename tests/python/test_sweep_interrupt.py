@@ -71,17 +71,57 @@ def csv_text(frame: pd.DataFrame, folder: Path) -> str:
     return sweeps.save_results(frame, folder)[0].read_text(encoding="utf-8")
 
 
-def start_sweep(file: Path, out: Path) -> subprocess.Popen[str]:
-    command = ["sweep", str(file), "--out", str(out), "--no-plots", "--threads", "2"]
+def start_sweep(file: Path, out: Path, *where: str) -> subprocess.Popen[str]:
+    """``nsforce sweep`` in a process group of its own (Ctrl-C in a terminal: the whole group)."""
+    command = ["sweep", str(file), "--out", str(out), "--no-plots", *(where or ("--threads", "2"))]
     return subprocess.Popen(
         [sys.executable, "-m", "nsforce", *command],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        start_new_session=True,
         # A shell that started pytest in the background may have it ignore SIGINT; the child
         # would inherit that. Ctrl-C in a terminal reaches the command with the default action.
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
+
+
+def ctrl_c(process: subprocess.Popen[str]) -> tuple[str, str]:
+    os.killpg(process.pid, signal.SIGINT)  # the command and any worker process it started
+    return process.communicate(timeout=120)
+
+
+def check_interrupted(stderr: str, sweep_file: Path, out: Path) -> int:
+    """Check the one line of an interrupted sweep (and nothing else); return its count."""
+    assert "Traceback" not in stderr
+    lines = stderr.splitlines()
+    assert lines[0].startswith(f"nsforce sweep {sweep_file}: {SCENARIOS} scenarios")
+    interrupted = [line for line in lines if line.startswith("nsforce: interrupted")]
+    assert len(interrupted) == 1, stderr
+    assert len(lines) == 2, stderr  # the start line and that one
+    match = re.fullmatch(
+        rf"nsforce: interrupted: (\d+) of {SCENARIOS} scenarios done; results so far in "
+        rf"(.+) \(resume with: nsforce sweep (.+) --resume (.+)\)",
+        interrupted[0],
+    )
+    assert match, interrupted[0]
+    done = int(match.group(1))
+    assert 0 < done < SCENARIOS
+    assert Path(match.group(2)) == out / "results.csv"
+    assert (Path(match.group(3)), Path(match.group(4))) == (sweep_file, out)
+    return done
+
+
+def check_partial(out: Path, done: int, uninterrupted: pd.DataFrame, scratch: Path) -> list[int]:
+    """The checkpoint and results.csv hold the same ``done`` rows, those of a full run."""
+    rows = checkpoint_rows(out)
+    assert len(rows) == len(set(rows)) == done
+    partial = pd.read_csv(out / "results.csv", index_col="scenario")
+    assert list(partial.columns) == list(uninterrupted.columns)
+    assert sorted(partial.index) == sorted(rows)
+    expected = uninterrupted.loc[sorted(rows)]
+    assert csv_text(partial.sort_index(), scratch / "a") == csv_text(expected, scratch / "b")
+    return rows
 
 
 def wait_for_rows(process: subprocess.Popen[str], out: Path, timeout: float = 120.0) -> None:
@@ -99,34 +139,11 @@ def test_ctrl_c_keeps_the_finished_rows_and_resume_runs_the_rest(
     out = tmp_path / "out"
     process = start_sweep(sweep_file, out)
     wait_for_rows(process, out)
-    process.send_signal(signal.SIGINT)
-    stdout, stderr = process.communicate(timeout=120)
+    stdout, stderr = ctrl_c(process)
     assert process.returncode == cli.EXIT_INTERRUPTED == 130
-    assert "Traceback" not in stderr
-    lines = stderr.splitlines()
-    assert lines[0].startswith(f"nsforce sweep {sweep_file}: {SCENARIOS} scenarios")
-    interrupted = [line for line in lines if line.startswith("nsforce: interrupted")]
-    assert len(interrupted) == 1, stderr
-    assert len(lines) == 2, stderr  # the start line and that one
-    match = re.fullmatch(
-        rf"nsforce: interrupted: (\d+) of {SCENARIOS} scenarios done; results so far in "
-        rf"(.+) \(resume with: nsforce sweep (.+) --resume (.+)\)",
-        interrupted[0],
-    )
-    assert match, interrupted[0]
-    done = int(match.group(1))
-    assert 0 < done < SCENARIOS
-    assert Path(match.group(2)) == out / "results.csv"
-    assert (Path(match.group(3)), Path(match.group(4))) == (sweep_file, out)
+    done = check_interrupted(stderr, sweep_file, out)
     assert stdout == ""
-
-    rows = checkpoint_rows(out)
-    assert len(rows) == len(set(rows)) == done
-    partial = pd.read_csv(out / "results.csv", index_col="scenario")
-    assert list(partial.columns) == list(uninterrupted.columns)
-    assert sorted(partial.index) == sorted(rows)
-    expected = uninterrupted.loc[sorted(rows)]
-    assert csv_text(partial.sort_index(), tmp_path / "a") == csv_text(expected, tmp_path / "b")
+    rows = check_partial(out, done, uninterrupted, tmp_path)
 
     assert cli.main(["sweep", str(sweep_file), "--resume", str(out), "--no-plots"]) == 0
     report = capsys.readouterr()
@@ -138,6 +155,18 @@ def test_ctrl_c_keeps_the_finished_rows_and_resume_runs_the_rest(
     assert sorted(after) == list(range(SCENARIOS))  # and every missing one ran once
     resumed = (out / "results.csv").read_text(encoding="utf-8")
     assert resumed == csv_text(uninterrupted, tmp_path / "c")  # bit for bit (floats as repr)
+
+
+def test_ctrl_c_on_a_dask_cluster(sweep_file, uninterrupted, tmp_path):
+    """Its worker processes get the Ctrl-C too: still one line, no traceback, no Dask logs."""
+    pytest.importorskip("distributed")
+    out = tmp_path / "out"
+    process = start_sweep(sweep_file, out, "--dask-workers", "2", "--chunk-size", "10")
+    wait_for_rows(process, out)
+    _, stderr = ctrl_c(process)
+    assert process.returncode == 130
+    done = check_interrupted(stderr, sweep_file, out)
+    check_partial(out, done, uninterrupted, tmp_path)
 
 
 def test_a_hard_kill_loses_at_most_the_chunk_in_flight(sweep_file, uninterrupted, tmp_path):

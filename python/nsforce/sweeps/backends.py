@@ -13,7 +13,9 @@ import concurrent.futures
 import contextlib
 import math
 import os
+import signal
 import sys
+import threading
 import time
 import uuid
 import warnings
@@ -253,6 +255,52 @@ def _is_worker_loss(error: BaseException) -> bool:
     )
 
 
+@contextlib.contextmanager
+def _workers_ignore_ctrl_c() -> Iterator[None]:
+    """Worker processes started within ignore SIGINT (they inherit the disposition).
+
+    Ctrl-C in a terminal reaches the whole process group: the embedded cluster's workers would
+    each print a traceback. They are closed by this process instead. A Ctrl-C while they start
+    is ignored too. Nothing changes outside the main thread.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _distributed_loggers() -> list[Any]:
+    import logging
+
+    names = ["distributed"] + [
+        name for name in logging.root.manager.loggerDict if name.startswith("distributed.")
+    ]
+    return [logging.getLogger(name) for name in names]
+
+
+def _mute_distributed_logs() -> None:
+    """dask.distributed's loggers at CRITICAL (run on the workers of a cluster being closed)."""
+    for logger in _distributed_loggers():
+        logger.setLevel("CRITICAL")
+
+
+@contextlib.contextmanager
+def _quiet_distributed_logs() -> Iterator[None]:
+    """dask.distributed's loggers at CRITICAL within (their levels are put back after)."""
+    loggers = _distributed_loggers()
+    levels = [logger.level for logger in loggers]
+    _mute_distributed_logs()
+    try:
+        yield
+    finally:
+        for logger, level in zip(loggers, levels, strict=True):
+            logger.setLevel(level)
+
+
 def _run_dask(
     sweep: Sweep,
     points: list[Any],
@@ -274,15 +322,16 @@ def _run_dask(
     with contextlib.ExitStack() as stack:
         if scheduler is None:
             workers = thread_count(dask_workers, "dask_workers")
-            cluster = stack.enter_context(
-                LocalCluster(
-                    n_workers=workers,
-                    threads_per_worker=1,
-                    processes=True,
-                    host="127.0.0.1",
-                    dashboard_address=None,
+            with _workers_ignore_ctrl_c():
+                cluster = stack.enter_context(
+                    LocalCluster(
+                        n_workers=workers,
+                        threads_per_worker=1,
+                        processes=True,
+                        host="127.0.0.1",
+                        dashboard_address=None,
+                    )
                 )
-            )
             client = stack.enter_context(Client(cluster))
         elif isinstance(scheduler, Client):
             client = scheduler
@@ -317,9 +366,17 @@ def _run_dask(
                     future.release()
                 yield chunk, part
                 report.update(len(chunk))
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, GeneratorExit):  # Ctrl-C here, or where the rows are kept
+            if scheduler is not None:
+                with contextlib.suppress(Exception):
+                    client.cancel([future for _, future in futures.values()])
+                raise
+            # The embedded cluster is closed with its tasks running: quietly (its scheduler runs
+            # here, its workers are told first; they log the tasks they lose as warnings).
             with contextlib.suppress(Exception):
-                client.cancel([future for _, future in futures.values()])
+                client.run(_mute_distributed_logs)
+            with _quiet_distributed_logs():
+                stack.close()
             raise
 
 
