@@ -405,6 +405,7 @@ def test_dask_killed_worker_gives_one_row_per_scenario(kn_sweep, kn_serial, allo
             processes=True,
             host="127.0.0.1",
             dashboard_address=None,
+            scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"},
         ) as cluster,
         distributed.Client(cluster) as client,
     ):

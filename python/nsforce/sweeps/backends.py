@@ -330,6 +330,9 @@ def _run_dask(
                         processes=True,
                         host="127.0.0.1",
                         dashboard_address=None,
+                        # Its HTTP server (metrics, no dashboard) on a free port: on 8787, the
+                        # default, it warns whenever another cluster on the machine has it.
+                        scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"},
                     )
                 )
             client = stack.enter_context(Client(cluster))
