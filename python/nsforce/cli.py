@@ -389,7 +389,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="run on the Dask cluster at ADDRESS (e.g. tcp://10.0.0.5:8786)",
     )
     sweep.add_argument(
-        "--chunk-size", type=_positive_int, metavar="N", help="scenarios per chunk (Dask task)"
+        "--chunk-size",
+        type=_positive_int,
+        metavar="N",
+        help="scenarios per chunk (Dask task); threads default: about 0.5 s of runs per chunk, "
+        "as Ctrl-C waits for the chunk in flight",
     )
     sweep.add_argument("--no-plots", action="store_true", help="write the table only")
     sweep.set_defaults(handler=_sweep)

@@ -16,6 +16,7 @@ from pathlib import Path
 import nsforce as nf
 import pytest
 from nsforce import cli, sweeps
+from nsforce.sweeps.backends import _ChunkSizes
 from nsforce.sweeps.checkpoint import CHECKPOINT_FILE, Checkpoint
 
 pd = pytest.importorskip("pandas")
@@ -251,6 +252,20 @@ def test_an_interrupt_within_an_append_leaves_the_rows_it_reports(
     monkeypatch.setattr(Checkpoint, "append", original)
     frame = nf.run_sweep(sweep, threads=2, checkpoint=tmp_path, resume=True)
     pd.testing.assert_frame_equal(frame, uninterrupted, check_exact=True)
+
+
+def test_threads_chunks_are_sized_to_answer_ctrl_c_quickly():
+    sizes = _ChunkSizes(None, threads=2)
+    assert sizes.next() == 4  # before any timing: two scenarios per thread
+    sizes.record(runs=10, seconds=0.2)  # 20 ms per run: 25 runs make half a second
+    assert sizes.next() == 25
+    sizes.record(runs=4, seconds=8.0)  # slow runs: one per thread, never fewer
+    assert sizes.next() == 2
+    sizes.record(runs=256, seconds=0.01)  # very quick runs: at most 256 per chunk
+    assert sizes.next() == 256
+    fixed = _ChunkSizes(7, threads=2)
+    fixed.record(runs=7, seconds=100.0)
+    assert fixed.next() == 7  # --chunk-size is kept as given
 
 
 def test_resume_refuses_another_sweep(sweep_file, tmp_path, capsys):

@@ -2,7 +2,9 @@
 
 Both back ends share the unit of work, :func:`run_chunk` (build each point's scenario, run the
 chunk on the C++ batch engine, :mod:`nsforce.batch`); :func:`run_sweep` gathers the chunks into
-one table (:mod:`nsforce.sweeps.results`). dask.distributed is an optional dependency of
+one table (:mod:`nsforce.sweeps.results`), keeps each chunk's rows in a checkpoint folder when
+asked (:mod:`nsforce.sweeps.checkpoint`) and turns Ctrl-C into :class:`SweepInterrupted` with the
+rows finished so far. dask.distributed is an optional dependency of
 ``backend="dask"`` (``pip install 'nsforce[sweep]'``), imported only there.
 """
 
