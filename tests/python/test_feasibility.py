@@ -122,3 +122,16 @@ def test_the_status_rule_in_order():
     assert run_status(True, off_path, True) == "diverged"
     at_bounds = {"tangential_error_max_mm": LEFT_PATH_MM, "wall_contact_lost_s": LEFT_WALL_S}
     assert run_status(False, at_bounds, True) == "ok"  # the bounds themselves are still ok
+
+
+def test_a_sweep_row_says_left_wall_with_its_metrics():
+    sweep = nf.Sweep(
+        nf.paper_scenario(),
+        [{"name": "controller.inverse", "values": ["dynamically_consistent", "moore_penrose"]}],
+        metrics=["wall_contact_lost_s", "tangential_error_max_mm"],
+    )
+    frame = nf.run_sweep(sweep, threads=2)
+    assert list(frame["status"]) == ["ok", "left_wall"]
+    assert frame.loc[1, "message"].startswith("left the wall: no contact for 0.767 s")
+    assert frame.loc[1, "wall_contact_lost_s"] > LEFT_WALL_S
+    assert np.isfinite(frame.loc[1, "tangential_error_max_mm"])

@@ -29,7 +29,7 @@ import numpy as np
 
 from nsforce.batch import BATCH_DIVERGED, BATCH_FAILED, by_dof, compile_jobs, thread_count
 from nsforce.scenarios import InitialPoseError, Scenario, StiffContactWarning
-from nsforce.simulation import METRIC_NAMES
+from nsforce.simulation import METRIC_NAMES, presses_wall, run_status
 from nsforce.sweeps._paths import apply_point
 from nsforce.sweeps.checkpoint import Checkpoint, SweepInterrupted
 from nsforce.sweeps.results import results_frame
@@ -49,6 +49,7 @@ class _Prepared:
     status: list[str]
     message: list[str]
     groups: list[tuple[list[int], Any]]
+    presses_wall: list[bool]  # per row: the status rule's question (simulation.run_status)
 
 
 def _build(data: Mapping[str, Any]) -> tuple[Scenario | None, str, str]:
@@ -85,7 +86,16 @@ def _prepare(
     for indices in by_dof(scenarios).values():
         rows = [built[i][0] for i in indices]
         groups.append((rows, compile_jobs([scenarios[i] for i in indices])))
-    return _Prepared(size, status, message, groups)
+    pressing = [False] * size
+    for row, scenario in built:
+        pressing[row] = presses_wall(scenario)
+    return _Prepared(size, status, message, groups, pressing)
+
+
+_STATUS_NOTES = {
+    "left_path": "left the path: path error max {tangential_error_max_mm:.4g} mm",
+    "left_wall": "left the wall: no contact for {wall_contact_lost_s:.4g} s",
+}
 
 
 def _execute(prepared: _Prepared, threads: int) -> dict[str, Any]:
@@ -103,9 +113,16 @@ def _execute(prepared: _Prepared, threads: int) -> dict[str, Any]:
                 continue
             metrics[row] = values[k]
             t_end[row] = ends[k]
-            if codes[k] == BATCH_DIVERGED:
-                status[row] = "diverged"
+            row_metrics = dict(zip(METRIC_NAMES, values[k], strict=True))
+            status[row] = run_status(
+                codes[k] == BATCH_DIVERGED, row_metrics, prepared.presses_wall[row]
+            )
+            note = _STATUS_NOTES.get(status[row], "")
+            if status[row] == "diverged":
                 note = f"diverged at t = {ends[k]:.6g} s"
+            elif note:
+                note = note.format(**row_metrics)
+            if note:
                 message[row] = f"{note}; {message[row]}" if message[row] else note
     return {"status": status, "message": message, "t_end_s": t_end, "metrics": metrics}
 

@@ -21,6 +21,8 @@ if TYPE_CHECKING:
 
 STATUSES: tuple[str, ...] = (
     "ok",
+    "left_wall",
+    "left_path",
     "diverged",
     "initial_pose_failed",
     "invalid_scenario",
@@ -29,7 +31,9 @@ STATUSES: tuple[str, ...] = (
 )
 """Values of the ``status`` column of :func:`nsforce.run_sweep`.
 
-``ok``: the run reached the end. ``diverged``: it stopped early (non-finite state or joint speed at
+``ok``: the run reached the end. ``left_wall``, ``left_path``: it reached the end off the wall
+or the path by more than the documented bounds (:func:`nsforce.simulation.run_status`); its
+metrics are complete. ``diverged``: it stopped early (non-finite state or joint speed at
 ``max_joint_speed``); its metrics cover the samples before that. ``initial_pose_failed``: the
 scenario's initial pose could not be found (:class:`~nsforce.InitialPoseError`); no run.
 ``invalid_scenario``: the point's scenario is invalid (for example a control period that is not a
