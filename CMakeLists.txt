@@ -37,7 +37,6 @@ cmake_dependent_option(NSFORCE_BUILD_TESTS "Build the C++ check suite under test
                        "NSFORCE_IS_TOP_LEVEL" OFF)
 cmake_dependent_option(NSFORCE_BUILD_BENCHMARKS "Build the C++ benchmarks under bench/" OFF
                        "NSFORCE_IS_TOP_LEVEL" OFF)
-option(NSFORCE_UNITY_BUILD "Compile the extension's sources in two unity groups (faster install)" ON)
 option(NSFORCE_NATIVE "Compile our targets with -march=native (not portable; off for wheels)" OFF)
 # Install rules and the CMake package (find_package(nsforce)): on for a top-level build outside
 # pip, off in a subproject unless the parent sets it (to install nsforce along with itself).
@@ -99,20 +98,6 @@ if(NSFORCE_BUILD_PYTHON)
   file(GLOB NSFORCE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
   # NO_EXTRAS: no LTO (it doubles the build time of these template-heavy sources for no gain).
   pybind11_add_module(_core NO_EXTRAS ${NSFORCE_BINDING_SOURCES})
-  # The build time of `pip install .` is the compilation of these sources, each instantiating the
-  # core for 3..7 joints. Two unity groups, one a core: the controller's step, the plant and the
-  # closed loop are instantiated and optimised once in the first, not once in each of its sources
-  # (docs/developing.md#build-time). A new source joins the second group unless listed here.
-  set(NSFORCE_LOOP_SOURCES controller.cpp simulation.cpp batch.cpp)
-  foreach(source IN LISTS NSFORCE_BINDING_SOURCES)
-    get_filename_component(name ${source} NAME)
-    if(name IN_LIST NSFORCE_LOOP_SOURCES)
-      set_source_files_properties(${source} PROPERTIES UNITY_GROUP loop)
-    else()
-      set_source_files_properties(${source} PROPERTIES UNITY_GROUP model)
-    endif()
-  endforeach()
-  set_target_properties(_core PROPERTIES UNITY_BUILD ${NSFORCE_UNITY_BUILD} UNITY_BUILD_MODE GROUP)
   target_link_libraries(_core PRIVATE nsforce::nsforce)
   target_compile_definitions(_core PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
   nsforce_strict_warnings(_core)
