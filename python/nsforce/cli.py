@@ -185,7 +185,8 @@ def _sweep(args: argparse.Namespace) -> int:
     except (TypeError, ValueError) as error:
         raise CliError(str(error)) from error
     options: dict[str, Any] = {"backend": "threads", "threads": args.threads}
-    where = f"{args.threads or sweeps.default_threads()} threads"
+    threads = args.threads or sweeps.default_threads()
+    where = f"{threads} thread{'s' if threads != 1 else ''}"
     if args.dask_workers is not None or args.scheduler is not None:
         options = {
             "backend": "dask",
@@ -211,6 +212,14 @@ def _sweep(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
     else:
+        left = sweeps.checkpoint.unfinished(out)
+        if left is not None:
+            done, total = left
+            again = f"{PROG} sweep {shlex.quote(args.file)} --resume {shlex.quote(str(out))}"
+            raise CliError(
+                f"{out} holds an unfinished sweep ({done} of {total} scenarios done): resume it "
+                f"with `{again}`, or write to another --out (or delete {out})"
+            )
         print(f"nsforce sweep {args.file}: {len(sweep)} scenarios on {where}", file=sys.stderr)
     start = time.perf_counter()
     try:

@@ -156,6 +156,7 @@ def test_ctrl_c_keeps_the_finished_rows_and_resume_runs_the_rest(
     assert sorted(after) == list(range(SCENARIOS))  # and every missing one ran once
     resumed = (out / "results.csv").read_text(encoding="utf-8")
     assert resumed == csv_text(uninterrupted, tmp_path / "c")  # bit for bit (floats as repr)
+    assert sweeps.checkpoint.unfinished(out) is None  # finished: a new --out run may overwrite
 
 
 def test_ctrl_c_on_a_dask_cluster(sweep_file, uninterrupted, tmp_path):
@@ -284,3 +285,17 @@ def test_resume_refuses_another_sweep(sweep_file, tmp_path, capsys):
         nf.run_sweep(sweep, resume=True)
     assert cli.main(["sweep", str(sweep_file), "--out", "a", "--resume", "b"]) == 2
     assert not os.path.exists("a")
+
+
+def test_out_over_an_unfinished_sweep_is_refused_and_points_to_resume(sweep_file, tmp_path, capsys):
+    sweep = nf.load_sweep(sweep_file)
+    out = tmp_path / "out"
+    Checkpoint(out, sweep, resume=False)  # sweep.toml and a checkpoint with no rows yet
+    assert sweeps.checkpoint.unfinished(out) == (0, len(sweep))
+    assert cli.main(["sweep", str(sweep_file), "--out", str(out), "--no-plots"]) == 2
+    error = capsys.readouterr().err
+    assert f"{out} holds an unfinished sweep (0 of {len(sweep)} scenarios done)" in error
+    assert f"--resume {out}" in error
+    assert not (out / "results.csv").exists()  # nothing was run or overwritten
+    # A folder without a checkpoint, or a finished one, is no obstacle.
+    assert sweeps.checkpoint.unfinished(tmp_path / "elsewhere") is None

@@ -341,6 +341,10 @@ def _run_dask(
     with contextlib.ExitStack() as stack:
         if scheduler is None:
             workers = thread_count(dask_workers, "dask_workers")
+            # The embedded cluster's scheduler runs in this process: its log lines (e.g. the keys
+            # it could not gather when Ctrl-C cancels a gather) are internals the user never
+            # asked for; what happens to a chunk is in its rows (status and message).
+            stack.enter_context(_quiet_distributed_logs())
             with _workers_ignore_ctrl_c():
                 cluster = stack.enter_context(
                     LocalCluster(

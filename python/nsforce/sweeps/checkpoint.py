@@ -139,6 +139,31 @@ def read_checkpoint(directory: str | os.PathLike[str], sweep: Sweep) -> dict[int
     return rows
 
 
+def unfinished(directory: str | os.PathLike[str]) -> tuple[int, int] | None:
+    """``(done, total)`` when ``directory`` holds an unfinished sweep's checkpoint, else ``None``.
+
+    Unfinished: a ``sweep.toml`` and a checkpoint whose header counts more scenarios than it has
+    rows (whatever the sweep; an unreadable checkpoint counts as unfinished with 0 rows).
+    """
+    folder = FilePath(directory)
+    path = folder / CHECKPOINT_FILE
+    if not (folder / SWEEP_FILE).is_file() or not path.is_file():
+        return None
+    lines, _ = _complete_lines(path)
+    try:
+        total = int(json.loads(lines[0])["scenarios"])
+    except (IndexError, json.JSONDecodeError, KeyError, TypeError, ValueError):
+        return (0, 0)
+    indices = set()
+    for line in lines[1:]:
+        try:
+            indices.add(int(json.loads(line)["scenario"]))
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError):
+            continue
+    done = len(indices)
+    return (done, total) if done < total else None
+
+
 class Checkpoint:
     """An open checkpoint folder: :meth:`append` writes each finished chunk's rows.
 
