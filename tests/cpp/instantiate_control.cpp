@@ -2,6 +2,9 @@
 // environment's contact model and the closed-loop types instantiated explicitly for the smallest
 // and the largest joint count the bindings compile (3 and 7), so that every member compiles under
 // the strict warnings, not only the members some test happens to call.
+#include <type_traits>
+#include <utility>
+
 #include "nsforce/controller.hpp"
 #include "nsforce/controller_options.hpp"
 #include "nsforce/environment.hpp"
@@ -32,3 +35,26 @@ template struct nsforce::SimulationLog<3>;
 template struct nsforce::SimulationLog<7>;
 template struct nsforce::InitialPose<3>;
 template struct nsforce::InitialPose<7>;
+
+namespace {
+
+// What these sizes promise besides compiling: the per-step calls are noexcept (docs/realtime.md),
+// and the controller and the plant copy (the batch runs each job on copies).
+template <int N>
+constexpr bool real_time_calls_are_noexcept() {
+  using Vector = nsforce::VectorN<N>;
+  return noexcept(std::declval<nsforce::Controller<N>&>().step(
+             std::declval<const Vector&>(), std::declval<const Vector&>(),
+             std::declval<const nsforce::TaskReference&>(),
+             std::declval<const nsforce::Vector2&>())) &&
+         noexcept(std::declval<nsforce::Plant<N>&>().step(
+             std::declval<Vector&>(), std::declval<Vector&>(), std::declval<const Vector&>()));
+}
+
+static_assert(real_time_calls_are_noexcept<3>() && real_time_calls_are_noexcept<7>());
+static_assert(std::is_copy_constructible_v<nsforce::Controller<3>> &&
+              std::is_copy_constructible_v<nsforce::Controller<7>>);
+static_assert(std::is_copy_constructible_v<nsforce::Plant<3>> &&
+              std::is_copy_constructible_v<nsforce::Plant<7>>);
+
+}  // namespace

@@ -52,7 +52,7 @@ NOT_SOURCES = {".git", "build", "dist", ".ci-venv", ".venv", "__pycache__", ".py
 PLACEHOLDER = re.compile(r"\bBENCH_|\bTODO\b|\bTBD\b|\bXXX\b|\bFIXME\b")
 # The references that must not exist (spelled so that this file does not match itself).
 FORBIDDEN_REFERENCES = {
-    "a design section or slip": re.compile(r"design (section|slip)", re.IGNORECASE),
+    "a numbered part of the design document": re.compile(r"design\s+(section|slip)", re.I),
     "the team's workbench outside the repository": re.compile(r"(\.\./|/work/)shared\b"),
 }
 
