@@ -39,7 +39,7 @@ from nsforce.scenarios.variants import (
     figure_runs,
     run_variants,
 )
-from nsforce.simulation import LEFT_PATH_MM, LEFT_WALL_S
+from nsforce.simulation import status_note
 
 if TYPE_CHECKING:
     from nsforce.scenarios import Scenario
@@ -126,16 +126,9 @@ def _run(args: argparse.Namespace) -> int:
         print(f"{PROG}: warning: the run diverged at t = {end:.4g} s", file=sys.stderr)
         return EXIT_DIVERGED
     if result.status != "ok":
-        print(f"{PROG}: warning: {_STATUS_NOTES[result.status]}", file=sys.stderr)
+        note = status_note(result.status, metrics)
+        print(f"{PROG}: warning: the run {note} (status {result.status})", file=sys.stderr)
     return EXIT_OK
-
-
-_STATUS_NOTES = {
-    "left_wall": f"the run finished off the wall (status left_wall: no contact for more than "
-    f"{LEFT_WALL_S:g} s)",
-    "left_path": f"the run finished off the path (status left_path: path error above "
-    f"{LEFT_PATH_MM:g} mm)",
-}
 
 
 def _compare(args: argparse.Namespace) -> int:

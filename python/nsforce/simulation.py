@@ -55,6 +55,19 @@ def run_status(diverged: bool, metrics: dict[str, Any], presses_wall: bool) -> s
     return "ok"
 
 
+_STATUS_NOTES = {
+    "left_path": "left the path: path error max {tangential_error_max_mm:.4g} mm "
+    "(more than {path:g} mm)",
+    "left_wall": "left the wall: no contact for {wall_contact_lost_s:.4g} s (more than {wall:g} s)",
+}
+
+
+def status_note(status: str, metrics: dict[str, Any]) -> str:
+    """What ``left_path`` and ``left_wall`` mean for a run, with its measured value ("" else)."""
+    note = _STATUS_NOTES.get(status)
+    return "" if note is None else note.format(**metrics, path=LEFT_PATH_MM, wall=LEFT_WALL_S)
+
+
 def presses_wall(scenario: Scenario) -> bool:
     """Whether ``scenario`` asks the TCP to press a wall (a wall and ``path.force[1] > 0``)."""
     return scenario.wall is not None and float(scenario.path.force[1]) > 0.0
@@ -237,4 +250,5 @@ __all__ = [
     "result_from_log",
     "run_status",
     "simulate",
+    "status_note",
 ]

@@ -29,7 +29,7 @@ import numpy as np
 
 from nsforce.batch import BATCH_DIVERGED, BATCH_FAILED, by_dof, compile_jobs, thread_count
 from nsforce.scenarios import InitialPoseError, Scenario, StiffContactWarning
-from nsforce.simulation import METRIC_NAMES, presses_wall, run_status
+from nsforce.simulation import METRIC_NAMES, presses_wall, run_status, status_note
 from nsforce.sweeps._paths import apply_point
 from nsforce.sweeps.checkpoint import Checkpoint, SweepInterrupted
 from nsforce.sweeps.results import results_frame
@@ -92,12 +92,6 @@ def _prepare(
     return _Prepared(size, status, message, groups, pressing)
 
 
-_STATUS_NOTES = {
-    "left_path": "left the path: path error max {tangential_error_max_mm:.4g} mm",
-    "left_wall": "left the wall: no contact for {wall_contact_lost_s:.4g} s",
-}
-
-
 def _execute(prepared: _Prepared, threads: int) -> dict[str, Any]:
     """Run a prepared chunk (metrics only) and return its columns."""
     metrics = np.full((prepared.size, len(METRIC_NAMES)), np.nan)
@@ -117,11 +111,9 @@ def _execute(prepared: _Prepared, threads: int) -> dict[str, Any]:
             status[row] = run_status(
                 codes[k] == BATCH_DIVERGED, row_metrics, prepared.presses_wall[row]
             )
-            note = _STATUS_NOTES.get(status[row], "")
+            note = status_note(status[row], row_metrics)
             if status[row] == "diverged":
                 note = f"diverged at t = {ends[k]:.6g} s"
-            elif note:
-                note = note.format(**row_metrics)
             if note:
                 message[row] = f"{note}; {message[row]}" if message[row] else note
     return {"status": status, "message": message, "t_end_s": t_end, "metrics": metrics}
