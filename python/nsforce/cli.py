@@ -20,12 +20,15 @@ sweep`` writes the rows finished so far, and ``--resume DIR`` runs the rest).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import dataclasses
 import json
 import math
 import shlex
+import signal
 import sys
+import threading
 import warnings
 from collections.abc import Iterator, Sequence
 from pathlib import Path as FilePath
@@ -53,6 +56,7 @@ EXIT_OK = 0
 EXIT_DIVERGED = 1
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a process stopped by Ctrl-C
+EXIT_TERMINATED = 143  # 128 + SIGTERM: stopped by `kill`, a job scheduler or a container stop
 
 
 class CliError(Exception):
@@ -479,9 +483,34 @@ def main(argv: Sequence[str] | None = None) -> int:
     :class:`~nsforce.scenarios.StiffContactWarning`) are printed as ``nsforce: warning:
     <message>`` on one line while the command runs; library users keep Python's format.
     """
-    with warnings.catch_warnings():
+    with warnings.catch_warnings(), _terminate_as_interrupt() as terminated:
         warnings.showwarning = _show_warning
-        return _main(argv)
+        code = _main(argv)
+        return EXIT_TERMINATED if terminated and code == EXIT_INTERRUPTED else code
+
+
+@contextlib.contextmanager
+def _terminate_as_interrupt() -> Iterator[list[int]]:
+    """SIGTERM stops the command as Ctrl-C does: the same one line, the finished rows kept.
+
+    Yields a list that holds the signal number once SIGTERM arrived (the command then exits with
+    :data:`EXIT_TERMINATED`). Signal handlers belong to the main thread: elsewhere (the command
+    run from a thread) nothing changes.
+    """
+    received: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield received
+        return
+
+    def interrupt(signum: int, _frame: object) -> None:
+        received.append(signum)
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        yield received
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _main(argv: Sequence[str] | None) -> int:

@@ -159,6 +159,24 @@ def test_ctrl_c_keeps_the_finished_rows_and_resume_runs_the_rest(
     assert sweeps.checkpoint.unfinished(out) is None  # finished: a new --out run may overwrite
 
 
+def test_sigterm_stops_as_ctrl_c_does(sweep_file, uninterrupted, tmp_path, capsys):
+    """`kill PID` (a job scheduler, a container stop): the same line and rows, exit code 143."""
+    out = tmp_path / "out"
+    process = start_sweep(sweep_file, out)
+    wait_for_rows(process, out)
+    process.send_signal(signal.SIGTERM)  # the command only, not its process group
+    stdout, stderr = process.communicate(timeout=120)
+    assert process.returncode == cli.EXIT_TERMINATED == 143
+    done = check_interrupted(stderr, sweep_file, out)
+    assert stdout == ""
+    check_partial(out, done, uninterrupted, tmp_path)
+    assert cli.main(["sweep", str(sweep_file), "--resume", str(out), "--no-plots"]) == 0
+    assert f"ran {SCENARIOS - done} scenarios in " in capsys.readouterr().out
+    assert sorted(checkpoint_rows(out)) == list(range(SCENARIOS))
+    resumed = (out / "results.csv").read_text(encoding="utf-8")
+    assert resumed == csv_text(uninterrupted, tmp_path / "c")
+
+
 def test_ctrl_c_on_a_dask_cluster(sweep_file, uninterrupted, tmp_path):
     """Its worker processes get the Ctrl-C too: still one line, no traceback, no Dask logs."""
     pytest.importorskip("distributed")
