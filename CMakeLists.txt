@@ -98,6 +98,15 @@ if(NSFORCE_BUILD_PYTHON)
   file(GLOB NSFORCE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
   # NO_EXTRAS: no LTO (it doubles the build time of these template-heavy sources for no gain).
   pybind11_add_module(_core NO_EXTRAS ${NSFORCE_BINDING_SOURCES})
+  # Build time (docs/developing.md#build-time): each joints_<N>.cpp compiles every heavy template
+  # of one joint count, and they build in parallel; the sources that do not depend on the joint
+  # count build as one unit, since each alone would parse pybind11 again (about 10 s a source).
+  set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  foreach(source IN LISTS NSFORCE_BINDING_SOURCES)
+    if(NOT source MATCHES "/joints_[0-9]+\\.cpp$")
+      set_source_files_properties(${source} PROPERTIES UNITY_GROUP joint_count_independent)
+    endif()
+  endforeach()
   target_link_libraries(_core PRIVATE nsforce::nsforce)
   target_compile_definitions(_core PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
   nsforce_strict_warnings(_core)

@@ -39,13 +39,18 @@ inline std::string suffixed(const char* name, int joints) {
 
 inline std::uint32_t to_int(Status status) { return static_cast<std::uint32_t>(status); }
 
-void bind_robot(py::module_& module);
-void bind_decomposition(py::module_& module);
+// The bindings that do not depend on the joint count, one source per area (module.cpp calls them
+// first: the per-N classes refer to these types).
 void bind_controller(py::module_& module);
 void bind_environment(py::module_& module);
 void bind_task_path(py::module_& module);
 void bind_simulation(py::module_& module);
 void bind_initial_pose(py::module_& module);
 void bind_batch(py::module_& module);
+
+/// Every per-N class and function for N joints (joint_count.hpp), instantiated by joints_<N>.cpp
+/// for N = kMinJoints..kMaxJoints.
+template <int N>
+void bind_joint_count(py::module_& module);
 
 }  // namespace nsforce::bindings

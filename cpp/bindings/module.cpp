@@ -25,12 +25,12 @@ PYBIND11_MODULE(_core, module) {
              "that are not real numeric arrays (str, None, objects, complex, booleans) and "
              "ValueError for a ragged or other shape or, with `finite`, a non-finite entry; each "
              "message names `name`.");
-  nb::bind_robot(module);
-  nb::bind_decomposition(module);
   nb::bind_controller(module);
   nb::bind_environment(module);
   nb::bind_task_path(module);
   nb::bind_simulation(module);
   nb::bind_initial_pose(module);
   nb::bind_batch(module);
+  nb::for_each_joint_count(
+      [&module](auto joints) { nb::bind_joint_count<decltype(joints)::value>(module); });
 }

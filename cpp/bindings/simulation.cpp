@@ -1,59 +1,10 @@
-// Bindings of the closed loop (simulation.hpp, simulation_log.hpp, metrics.hpp).
+// Bindings of the closed loop's settings and metrics (simulation.hpp, metrics.hpp), independent of
+// the joint count (per N, the log and the runs: simulation_n.hpp).
 #include <cstddef>
 
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
-
-namespace {
-
-template <int N>
-void bind_simulation_n(py::module_& module) {
-  using Log = SimulationLog<N>;
-  using Vector = VectorN<N>;
-  py::class_<Log>(module, suffixed("SimulationLog", N).c_str(), "Closed-loop log (compiled).")
-      .def_readonly("time", &Log::time)
-      .def_readonly("q", &Log::q)
-      .def_readonly("dq", &Log::dq)
-      .def_readonly("torque", &Log::torque)
-      .def_readonly("x", &Log::x)
-      .def_readonly("x_desired", &Log::x_desired)
-      .def_readonly("force", &Log::force)
-      .def_readonly("obstacle_force", &Log::obstacle_force)
-      .def_readonly("null_space_error", &Log::null_space_error)
-      .def_readonly("manipulability", &Log::manipulability)
-      .def_readonly("status", &Log::status)
-      .def_readonly("samples", &Log::samples)
-      .def_readonly("plant_steps", &Log::plant_steps)
-      .def_readonly("diverged", &Log::diverged);
-  module.def(
-      "simulate",
-      [](const Controller<N>& controller, const Plant<N>& plant, const TaskPath& path,
-         const Vector& q0, const Vector& dq0, const SimulationSettings& settings) {
-        Log log;
-        {
-          py::gil_scoped_release release;
-          // Copies, as the batch runs them: the caller's prototypes stay as they are.
-          Controller<N> running_controller = controller;
-          Plant<N> running_plant = plant;
-          simulate(running_controller, running_plant, path, q0, dq0, settings, log);
-        }
-        return log;
-      },
-      py::arg("controller"), py::arg("plant"), py::arg("path"), py::arg("q0"), py::arg("dq0"),
-      py::arg("settings"),
-      "Runs the closed loop on copies of the controller and the plant (GIL released); raises "
-      "ValueError for an invalid path ('path') or settings ('settings').");
-  module.def(
-      "compute_metrics",
-      [](const Log& log, const TaskPath& path, const SimulationSettings& settings) {
-        return compute_metrics(log, path, settings);
-      },
-      py::arg("log"), py::arg("path"), py::arg("settings"),
-      "The metrics of a log over t >= settings.metrics_start.");
-}
-
-}  // namespace
 
 void bind_simulation(py::module_& module) {
   py::class_<SimulationSettings>(module, "SimulationSettings",
@@ -96,8 +47,6 @@ void bind_simulation(py::module_& module) {
   module.def("plant_step_count", &plant_step_count, py::arg("duration"), py::arg("dt"));
   module.def("control_decimation", py::overload_cast<double, double>(&control_decimation),
              py::arg("control_period"), py::arg("dt"));
-  for_each_joint_count(
-      [&module](auto joints) { bind_simulation_n<decltype(joints)::value>(module); });
 }
 
 }  // namespace nsforce::bindings

@@ -1,10 +1,11 @@
-// Bindings of Decomposition<N> (decomposition.hpp).
+// Bindings of Decomposition<N> and decompose (decomposition.hpp).
+// Included by joint_count.hpp: compiled once per joint count, in joints_<N>.cpp.
+#pragma once
+
 #include "arguments.hpp"
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
-
-namespace {
 
 template <int N>
 void bind_decomposition_n(py::module_& module) {
@@ -43,13 +44,6 @@ void bind_decomposition_n(py::module_& module) {
       },
       py::arg("robot"), py::arg("q"), py::arg("dq"), py::arg("dynamically_consistent"),
       "Returns (decomposition, status bits).");
-}
-
-}  // namespace
-
-void bind_decomposition(py::module_& module) {
-  for_each_joint_count(
-      [&module](auto joints) { bind_decomposition_n<decltype(joints)::value>(module); });
 }
 
 }  // namespace nsforce::bindings

@@ -1,12 +1,13 @@
 // Bindings of PlanarRobot<N> (planar_robot.hpp).
+// Included by joint_count.hpp: compiled once per joint count, in joints_<N>.cpp.
+#pragma once
+
 #include <cmath>
 
 #include "arguments.hpp"
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
-
-namespace {
 
 // Robot quantities exist only at finite states: non-finite q, dq or tau raise ValueError.
 template <int N>
@@ -103,12 +104,6 @@ void bind_robot_n(py::module_& module) {
           "potential_energy",
           [](const Robot& robot, py::handle q) { return robot.potential_energy(angles<N>(q)); },
           py::arg("q"));
-}
-
-}  // namespace
-
-void bind_robot(py::module_& module) {
-  for_each_joint_count([&module](auto joints) { bind_robot_n<decltype(joints)::value>(module); });
 }
 
 }  // namespace nsforce::bindings
