@@ -121,7 +121,7 @@ void bind_batch_n(py::module_& module) {
       .def(
           "add",
           [](Jobs& self, const Controller<N>& controller, const Plant<N>& plant,
-             const TaskPath& path, const Vector& q0, const Vector& dq0,
+             const Trajectory& path, const Vector& q0, const Vector& dq0,
              const SimulationSettings& settings) {
             checked_decimation(path, settings, plant.dt());  // the errors now, not in the run
             self.jobs.push_back(BatchJob<N>{controller, plant, path, q0, dq0, settings});

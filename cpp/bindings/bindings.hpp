@@ -44,6 +44,7 @@ void bind_decomposition(py::module_& module);
 void bind_controller(py::module_& module);
 void bind_environment(py::module_& module);
 void bind_task_path(py::module_& module);
+void bind_trajectory(py::module_& module);
 void bind_simulation(py::module_& module);
 void bind_initial_pose(py::module_& module);
 void bind_batch(py::module_& module);

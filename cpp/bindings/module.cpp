@@ -30,6 +30,7 @@ PYBIND11_MODULE(_core, module) {
   nb::bind_controller(module);
   nb::bind_environment(module);
   nb::bind_task_path(module);
+  nb::bind_trajectory(module);
   nb::bind_simulation(module);
   nb::bind_initial_pose(module);
   nb::bind_batch(module);

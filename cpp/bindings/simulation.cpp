@@ -28,7 +28,7 @@ void bind_simulation_n(py::module_& module) {
       .def_readonly("diverged", &Log::diverged);
   module.def(
       "simulate",
-      [](const Controller<N>& controller, const Plant<N>& plant, const TaskPath& path,
+      [](const Controller<N>& controller, const Plant<N>& plant, const Trajectory& path,
          const Vector& q0, const Vector& dq0, const SimulationSettings& settings) {
         Log log;
         {
@@ -46,7 +46,7 @@ void bind_simulation_n(py::module_& module) {
       "ValueError for an invalid path ('path') or settings ('settings').");
   module.def(
       "compute_metrics",
-      [](const Log& log, const TaskPath& path, const SimulationSettings& settings) {
+      [](const Log& log, const Trajectory& path, const SimulationSettings& settings) {
         return compute_metrics(log, path, settings);
       },
       py::arg("log"), py::arg("path"), py::arg("settings"),

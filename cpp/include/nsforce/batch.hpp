@@ -17,6 +17,7 @@
 #include "nsforce/simulation.hpp"
 #include "nsforce/simulation_log.hpp"
 #include "nsforce/task_path.hpp"
+#include "nsforce/trajectory.hpp"
 #include "nsforce/types.hpp"
 
 namespace nsforce {
@@ -28,7 +29,7 @@ template <int N>
 struct BatchJob {
   Controller<N> controller;             ///< copied as is for each run (not reset): give a fresh one
   Plant<N> plant;                       ///< the plant with its environment
-  TaskPath path;                        ///< the reference path
+  Trajectory path;                      ///< the reference (a TaskPath, Waypoints<2>, samples)
   VectorN<N> q0 = VectorN<N>::Zero();   ///< initial joint angles (rad)
   VectorN<N> dq0 = VectorN<N>::Zero();  ///< initial joint velocities (rad/s)
   SimulationSettings settings;  ///< duration, control period, divergence speed, metrics window

@@ -10,7 +10,7 @@
 
 #include "nsforce/simulation.hpp"
 #include "nsforce/simulation_log.hpp"
-#include "nsforce/task_path.hpp"
+#include "nsforce/trajectory.hpp"
 
 namespace nsforce {
 
@@ -53,10 +53,11 @@ inline std::array<double, metric_names.size()> metric_values(const Metrics& m) n
           m.min_manipulability,      m.stable ? 1.0 : 0.0};
 }
 
-/// The metrics of `log`, a run along `path`: errors against the path's desired force, times as
-/// sample counts times `settings.control_period`, over t >= `settings.metrics_start`.
+/// The metrics of `log`, a run along `path`: the tangential error along x (the wall's direction),
+/// the force error against the path's desired normal force at each logged time, times as sample
+/// counts times `settings.control_period`, over t >= `settings.metrics_start`.
 template <int N>
-Metrics compute_metrics(const SimulationLog<N>& log, const TaskPath& path,
+Metrics compute_metrics(const SimulationLog<N>& log, const Trajectory& path,
                         const SimulationSettings& settings) {
   const double control_period = settings.control_period;
   const double start = settings.metrics_start;
@@ -75,7 +76,7 @@ Metrics compute_metrics(const SimulationLog<N>& log, const TaskPath& path,
     if (log.time(r) < start - 1e-12) continue;
     ++used;
     const double tangential = (log.x_desired(r, 0) - log.x(r, 0)) * 1e3;
-    const double force_error = path.force(1) - log.force(r, 1);
+    const double force_error = path.reference(log.time(r)).force(1) - log.force(r, 1);
     const double bar = log.obstacle_force.row(r).norm();
     tangential_sq += tangential * tangential;
     force_sq += force_error * force_error;

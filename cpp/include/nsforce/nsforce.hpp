@@ -17,5 +17,6 @@
 #include "nsforce/simulation_log.hpp"
 #include "nsforce/task_path.hpp"
 #include "nsforce/task_reference.hpp"
+#include "nsforce/trajectory.hpp"
 #include "nsforce/types.hpp"
 #include "nsforce/validation.hpp"

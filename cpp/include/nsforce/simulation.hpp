@@ -13,6 +13,7 @@
 #include "nsforce/plant.hpp"
 #include "nsforce/simulation_log.hpp"
 #include "nsforce/task_path.hpp"
+#include "nsforce/trajectory.hpp"
 #include "nsforce/types.hpp"
 #include "nsforce/validation.hpp"
 
@@ -71,7 +72,8 @@ inline int control_decimation(double control_period, double dt) {
 /// Validates what a run is given besides its controller and plant (`path` as "path", `settings`
 /// as "settings") and returns its decimation, control_decimation(settings.control_period, dt).
 /// simulate() calls it; so can a caller that wants the errors before it runs (the batch).
-inline int checked_decimation(const TaskPath& path, const SimulationSettings& settings, double dt) {
+inline int checked_decimation(const Trajectory& path, const SimulationSettings& settings,
+                              double dt) {
   path.validate("path");
   settings.validate("settings");
   return detail::control_decimation(settings.control_period, dt, "settings.control_period");
@@ -83,7 +85,7 @@ inline int checked_decimation(const TaskPath& path, const SimulationSettings& se
 /// reaches `settings.max_joint_speed`. Throws std::invalid_argument for an invalid path or
 /// settings (checked_decimation()); runs on `controller` and `plant` as they are (not reset).
 template <int N>
-void simulate(Controller<N>& controller, Plant<N>& plant, const TaskPath& path,
+void simulate(Controller<N>& controller, Plant<N>& plant, const Trajectory& path,
               const VectorN<N>& q0, const VectorN<N>& dq0, const SimulationSettings& settings,
               SimulationLog<N>& log) {
   const std::size_t steps = plant_step_count(settings.duration, plant.dt());

@@ -11,8 +11,54 @@
 
 namespace nsforce {
 
+/// Distance s (m), speed v (m/s) and acceleration a (m/s^2) along a rest-to-rest move.
+struct RestToRest {
+  double s = 0.0;
+  double v = 0.0;
+  double a = 0.0;
+};
+
+/// Duration (s) of a rest-to-rest move of `distance` (m) at `speed` (m/s) with ramps of
+/// `ramp_time` (s): distance / speed + ramp_time, zero for a move of no distance.
+inline double rest_to_rest_time(double distance, double speed, double ramp_time) noexcept {
+  return distance > 0.0 ? distance / speed + ramp_time : 0.0;
+}
+
+/// The time law of every path made of rest-to-rest moves (TaskPath, Waypoints): at time `t` (s),
+/// a move of `distance` (m) that starts at rest at `start` (s), reaches `speed` (m/s) through the
+/// cosine ramp `v (1 - cos(pi tau / ramp_time)) / 2`, cruises, and ramps down symmetrically to rest
+/// after rest_to_rest_time() s. Before `start` it is at s = 0, after the end at s = distance, at
+/// rest. Requires `ramp_time <= distance / speed` (validated by the callers).
+inline RestToRest rest_to_rest(double t, double start, double distance, double speed,
+                               double ramp_time) noexcept {
+  RestToRest out;
+  const double total = rest_to_rest_time(distance, speed, ramp_time);
+  const double tau = std::clamp(t - start, 0.0, total);
+  if (total > 0.0 && t > start && t < start + total) {
+    const double r = ramp_time;
+    const double pi = 3.14159265358979323846;
+    if (r > 0.0 && tau < r) {
+      out.s = 0.5 * speed * (tau - r / pi * std::sin(pi * tau / r));
+      out.v = 0.5 * speed * (1.0 - std::cos(pi * tau / r));
+      out.a = 0.5 * speed * pi / r * std::sin(pi * tau / r);
+    } else if (r > 0.0 && tau > total - r) {
+      const double sigma = total - tau;
+      out.s = distance - 0.5 * speed * (sigma - r / pi * std::sin(pi * sigma / r));
+      out.v = 0.5 * speed * (1.0 - std::cos(pi * sigma / r));
+      out.a = -0.5 * speed * pi / r * std::sin(pi * sigma / r);
+    } else {
+      out.s = 0.5 * speed * r + speed * (tau - r);
+      out.v = speed;
+    }
+  } else if (t >= start + total) {
+    out.s = distance;
+  }
+  return out;
+}
+
 /// Rest-to-rest straight path along x at height y: wait, move from x_start to x_end at `speed` with
-/// cosine velocity ramps `v (1 - cos(pi t / ramp_time)) / 2` at both ends, then hold. The desired
+/// cosine velocity ramps `v (1 - cos(pi t / ramp_time)) / 2` at both ends (rest_to_rest()), then
+/// hold. The desired
 /// force is constant (the paper's experiment: docs/method.md#defaults).
 struct TaskPath {
   double x_start = -0.35;              ///< m
@@ -50,9 +96,7 @@ struct TaskPath {
 
   double distance() const noexcept { return std::abs(x_end - x_start); }
   /// Travel time distance / speed + ramp_time (s); zero for a path that does not move.
-  double travel_time() const noexcept {
-    return distance() > 0.0 ? distance() / speed + ramp_time : 0.0;
-  }
+  double travel_time() const noexcept { return rest_to_rest_time(distance(), speed, ramp_time); }
   double duration() const noexcept { return wait + travel_time() + hold; }
   Vector2 start() const noexcept { return Vector2(x_start, y); }
 
@@ -60,34 +104,11 @@ struct TaskPath {
   TaskReference reference(double t) const noexcept {
     TaskReference ref;
     ref.force = force;
-    const double total = travel_time();
     const double direction = x_end >= x_start ? 1.0 : -1.0;
-    const double tau = std::clamp(t - wait, 0.0, total);
-    double s = 0.0;
-    double v = 0.0;
-    double a = 0.0;
-    if (total > 0.0 && t > wait && t < wait + total) {
-      const double r = ramp_time;
-      const double pi = 3.14159265358979323846;
-      if (r > 0.0 && tau < r) {
-        s = 0.5 * speed * (tau - r / pi * std::sin(pi * tau / r));
-        v = 0.5 * speed * (1.0 - std::cos(pi * tau / r));
-        a = 0.5 * speed * pi / r * std::sin(pi * tau / r);
-      } else if (r > 0.0 && tau > total - r) {
-        const double sigma = total - tau;
-        s = distance() - 0.5 * speed * (sigma - r / pi * std::sin(pi * sigma / r));
-        v = 0.5 * speed * (1.0 - std::cos(pi * sigma / r));
-        a = -0.5 * speed * pi / r * std::sin(pi * sigma / r);
-      } else {
-        s = 0.5 * speed * r + speed * (tau - r);
-        v = speed;
-      }
-    } else if (t >= wait + total) {
-      s = distance();
-    }
-    ref.position = Vector2(x_start + direction * s, y);
-    ref.velocity = Vector2(direction * v, 0.0);
-    ref.acceleration = Vector2(direction * a, 0.0);
+    const RestToRest move = rest_to_rest(t, wait, distance(), speed, ramp_time);
+    ref.position = Vector2(x_start + direction * move.s, y);
+    ref.velocity = Vector2(direction * move.v, 0.0);
+    ref.acceleration = Vector2(direction * move.a, 0.0);
     return ref;
   }
 };
