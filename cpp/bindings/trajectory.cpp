@@ -99,7 +99,8 @@ void bind_trajectory(py::module_& module) {
              return path;
            }),
            py::arg("times"), py::arg("positions"), py::arg("velocities") = py::none(),
-           py::arg("accelerations") = py::none(), py::arg("forces") = py::none(), py::arg("force"))
+           py::arg("accelerations") = py::none(), py::arg("forces") = py::none(),
+           py::arg("force") = Samples().force())
       .def_property_readonly("times", &Samples::times, "(K,) times (s).")
       .def_property_readonly(
           "positions", [](const Samples& path) { return from_points(path.positions()); },

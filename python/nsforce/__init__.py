@@ -24,7 +24,7 @@ from nsforce.control import (
 )
 from nsforce.decomposition import Decomposition, decompose
 from nsforce.environment import Environment, Obstacle, Wall
-from nsforce.path import TaskPath
+from nsforce.path import SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Contacts, Plant
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios import (
@@ -51,6 +51,7 @@ __all__ = [
     "Obstacle",
     "PlanarRobot",
     "Plant",
+    "SampledTrajectory",
     "Scenario",
     "SecondaryTask",
     "SimulationResult",
@@ -62,6 +63,7 @@ __all__ = [
     "TaskPath",
     "TaskReference",
     "Wall",
+    "Waypoints",
     "__version__",
     "decompose",
     "load_result",

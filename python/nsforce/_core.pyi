@@ -11,7 +11,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BatchJobs3', 'BatchJobs4', 'BatchJobs5', 'BatchJobs6', 'BatchJobs7', 'BatchResults3', 'BatchResults4', 'BatchResults5', 'BatchResults6', 'BatchResults7', 'BatchStatus', 'ContactForces3', 'ContactForces4', 'ContactForces5', 'ContactForces6', 'ContactForces7', 'ControlCommand3', 'ControlCommand4', 'ControlCommand5', 'ControlCommand6', 'ControlCommand7', 'Controller3', 'Controller4', 'Controller5', 'Controller6', 'Controller7', 'ControllerGains', 'ControllerOptions3', 'ControllerOptions4', 'ControllerOptions5', 'ControllerOptions6', 'ControllerOptions7', 'DEFAULT_PLANT_STEP', 'Decomposition3', 'Decomposition4', 'Decomposition5', 'Decomposition6', 'Decomposition7', 'Environment', 'InitialPose3', 'InitialPose4', 'InitialPose5', 'InitialPose6', 'InitialPose7', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'PlanarRobot3', 'PlanarRobot4', 'PlanarRobot5', 'PlanarRobot6', 'PlanarRobot7', 'Plant3', 'Plant4', 'Plant5', 'Plant6', 'Plant7', 'STATUS_FLAGS', 'SafeMode', 'SecondaryTask', 'SimulationLog3', 'SimulationLog4', 'SimulationLog5', 'SimulationLog6', 'SimulationLog7', 'SimulationSettings', 'TaskPath', 'TaskReference', 'Wall', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
+__all__: list[str] = ['BatchJobs3', 'BatchJobs4', 'BatchJobs5', 'BatchJobs6', 'BatchJobs7', 'BatchResults3', 'BatchResults4', 'BatchResults5', 'BatchResults6', 'BatchResults7', 'BatchStatus', 'ContactForces3', 'ContactForces4', 'ContactForces5', 'ContactForces6', 'ContactForces7', 'ControlCommand3', 'ControlCommand4', 'ControlCommand5', 'ControlCommand6', 'ControlCommand7', 'Controller3', 'Controller4', 'Controller5', 'Controller6', 'Controller7', 'ControllerGains', 'ControllerOptions3', 'ControllerOptions4', 'ControllerOptions5', 'ControllerOptions6', 'ControllerOptions7', 'DEFAULT_PLANT_STEP', 'Decomposition3', 'Decomposition4', 'Decomposition5', 'Decomposition6', 'Decomposition7', 'Environment', 'InitialPose3', 'InitialPose4', 'InitialPose5', 'InitialPose6', 'InitialPose7', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'PlanarRobot3', 'PlanarRobot4', 'PlanarRobot5', 'PlanarRobot6', 'PlanarRobot7', 'Plant3', 'Plant4', 'Plant5', 'Plant6', 'Plant7', 'STATUS_FLAGS', 'SafeMode', 'SampledTrajectory', 'SecondaryTask', 'SimulationLog3', 'SimulationLog4', 'SimulationLog5', 'SimulationLog6', 'SimulationLog7', 'SimulationSettings', 'TaskPath', 'TaskReference', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
 class PlanarRobot3:
     """
     Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.
@@ -1795,6 +1795,178 @@ class TaskPath:
     @y.setter
     def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class Waypoints:
+    """
+    Polyline through points, each segment rest-to-rest with the line's time law (compiled, planar). Default-construct, set the fields, validate(); the keyword constructor validates as 'path'.
+    """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"], speed: typing.SupportsFloat | typing.SupportsIndex, ramp_time: typing.SupportsFloat | typing.SupportsIndex, wait: typing.SupportsFloat | typing.SupportsIndex, hold: typing.SupportsFloat | typing.SupportsIndex, dwell: typing.SupportsFloat | typing.SupportsIndex, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    def duration(self) -> float:
+        """
+        wait + travel_time() + hold (s).
+        """
+    def reference(self, t: typing.SupportsFloat | typing.SupportsIndex) -> TaskReference:
+        """
+        The TaskReference at time t (s).
+        """
+    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        points[0] (m).
+        """
+    def travel_time(self) -> float:
+        """
+        The segments' rest-to-rest times plus the dwells at the interior points (s).
+        """
+    def validate(self, name: str = 'path') -> None:
+        """
+        Raises ValueError naming the field (`<name>.points[1]`) and the value.
+        """
+    @property
+    def dwell(self) -> float:
+        ...
+    @dwell.setter
+    def dwell(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @force.setter
+    def force(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def hold(self) -> float:
+        ...
+    @hold.setter
+    def hold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (K, 2) points (m).
+        """
+    @points.setter
+    def points(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"]) -> None:
+        ...
+    @property
+    def ramp_time(self) -> float:
+        ...
+    @ramp_time.setter
+    def ramp_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        ...
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wait(self) -> float:
+        ...
+    @wait.setter
+    def wait(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SampledTrajectory:
+    """
+    Reference sampled at times, interpolated (compiled, planar): quintic or cubic Hermite, or a C2 spline clamped at rest. The keyword constructor validates as 'path'.
+    """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"], velocities: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"] | None = None, accelerations: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"] | None = None, forces: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"] | None = None, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ...) -> None:
+        ...
+    def duration(self) -> float:
+        """
+        The last time (s).
+        """
+    def reference(self, t: typing.SupportsFloat | typing.SupportsIndex) -> TaskReference:
+        """
+        The TaskReference at time t (s).
+        """
+    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The first position (m).
+        """
+    def validate(self, name: str = 'path') -> None:
+        """
+        Raises ValueError naming the field (`<name>.times[3]`) and the value.
+        """
+    @property
+    def accelerations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"] | None:
+        """
+        (K, 2) accelerations (m/s^2) or None.
+        """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The constant desired force without forces (N).
+        """
+    @property
+    def forces(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"] | None:
+        """
+        (K, 2) desired forces (N) or None.
+        """
+    @property
+    def interpolation(self) -> str:
+        """
+        'quintic', 'cubic' or 'spline'.
+        """
+    @property
+    def positions(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (K, 2) positions (m).
+        """
+    @property
+    def times(self) -> list[float]:
+        """
+        (K,) times (s).
+        """
+    @property
+    def velocities(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"] | None:
+        """
+        (K, 2) velocities (m/s) or None.
+        """
+class Trajectory:
+    """
+    The reference a run tracks: a TaskPath, Waypoints or SampledTrajectory (compiled; each converts implicitly).
+    """
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, path: TaskPath) -> None:
+        ...
+    @typing.overload
+    def __init__(self, path: Waypoints) -> None:
+        ...
+    @typing.overload
+    def __init__(self, path: SampledTrajectory) -> None:
+        ...
+    def duration(self) -> float:
+        """
+        Duration (s).
+        """
+    def reference(self, t: typing.SupportsFloat | typing.SupportsIndex) -> TaskReference:
+        """
+        The TaskReference at time t (s).
+        """
+    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Where the reference starts (m).
+        """
+    def validate(self, name: str = 'path') -> None:
+        """
+        The held reference's validate(name).
+        """
+    @property
+    def kind(self) -> str:
+        """
+        'line', 'waypoints' or 'samples'.
+        """
 class SimulationSettings:
     """
     Closed-loop settings (compiled): default-construct, set the fields, validate().
@@ -2343,7 +2515,7 @@ class BatchJobs3:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller3, plant: Plant3, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: SimulationSettings) -> None:
+    def add(self, controller: Controller3, plant: Plant3, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: SimulationSettings) -> None:
         """
         Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
@@ -2402,7 +2574,7 @@ class BatchJobs4:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller4, plant: Plant4, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: SimulationSettings) -> None:
+    def add(self, controller: Controller4, plant: Plant4, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: SimulationSettings) -> None:
         """
         Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
@@ -2461,7 +2633,7 @@ class BatchJobs5:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller5, plant: Plant5, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: SimulationSettings) -> None:
+    def add(self, controller: Controller5, plant: Plant5, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: SimulationSettings) -> None:
         """
         Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
@@ -2520,7 +2692,7 @@ class BatchJobs6:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller6, plant: Plant6, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: SimulationSettings) -> None:
+    def add(self, controller: Controller6, plant: Plant6, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: SimulationSettings) -> None:
         """
         Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
@@ -2579,7 +2751,7 @@ class BatchJobs7:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller7, plant: Plant7, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: SimulationSettings) -> None:
+    def add(self, controller: Controller7, plant: Plant7, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: SimulationSettings) -> None:
         """
         Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
@@ -2594,27 +2766,27 @@ def as_array(name: str, value: typing.Any, shape: typing.Any, finite: bool = Tru
 def batch_thread_count(requested: typing.SupportsInt | typing.SupportsIndex, jobs: typing.SupportsInt | typing.SupportsIndex) -> int:
     ...
 @typing.overload
-def compute_metrics(log: SimulationLog3, path: TaskPath, settings: SimulationSettings) -> Metrics:
+def compute_metrics(log: SimulationLog3, path: Trajectory, settings: SimulationSettings) -> Metrics:
     """
     The metrics of a log over t >= settings.metrics_start.
     """
 @typing.overload
-def compute_metrics(log: SimulationLog4, path: TaskPath, settings: SimulationSettings) -> Metrics:
+def compute_metrics(log: SimulationLog4, path: Trajectory, settings: SimulationSettings) -> Metrics:
     """
     The metrics of a log over t >= settings.metrics_start.
     """
 @typing.overload
-def compute_metrics(log: SimulationLog5, path: TaskPath, settings: SimulationSettings) -> Metrics:
+def compute_metrics(log: SimulationLog5, path: Trajectory, settings: SimulationSettings) -> Metrics:
     """
     The metrics of a log over t >= settings.metrics_start.
     """
 @typing.overload
-def compute_metrics(log: SimulationLog6, path: TaskPath, settings: SimulationSettings) -> Metrics:
+def compute_metrics(log: SimulationLog6, path: Trajectory, settings: SimulationSettings) -> Metrics:
     """
     The metrics of a log over t >= settings.metrics_start.
     """
 @typing.overload
-def compute_metrics(log: SimulationLog7, path: TaskPath, settings: SimulationSettings) -> Metrics:
+def compute_metrics(log: SimulationLog7, path: Trajectory, settings: SimulationSettings) -> Metrics:
     """
     The metrics of a log over t >= settings.metrics_start.
     """
@@ -2732,27 +2904,27 @@ def manipulability_gradient(robot: PlanarRobot7, q: typing.Annotated[numpy.typin
 def plant_step_count(duration: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> int:
     ...
 @typing.overload
-def simulate(controller: Controller3, plant: Plant3, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: SimulationSettings) -> SimulationLog3:
+def simulate(controller: Controller3, plant: Plant3, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: SimulationSettings) -> SimulationLog3:
     """
     Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
     """
 @typing.overload
-def simulate(controller: Controller4, plant: Plant4, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: SimulationSettings) -> SimulationLog4:
+def simulate(controller: Controller4, plant: Plant4, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: SimulationSettings) -> SimulationLog4:
     """
     Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
     """
 @typing.overload
-def simulate(controller: Controller5, plant: Plant5, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: SimulationSettings) -> SimulationLog5:
+def simulate(controller: Controller5, plant: Plant5, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: SimulationSettings) -> SimulationLog5:
     """
     Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
     """
 @typing.overload
-def simulate(controller: Controller6, plant: Plant6, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: SimulationSettings) -> SimulationLog6:
+def simulate(controller: Controller6, plant: Plant6, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: SimulationSettings) -> SimulationLog6:
     """
     Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
     """
 @typing.overload
-def simulate(controller: Controller7, plant: Plant7, path: TaskPath, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: SimulationSettings) -> SimulationLog7:
+def simulate(controller: Controller7, plant: Plant7, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: SimulationSettings) -> SimulationLog7:
     """
     Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
     """

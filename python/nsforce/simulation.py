@@ -69,8 +69,8 @@ def status_note(status: str, metrics: dict[str, Any]) -> str:
 
 
 def presses_wall(scenario: Scenario) -> bool:
-    """Whether ``scenario`` asks the TCP to press a wall (a wall and ``path.force[1] > 0``)."""
-    return scenario.wall is not None and float(scenario.path.force[1]) > 0.0
+    """Whether ``scenario`` asks the TCP to press a wall (a wall and ``F_d,y > 0`` at t = 0)."""
+    return scenario.wall is not None and float(scenario.desired_force[1]) > 0.0
 
 
 _ARRAYS = (

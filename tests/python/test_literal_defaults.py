@@ -72,6 +72,8 @@ def cpp_defaults() -> dict[tuple[type, float], list[str]]:
         "InputLimits": _core.InputLimits(),
         "ControllerOptions4": _core.ControllerOptions4(),
         "TaskPath": _core.TaskPath(),
+        "Waypoints": _core.Waypoints(),
+        "SampledTrajectory": _core.SampledTrajectory(),
         "SimulationSettings": _core.SimulationSettings(),
         "InitialPoseSettings": _core.InitialPoseSettings(),
     }
@@ -113,8 +115,8 @@ def cpp_field_names() -> set[str]:
     names: set[str] = set()
     for struct in (
         _core.Wall, _core.Obstacle, _core.ControllerGains, _core.SecondaryTask,
-        _core.InputLimits, _core.ControllerOptions4, _core.TaskPath, _core.SimulationSettings,
-        _core.InitialPoseSettings,
+        _core.InputLimits, _core.ControllerOptions4, _core.TaskPath, _core.Waypoints,
+        _core.SampledTrajectory, _core.SimulationSettings, _core.InitialPoseSettings,
     ):  # fmt: skip
         instance = struct()
         names.update(n for n in dir(instance) if not n.startswith("_"))

@@ -169,9 +169,9 @@ struct Waypoints {
 /// accelerations are given, a cubic Hermite one when only velocities are, and otherwise a C2
 /// cubic spline clamped at rest (zero velocity at the first and last sample), computed at
 /// construction. Forces are interpolated linearly (without them the constant `force`). Before
-/// the first time the reference is the first position at rest, after the last time the last
-/// position at rest (the forces: the first and the last). Evaluation is a binary search (no
-/// allocation).
+/// the first time the reference is the first position at rest, from the last time on the last
+/// position at rest (the forces: the first and the last); at the other samples it is the sample.
+/// Evaluation is a binary search (no allocation).
 template <int M>
 class SampledTrajectory {
  public:
@@ -265,7 +265,7 @@ class SampledTrajectory {
     ref.force = force_;
     const std::size_t count = std::min(times_.size(), positions_.size());
     if (count == 0) return ref;
-    if (!(t > times_.front())) {  // before the first sample (and NaN): at rest
+    if (!(t >= times_.front())) {  // before the first sample (and NaN): at rest
       ref.position = positions_.front();
       if (!forces_.empty()) ref.force = forces_.front();
       return ref;

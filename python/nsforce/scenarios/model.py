@@ -25,7 +25,7 @@ from nsforce._validation import FloatArray, as_float, validated
 from nsforce.control import Controller, ControllerGains, SecondaryTask, controller_options
 from nsforce.environment import Environment, Obstacle, Wall
 from nsforce.initial_pose import InitialPoseError, InitialPoseSettings, find_initial_pose
-from nsforce.path import TaskPath
+from nsforce.path import PathLike, SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Plant
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios.schema import read_toml, scenario_arguments
@@ -54,10 +54,12 @@ class Scenario:
         The controller's model of the robot; ``None`` means the plant's (exact model).
     wall : Wall or None
     obstacles : tuple of Obstacle
-    path : TaskPath
+    path : TaskPath, Waypoints or SampledTrajectory
+        The reference: the line along the wall, a polyline, or sampled arrays.
     gains : ControllerGains
     secondary : SecondaryTask
-        Weights ``w_tau``, ``w_man`` and step ``k_o``; its force is set to ``path.force``.
+        Weights ``w_tau``, ``w_man`` and step ``k_o``; its force is set to the path's desired
+        force at t = 0.
     inverse : {"dynamically_consistent", "moore_penrose"}
     null_space_law : {"velocity", "posture", "none"}
     control_rate : float
@@ -83,7 +85,7 @@ class Scenario:
     controller_robot: PlanarRobot | None = None
     wall: Wall | None = field(default_factory=Wall)
     obstacles: tuple[Obstacle, ...] = (Obstacle(),)
-    path: TaskPath = field(default_factory=TaskPath)
+    path: PathLike = field(default_factory=TaskPath)
     gains: ControllerGains = field(default_factory=ControllerGains)
     secondary: SecondaryTask = field(default_factory=SecondaryTask)
     inverse: str = _OPTIONS.inverse.name
@@ -115,7 +117,7 @@ class Scenario:
         object.__setattr__(self, "obstacles", tuple(self.obstacles))
         for index, obstacle in enumerate(self.obstacles):
             _check_type(f"obstacles[{index}]", obstacle, Obstacle)
-        _check_type("path", self.path, TaskPath)
+        _check_type("path", self.path, (TaskPath, Waypoints, SampledTrajectory))
         _check_type("gains", self.gains, ControllerGains)
         _check_type("secondary", self.secondary, SecondaryTask)
         _check_type("initial", self.initial, InitialPoseSettings)
@@ -130,8 +132,9 @@ class Scenario:
         ):
             object.__setattr__(self, name, as_float(name, getattr(self, name)))
         # The torque cost uses the desired force (docs/method.md#equations, eq. 25).
-        if not np.array_equal(self.secondary.force, self.path.force):
-            object.__setattr__(self, "secondary", replace(self.secondary, force=self.path.force))
+        force = self.desired_force
+        if not np.array_equal(self.secondary.force, force):
+            object.__setattr__(self, "secondary", replace(self.secondary, force=force))
         # Every value is checked here, in C++, before the (longer) initial-pose search.
         options = self._options(posture=None)
         options.validate("controller")
@@ -199,12 +202,27 @@ class Scenario:
         return self.controller_robot if self.controller_robot is not None else self.robot
 
     @property
+    def desired_force(self) -> FloatArray:
+        """The path's desired force ``F_d`` at t = 0 (N).
+
+        Its constant ``force``, or the sampled forces' value at the start.
+        """
+        if isinstance(self.path, SampledTrajectory) and self.path.forces is not None:
+            force = self.path.desired_force(0.0)
+            force.setflags(write=False)
+            return force
+        return self.path.force  # type: ignore[no-any-return]
+
+    @property
     def start_point(self) -> FloatArray:
-        """Where the TCP starts: on the wall at the static penetration that gives ``F_d``."""
-        y = self.path.y
+        """Where the TCP starts: the path's position at t = 0.
+
+        With a wall, on the wall at the static penetration that gives ``F_d``.
+        """
+        x, y = (float(v) for v in self.path.reference(0.0)[0])
         if self.wall is not None and self.wall.stiffness > 0.0:
-            y = self.wall.y + max(0.0, float(self.path.force[1])) / self.wall.stiffness
-        return np.array([self.path.x_start, y])
+            y = self.wall.y + max(0.0, float(self.desired_force[1])) / self.wall.stiffness
+        return np.array([x, y])
 
     def environment(self) -> Environment:
         """The scenario's environment."""
@@ -268,21 +286,26 @@ class Scenario:
             f"({bar.center[0]:.4g}, {bar.center[1]:.4g}) m r {bar.radius:.4g} m"
             for bar in self.obstacles
         )
-        p = self.path
         return [
             ("dof", str(self.dof)),
             ("wall", "none" if wall is None else f"y {wall.y:.4g} m, {wall.stiffness:.4g} N/m"),
             ("bars", f"{len(self.obstacles)}" + (f" [{bars}]" if bars else "")),
-            (
-                "path",
-                f"x {p.x_start:.4g} -> {p.x_end:.4g} m at {p.speed:.4g} m/s, "
-                f"F_d {p.force[1]:.4g} N, {self.duration:.4g} s",
-            ),
+            ("path", self._path_summary()),
             ("inverse", repr(self.inverse)),
             ("null_space_law", repr(self.null_space_law)),
             ("kn", f"{self.gains.kn:.4g}"),
             ("control_rate", f"{self.control_rate:.4g} Hz"),
         ]
+
+    def _path_summary(self) -> str:
+        p = self.path
+        force = f"F_d {self.desired_force[1]:.4g} N, {self.duration:.4g} s"
+        if isinstance(p, TaskPath):
+            return f"x {p.x_start:.4g} -> {p.x_end:.4g} m at {p.speed:.4g} m/s, {force}"
+        if isinstance(p, Waypoints):
+            return f"{len(p.points)} waypoints at {p.speed:.4g} m/s, {force}"
+        varying = ", varying" if p.forces is not None else ""
+        return f"{len(p.times)} samples ({p.interpolation}), {force}{varying}"
 
     def with_changes(self, **changes: Any) -> Scenario:
         """A copy with some fields replaced (validated and its initial pose found again)."""
@@ -303,6 +326,20 @@ class Scenario:
                 f"wall.y = {self.wall.y} m: the TCP can never touch the wall, {abs(self.wall.y)} m "
                 f"from the base, beyond the arm's reach of {reach} m"
             )
+        if not isinstance(self.path, TaskPath):
+            # Every waypoint or sample (a polyline stays within reach when its corners do), and
+            # the start at t = 0.
+            name = "points" if isinstance(self.path, Waypoints) else "positions"
+            rows = [(f"path.{name}[{i}]", p) for i, p in enumerate(self.path_points())]
+            for label, point in [*rows, ("the start point", self.start_point)]:
+                x, y = float(point[0]), float(point[1])
+                distance = math.hypot(x, y)
+                if distance >= reach:
+                    raise ValueError(
+                        f"{label} = ({x}, {y}) m is {distance:.6g} m from the base, beyond the "
+                        f"arm's reach of {reach} m"
+                    )
+            return
         height = float(self.start_point[1])
         along = "the wall" if height != self.path.y else "path.y"
         for name in ("x_start", "x_end"):
@@ -313,6 +350,18 @@ class Scenario:
                     f"path.{name} = {x} m: the TCP would be at ({x}, {height:.6g}) m along "
                     f"{along}, {distance:.6g} m from the base, beyond the arm's reach of {reach} m"
                 )
+
+    def path_points(self) -> FloatArray:
+        """The points the path passes through, ``(K, 2)`` (m).
+
+        Both ends of the line, the waypoints, or the sampled positions.
+        """
+        p = self.path
+        if isinstance(p, TaskPath):
+            return np.array([[p.x_start, p.y], [p.x_end, p.y]])
+        if isinstance(p, Waypoints):
+            return np.array(p.points)
+        return np.array(p.positions)
 
     def _check_stiffness(self) -> None:
         """Warn when a contact's natural frequency is too high for the RK4 step.
@@ -390,17 +439,7 @@ class Scenario:
                 }
                 for bar in self.obstacles
             ]
-        p = self.path
-        data["path"] = {
-            "x_start": p.x_start,
-            "x_end": p.x_end,
-            "y": p.y,
-            "speed": p.speed,
-            "ramp_time": p.ramp_time,
-            "wait": p.wait,
-            "hold": p.hold,
-            "force": p.force.tolist(),
-        }
+        data["path"] = _path_dict(self.path)
         data["gains"] = {
             "kp": self.gains.kp.tolist(),
             "kv": self.gains.kv.tolist(),
@@ -441,9 +480,12 @@ class Scenario:
         FilePath(path).write_text(tomli_w.dumps(self.to_dict()), encoding="utf-8")
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> Scenario:
-        """Build a scenario from the TOML schema (a parsed file); errors name the offending key."""
-        return cls(**scenario_arguments(data))
+    def from_dict(cls, data: Mapping[str, Any], base: str | FilePath | None = None) -> Scenario:
+        """Build a scenario from the TOML schema (a parsed file); errors name the offending key.
+
+        ``base`` is the folder a ``path.file`` is relative to (default: the working directory).
+        """
+        return cls(**scenario_arguments(data, base))
 
 
 def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
@@ -462,12 +504,47 @@ def load_scenario(path: str | FilePath) -> Scenario:
             f"{path}: the scenario file is empty (give at least one table, see "
             "docs/scenarios.md; the paper's experiment is `nsforce run paper`)"
         )
-    return Scenario.from_dict(data)
+    return Scenario.from_dict(data, FilePath(path).parent)
 
 
-def _check_type(name: str, value: Any, expected: type) -> None:
+def _check_type(name: str, value: Any, expected: type | tuple[type, ...]) -> None:
     if not isinstance(value, expected):
-        raise TypeError(f"{name} must be a {expected.__name__}, got {type(value).__name__}")
+        kinds = expected if isinstance(expected, tuple) else (expected,)
+        names = " or ".join(kind.__name__ for kind in kinds)
+        raise TypeError(f"{name} must be a {names}, got {type(value).__name__}")
+
+
+def _path_dict(p: PathLike) -> dict[str, Any]:
+    """The ``[path]`` table of a path (``kind`` only for the waypoints and the samples)."""
+    if isinstance(p, TaskPath):
+        return {
+            "x_start": p.x_start,
+            "x_end": p.x_end,
+            "y": p.y,
+            "speed": p.speed,
+            "ramp_time": p.ramp_time,
+            "wait": p.wait,
+            "hold": p.hold,
+            "force": p.force.tolist(),
+        }
+    if isinstance(p, Waypoints):
+        return {
+            "kind": "waypoints",
+            "points": p.points.tolist(),
+            "speed": p.speed,
+            "ramp_time": p.ramp_time,
+            "wait": p.wait,
+            "hold": p.hold,
+            "dwell": p.dwell,
+            "force": p.force.tolist(),
+        }
+    data: dict[str, Any] = {"kind": "samples", "times": p.times.tolist()}
+    for name in ("positions", "velocities", "accelerations", "forces"):
+        value = getattr(p, name)
+        if value is not None:
+            data[name] = value.tolist()
+    data["force"] = p.force.tolist()
+    return data
 
 
 def _robot_dict(robot: PlanarRobot) -> dict[str, Any]:

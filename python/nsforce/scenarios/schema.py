@@ -14,7 +14,7 @@ from typing import Any
 from nsforce.control import ControllerGains, SecondaryTask
 from nsforce.environment import Obstacle, Wall
 from nsforce.initial_pose import InitialPoseSettings
-from nsforce.path import TaskPath
+from nsforce.path import PathLike, SampledTrajectory, TaskPath, Waypoints
 from nsforce.robot import PlanarRobot
 
 if sys.version_info >= (3, 11):
@@ -53,6 +53,27 @@ _SCHEMA: dict[str, dict[str, str]] = {
         "ramp_time": "number",
         "wait": "number",
         "hold": "number",
+        "force": "vector",
+        "kind": "string",
+    },
+    "path.waypoints": {
+        "kind": "string",
+        "points": "matrix",
+        "speed": "number",
+        "ramp_time": "number",
+        "wait": "number",
+        "hold": "number",
+        "dwell": "number",
+        "force": "vector",
+    },
+    "path.samples": {
+        "kind": "string",
+        "file": "string",
+        "times": "vector",
+        "positions": "matrix",
+        "velocities": "matrix",
+        "accelerations": "matrix",
+        "forces": "matrix",
         "force": "vector",
     },
     "gains": {"kp": "gain", "kv": "gain", "kf": "gain", "kn": "number"},
@@ -110,6 +131,14 @@ def _check_value(key: str, kind: str, value: Any) -> Any:
         if not isinstance(value, list) or not all(_is_number(v) for v in value):
             raise TypeError(f"{key} must be a list of numbers, got {value!r}")
         return [float(v) for v in value]
+    if kind == "matrix":
+        if (
+            not isinstance(value, list)
+            or not all(isinstance(row, list) for row in value)
+            or not all(_is_number(v) for row in value for v in row)
+        ):
+            raise TypeError(f"{key} must be a list of [x, y] lists of numbers, got {value!r}")
+        return [[float(v) for v in row] for row in value]
     if kind == "gain":
         if _is_number(value):
             return float(value)
@@ -169,11 +198,117 @@ def _robot_from(table: dict[str, Any], name: str) -> PlanarRobot:
     )
 
 
-def scenario_arguments(data: Mapping[str, Any]) -> dict[str, Any]:
+PATH_KINDS: tuple[str, ...] = ("line", "waypoints", "samples")
+"""The ``path.kind`` values: the line (default), a polyline, sampled arrays."""
+
+_SAMPLE_ARRAYS = ("times", "positions", "velocities", "accelerations", "forces")
+# The columns of a samples CSV file, by array (times, then x and y of each array).
+_CSV_COLUMNS = {
+    "times": ("t",),
+    "positions": ("x", "y"),
+    "velocities": ("vx", "vy"),
+    "accelerations": ("ax", "ay"),
+    "forces": ("fx", "fy"),
+}
+
+
+def path_from_table(table: Any, base: str | FilePath | None = None) -> PathLike:
+    """The path of a ``[path]`` table.
+
+    ``kind = "line"`` (default), ``"waypoints"`` or ``"samples"``; a samples ``file`` is read
+    relative to ``base`` (default: the working folder).
+    """
+    if not isinstance(table, Mapping):
+        raise TypeError(f"path must be a table, got {table!r}")
+    kind = table.get("kind", "line")
+    if kind not in PATH_KINDS:
+        raise ValueError(
+            f"path.kind must be one of {', '.join(repr(k) for k in PATH_KINDS)}, got {kind!r}"
+        )
+    schema = "path" if kind == "line" else f"path.{kind}"
+    values = _checked_table(table, "path", schema)
+    values.pop("kind", None)
+    if kind == "line":
+        return _named("path", lambda: TaskPath(**values))  # type: ignore[no-any-return]
+    if kind == "waypoints":
+        if "points" not in values:
+            raise ValueError("path needs the key 'path.points' (kind = 'waypoints')")
+        return _named("path", lambda: Waypoints(**values))  # type: ignore[no-any-return]
+    if "file" in values:
+        given = [name for name in _SAMPLE_ARRAYS if name in values]
+        if given:
+            raise ValueError(
+                f"path.file and path.{given[0]} are both given: the samples come from one place"
+            )
+        file = FilePath(values.pop("file"))
+        if not file.is_absolute() and base is not None:
+            file = FilePath(base) / file
+        values.update(read_samples(file))
+    for name in ("times", "positions"):
+        if name not in values:
+            raise ValueError(f"path needs the key 'path.{name}' or 'path.file' (kind = 'samples')")
+    return _named("path", lambda: SampledTrajectory(**values))  # type: ignore[no-any-return]
+
+
+def read_samples(file: str | FilePath) -> dict[str, Any]:
+    """The arrays of a samples file.
+
+    ``.npz`` with ``times``, ``positions`` and optionally ``velocities``, ``accelerations``,
+    ``forces``; or ``.csv`` with a header row naming the columns ``t, x, y`` and optionally
+    ``vx, vy``, ``ax, ay``, ``fx, fy``. Unknown names are refused (``ValueError`` naming the file).
+    """
+    import numpy as np
+
+    path = FilePath(file)
+    if not path.is_file():
+        raise ValueError(f"path.file: cannot read samples file {str(path)!r} (no such file)")
+    suffix = path.suffix.lower()
+    if suffix == ".npz":
+        with np.load(path, allow_pickle=False) as data:
+            unknown = sorted(set(data.files) - set(_SAMPLE_ARRAYS))
+            if unknown:
+                raise ValueError(
+                    f"path.file {str(path)!r}: unknown array {unknown[0]!r} "
+                    f"(known: {', '.join(_SAMPLE_ARRAYS)})"
+                )
+            return {name: np.array(data[name]) for name in data.files}
+    if suffix == ".csv":
+        with path.open(encoding="utf-8") as stream:
+            header = [name.strip() for name in stream.readline().split(",")]
+        known = [column for columns in _CSV_COLUMNS.values() for column in columns]
+        unknown = [name for name in header if name not in known]
+        if unknown:
+            raise ValueError(
+                f"path.file {str(path)!r}: unknown column {unknown[0]!r} "
+                f"(known: {', '.join(known)})"
+            )
+        table = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        if table.shape[1] != len(header):
+            raise ValueError(
+                f"path.file {str(path)!r}: {table.shape[1]} values a row for {len(header)} columns"
+            )
+        out: dict[str, Any] = {}
+        for name, columns in _CSV_COLUMNS.items():
+            present = [column in header for column in columns]
+            if any(present) and not all(present):
+                raise ValueError(
+                    f"path.file {str(path)!r}: columns {', '.join(columns)} come together"
+                )
+            if all(present):
+                picked = table[:, [header.index(column) for column in columns]]
+                out[name] = picked[:, 0] if name == "times" else picked
+        return out
+    raise ValueError(f"path.file {str(path)!r}: samples files are .npz or .csv, got {suffix!r}")
+
+
+def scenario_arguments(
+    data: Mapping[str, Any], base: str | FilePath | None = None
+) -> dict[str, Any]:
     """The keyword arguments of ``Scenario`` from the TOML schema (a parsed file).
 
     Every table becomes its object (``Wall``, ``TaskPath``, ...), validated under the table's
-    name; an unknown key or a value of the wrong type raises an error naming it.
+    name; an unknown key or a value of the wrong type raises an error naming it. A samples
+    path's ``file`` is relative to ``base`` (the scenario file's folder).
     """
     if not isinstance(data, Mapping):
         raise TypeError(f"a scenario must be a table, got {type(data).__name__}")
@@ -202,8 +337,7 @@ def scenario_arguments(data: Mapping[str, Any]) -> dict[str, Any]:
         bars.append(_named(name, lambda table=table, name=name: Obstacle(**table, _name=name)))
     kwargs["obstacles"] = tuple(bars)
     if "path" in data:
-        path = _table(data, "path", "path")
-        kwargs["path"] = _named("path", lambda: TaskPath(**path))
+        kwargs["path"] = path_from_table(data["path"], base)
     if "gains" in data:
         gains = _table(data, "gains", "gains")
         kwargs["gains"] = _named("gains", lambda: ControllerGains(**gains))
@@ -240,4 +374,4 @@ def read_toml(path: str | FilePath, what: str = "scenario") -> dict[str, Any]:
         raise ValueError(f"{file}: not valid TOML: {error}") from error
 
 
-__all__ = ["read_toml", "scenario_arguments"]
+__all__ = ["PATH_KINDS", "path_from_table", "read_samples", "read_toml", "scenario_arguments"]
