@@ -44,6 +44,7 @@ inline std::uint32_t to_int(Status status) { return static_cast<std::uint32_t>(s
 void bind_controller(py::module_& module);
 void bind_environment(py::module_& module);
 void bind_task_path(py::module_& module);
+void bind_trajectory(py::module_& module);
 void bind_simulation(py::module_& module);
 void bind_initial_pose(py::module_& module);
 void bind_batch(py::module_& module);
