@@ -51,6 +51,7 @@
 #include "nsforce/environment.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/plant.hpp"
+#include "nsforce/trajectory.hpp"
 #include "realtime_support.hpp"
 
 // ---- The allocation counter. -------------------------------------------------------------------
@@ -964,3 +965,51 @@ TEST(realtime_alloc, closed_loop_controller_and_plant) {
 }
 
 }  // namespace
+
+// ---- Trajectory::reference, evaluated every control cycle by simulate(). -----------------------
+
+TEST(realtime_alloc, trajectory_reference_of_every_kind) {
+  // Built outside the bracket: construction allocates (the points, the samples, the spline's
+  // slopes). A line, waypoints there and back with a dwell, and samples of each interpolation
+  // (positions only: the clamped spline; with velocities: cubic Hermite; with accelerations:
+  // quintic Hermite), each evaluated at 1 kHz from before its start to after its end.
+  using nsforce::SampledTrajectory;
+  using nsforce::Trajectory;
+  using nsforce::Waypoints;
+  Waypoints<2> there_and_back;
+  there_and_back.points = {Vector2(-0.3, 0.65), Vector2(0.1, 0.65), Vector2(-0.3, 0.65)};
+  there_and_back.dwell = 0.3;
+  std::vector<double> times;
+  std::vector<Vector2> positions;
+  std::vector<Vector2> velocities;
+  std::vector<Vector2> accelerations;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.1 * k;
+    times.push_back(t);
+    positions.emplace_back(0.3 * std::cos(t), 0.6 + 0.1 * std::sin(t));
+    velocities.emplace_back(-0.3 * std::sin(t), 0.1 * std::cos(t));
+    accelerations.emplace_back(-0.3 * std::cos(t), -0.1 * std::sin(t));
+  }
+  const std::vector<Trajectory> paths = {
+      Trajectory(nsforce::TaskPath{}),
+      Trajectory(there_and_back),
+      Trajectory(SampledTrajectory<2>(times, positions)),
+      Trajectory(SampledTrajectory<2>(times, positions, velocities)),
+      Trajectory(SampledTrajectory<2>(times, positions, velocities, accelerations)),
+  };
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    SCOPED_CONTEXT("path ", i);
+    const Trajectory& path = paths[i];
+    const int cycles = static_cast<int>(path.duration() / kPeriod) + 200;
+    double sum = 0.0;
+    const AllocationCounts counts = count_allocations([&] {
+      for (int k = 0; k < cycles; ++k) {
+        const nsforce::TaskReference reference = path.reference(kPeriod * (k - 100));
+        sum += reference.position.sum() + reference.velocity.sum() + reference.acceleration.sum() +
+               reference.force.sum();
+      }
+    });
+    CHECK_NO_ALLOCATION(counts);
+    CHECK(std::isfinite(sum));
+  }
+}
