@@ -20,8 +20,43 @@ _WAYPOINTS = _core.Waypoints()
 _SAMPLES = _core.SampledTrajectory()
 
 
-@dataclass(frozen=True)
-class TaskPath:
+class _Reference:
+    """What the three references share: the validated C++ object in ``_core`` and its queries.
+
+    Each subclass is a frozen dataclass (``eq=False``) that builds ``_core`` in ``__post_init__``;
+    two references are equal when they are of the same kind with equal fields.
+    """
+
+    _core: Any
+
+    @property
+    def duration(self) -> float:
+        """Total duration (s): wait, the motion and hold."""
+        return float(self._core.duration())
+
+    def start(self) -> FloatArray:
+        """Where the reference starts, its position at ``t = 0`` (m)."""
+        return np.array(self._core.start())
+
+    def reference(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Desired position, velocity and acceleration at time ``t`` (s)."""
+        ref = self._core.reference(float(t))
+        return np.array(ref.position), np.array(ref.velocity), np.array(ref.acceleration)
+
+    def _to_core(self) -> Any:
+        """The validated C++ path (built once)."""
+        return self._core
+
+    def __eq__(self, other: object) -> bool:
+        if type(other) is not type(self):
+            return NotImplemented
+        return _fields(self) == _fields(other)
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+@dataclass(frozen=True, eq=False)
+class TaskPath(_Reference):
     """Rest-to-rest straight path along x at height ``y`` (defaults: ``docs/method.md#defaults``).
 
     Waits ``wait`` s, moves from ``x_start`` to ``x_end`` at ``speed`` with cosine velocity ramps of
@@ -50,42 +85,17 @@ class TaskPath:
         object.__setattr__(self, "_core", validated(_core.TaskPath, "path", values))
 
     @property
-    def duration(self) -> float:
-        """Total duration (s)."""
-        return float(self._core.duration())
-
-    def reference(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """Desired position, velocity and acceleration at time ``t`` (s)."""
-        ref = self._core.reference(float(t))
-        return np.array(ref.position), np.array(ref.velocity), np.array(ref.acceleration)
-
-    @property
     def kind(self) -> str:
         """``"line"`` (the scenario files' ``path.kind``)."""
         return "line"
-
-    def start(self) -> FloatArray:
-        """Where the reference starts, ``(x_start, y)`` (m)."""
-        return np.array(self._core.start())
 
     def points(self) -> FloatArray:
         """The points the reference passes through, ``(2, 2)`` (m): both ends of the line."""
         return np.array([[self.x_start, self.y], [self.x_end, self.y]])
 
-    def _to_core(self) -> Any:
-        """The validated C++ path (built once)."""
-        return self._core
 
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, TaskPath):
-            return NotImplemented
-        return _fields(self) == _fields(other)
-
-    __hash__ = None  # type: ignore[assignment]
-
-
-@dataclass(frozen=True)
-class Waypoints:
+@dataclass(frozen=True, eq=False)
+class Waypoints(_Reference):
     """A polyline through ``points``, each segment travelled rest-to-rest with the line's time law.
 
     Parameters
@@ -137,33 +147,9 @@ class Waypoints:
         """``"waypoints"`` (the scenario files' ``path.kind``)."""
         return "waypoints"
 
-    @property
-    def duration(self) -> float:
-        """Total duration (s): wait, the segments, the dwells and hold."""
-        return float(self._core.duration())
 
-    def start(self) -> FloatArray:
-        """Where the reference starts, ``points[0]`` (m)."""
-        return np.array(self._core.start())
-
-    def reference(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """Desired position, velocity and acceleration at time ``t`` (s)."""
-        return _reference(self._core, t)
-
-    def _to_core(self) -> Any:
-        """The validated C++ path (built once)."""
-        return self._core
-
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, Waypoints):
-            return NotImplemented
-        return _fields(self) == _fields(other)
-
-    __hash__ = None  # type: ignore[assignment]
-
-
-@dataclass(frozen=True)
-class SampledTrajectory:
+@dataclass(frozen=True, eq=False)
+class SampledTrajectory(_Reference):
     """A reference given as arrays sampled at ``times`` and interpolated.
 
     Parameters
@@ -237,33 +223,9 @@ class SampledTrajectory:
         """``"quintic"``, ``"cubic"`` or ``"spline"``: what interpolates the positions."""
         return str(self._core.interpolation)
 
-    @property
-    def duration(self) -> float:
-        """Total duration (s): the last sample time."""
-        return float(self._core.duration())
-
-    def start(self) -> FloatArray:
-        """Where the reference starts, ``positions[0]`` (m)."""
-        return np.array(self._core.start())
-
-    def reference(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """Desired position, velocity and acceleration at time ``t`` (s)."""
-        return _reference(self._core, t)
-
     def desired_force(self, t: float) -> FloatArray:
         """The desired force at time ``t`` (N)."""
         return np.array(self._core.reference(float(t)).force)
-
-    def _to_core(self) -> Any:
-        """The validated C++ path (built once)."""
-        return self._core
-
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, SampledTrajectory):
-            return NotImplemented
-        return _fields(self) == _fields(other)
-
-    __hash__ = None  # type: ignore[assignment]
 
 
 PathLike = TaskPath | Waypoints | SampledTrajectory
@@ -277,11 +239,6 @@ def _rows(name: str, value: Any) -> FloatArray:
     array = as_array(name, value, (rows, 2), finite=False)
     array.setflags(write=False)
     return array
-
-
-def _reference(core: Any, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
-    ref = core.reference(float(t))
-    return np.array(ref.position), np.array(ref.velocity), np.array(ref.acceleration)
 
 
 def _fields(obj: Any) -> tuple[Any, ...]:
