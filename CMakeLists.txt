@@ -83,6 +83,10 @@ target_compile_features(nsforce INTERFACE cxx_std_17)
 # errors only in our own (top-level) builds, never in a parent project's.
 function(nsforce_strict_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # GCC's -Wmaybe-uninitialized reports reads of the bounded storage of kRuntimeJoints vectors
+  # beyond their run-time size (Eigen's reductions at -O3): reads that never happen. The checks'
+  # NaN-initialised Debug build is what finds uninitialised reads (docs/developing.md).
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   if(NSFORCE_IS_TOP_LEVEL)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -96,19 +100,26 @@ if(NSFORCE_BUILD_PYTHON)
   find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
   find_package(pybind11 CONFIG REQUIRED)
   file(GLOB NSFORCE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
+  # Build time (docs/developing.md#build-time). The two joints_*.cpp sources compile the heavy
+  # templates (model; controller and closed loop), once, for the runtime joint count. The
+  # sources that do not depend on the joint count hold configuration structs and conversions, no
+  # per-step code: they build as one unity source (pybind11 parsed once for them) at -O1, which
+  # halves their compile time. The three build in parallel.
+  set(NSFORCE_JOINT_SOURCES ${NSFORCE_BINDING_SOURCES})
+  list(FILTER NSFORCE_JOINT_SOURCES INCLUDE REGEX "/joints_[a-z]+\\.cpp$")
+  set(NSFORCE_COMMON_SOURCES ${NSFORCE_BINDING_SOURCES})
+  list(FILTER NSFORCE_COMMON_SOURCES EXCLUDE REGEX "/joints_[a-z]+\\.cpp$")
+  add_library(nsforce_bindings_common OBJECT ${NSFORCE_COMMON_SOURCES})
+  set_target_properties(nsforce_bindings_common PROPERTIES
+    UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0 POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_libraries(nsforce_bindings_common PRIVATE pybind11::module nsforce::nsforce)
+  target_compile_options(nsforce_bindings_common PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+  target_compile_definitions(nsforce_bindings_common PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
+  nsforce_strict_warnings(nsforce_bindings_common)
   # NO_EXTRAS: no LTO (it doubles the build time of these template-heavy sources for no gain).
-  pybind11_add_module(_core NO_EXTRAS ${NSFORCE_BINDING_SOURCES})
-  # Build time (docs/developing.md#build-time): each joints_<N>.cpp compiles every heavy template
-  # of one joint count, and they build in parallel; the sources that do not depend on the joint
-  # count build as one unit, since each alone would parse pybind11 again (about 10 s a source).
-  set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-  foreach(source IN LISTS NSFORCE_BINDING_SOURCES)
-    if(NOT source MATCHES "/joints_[0-9]+\\.cpp$")
-      set_source_files_properties(${source} PROPERTIES UNITY_GROUP joint_count_independent)
-    endif()
-  endforeach()
-  target_link_libraries(_core PRIVATE nsforce::nsforce)
-  target_compile_definitions(_core PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
+  pybind11_add_module(_core NO_EXTRAS ${NSFORCE_JOINT_SOURCES})
+  target_link_libraries(_core PRIVATE nsforce_bindings_common nsforce::nsforce)
   nsforce_strict_warnings(_core)
   install(TARGETS _core LIBRARY DESTINATION nsforce)
 endif()

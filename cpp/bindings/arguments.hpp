@@ -137,11 +137,12 @@ inline py::object as_array(const std::string& name, py::handle value, py::handle
   return array;
 }
 
-/// `value` as a fixed-size vector of `size` entries, named `name` in any error.
+/// `value` as a vector of `size` entries (a fixed-size one, or one of bounded size such as
+/// VectorN<kRuntimeJoints>), named `name` in any error.
 template <typename Vector>
-Vector vector_argument(py::handle value, const char* name, Finite finite) {
-  constexpr int size = static_cast<int>(Vector::SizeAtCompileTime);
+Vector vector_argument(py::handle value, const char* name, Finite finite, int size) {
   Vector out;
+  out.resize(size);
   if (detail_arguments::read_float64_vector(value, size, out.data()) &&
       (finite == Finite::allowed || out.allFinite())) {
     return out;
@@ -153,6 +154,29 @@ Vector vector_argument(py::handle value, const char* name, Finite finite) {
     throw py::type_error(std::string(name) + ": the conversion returned an unexpected value");
   }
   return out;
+}
+
+/// vector_argument() of a fixed-size vector: its size is the type's.
+template <typename Vector>
+Vector vector_argument(py::handle value, const char* name, Finite finite) {
+  static_assert(Vector::SizeAtCompileTime != Eigen::Dynamic, "give the size of a bounded vector");
+  return vector_argument<Vector>(value, name, finite, static_cast<int>(Vector::SizeAtCompileTime));
+}
+
+/// The number of entries of `value`, the vector that sets an arm's joint count (its link
+/// lengths): ValueError naming `name` unless it is 1-D with 2 to kMaxRuntimeJoints entries.
+inline int joint_count_argument(py::handle value, const char* name) {
+  const py::object array = detail_arguments::numpy().attr("asarray")(value);
+  const py::tuple shape = array.attr("shape");
+  const py::ssize_t entries = shape.size() == 1 ? shape[0].cast<py::ssize_t>() : -1;
+  if (entries < 2 || entries > kMaxRuntimeJoints) {
+    detail_arguments::raise(PyExc_ValueError,
+                            std::string(name) + " must have 2 to " +
+                                std::to_string(kMaxRuntimeJoints) +
+                                " entries (one per joint), got shape " +
+                                py::repr(array.attr("shape")).cast<std::string>());
+  }
+  return static_cast<int>(entries);
 }
 
 }  // namespace nsforce::bindings

@@ -1,5 +1,5 @@
 // Bindings of the batch runner for N joints (batch.hpp): BatchJobs<N> and BatchResults<N>.
-// Included by joint_count.hpp: compiled once per joint count, in joints_<N>.cpp.
+// Compiled once, for N = kRuntimeJoints, in joints_model.cpp or joints_control.cpp.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.hpp"
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
@@ -29,7 +30,7 @@ void bind_batch_n(py::module_& module) {
   using Jobs = BatchJobs<N>;
   using Results = BatchResults<N>;
   using Vector = VectorN<N>;
-  py::class_<Results>(module, suffixed("BatchResults", N).c_str(),
+  py::class_<Results>(module, "BatchResults",
                       "Results of BatchJobs.run (compiled): one entry per job, in job order.")
       .def("__len__", [](const Results& self) { return self.results.size(); })
       .def_readonly("keep_logs", &Results::keep_logs)
@@ -115,17 +116,20 @@ void bind_batch_n(py::module_& module) {
           py::arg("index"), py::return_value_policy::reference_internal,
           "The log of job `index` (a view kept alive by these results).");
 
-  py::class_<Jobs>(module, suffixed("BatchJobs", N).c_str(),
+  py::class_<Jobs>(module, "BatchJobs",
                    "A list of closed-loop runs for the thread pool (compiled).")
       .def(py::init<>())
       .def("__len__", [](const Jobs& self) { return self.jobs.size(); })
       .def(
           "add",
           [](Jobs& self, const Controller<N>& controller, const Plant<N>& plant,
-             const Trajectory& path, const Vector& q0, const Vector& dq0,
+             const Trajectory& path, py::handle q0, py::handle dq0,
              const SimulationSettings& settings) {
             checked_decimation(path, settings, plant.dt());  // the errors now, not in the run
-            self.jobs.push_back(BatchJob<N>{controller, plant, path, q0, dq0, settings});
+            const int n = controller.joint_count();
+            self.jobs.push_back(BatchJob<N>{
+                controller, plant, path, vector_argument<Vector>(q0, "q0", Finite::allowed, n),
+                vector_argument<Vector>(dq0, "dq0", Finite::allowed, n), settings});
           },
           py::arg("controller"), py::arg("plant"), py::arg("path"), py::arg("q0"), py::arg("dq0"),
           py::arg("settings"),

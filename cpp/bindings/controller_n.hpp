@@ -1,19 +1,35 @@
 // Bindings of Controller<N>, its options and command, and the secondary-task functions for N
 // joints (controller.hpp, objectives.hpp).
-// Included by joint_count.hpp: compiled once per joint count, in joints_<N>.cpp.
+// Compiled once, for N = kRuntimeJoints, in joints_model.cpp or joints_control.cpp.
 #pragma once
 
 #include "arguments.hpp"
 #include "bindings.hpp"
+#include "robot_n.hpp"
 
 namespace nsforce::bindings {
+
+/// A setter of a per-joint vector of the options: the new value must have as many entries as the
+/// options were made for (ValueError naming `name` otherwise); finiteness is the controller's
+/// check.
+template <typename Options, typename Vector>
+auto joint_vector_getter(Vector Options::* member) {
+  return [member](const Options& options) -> Vector { return options.*member; };
+}
+template <typename Options, typename Vector>
+auto joint_vector_setter(Vector Options::* member, const char* name) {
+  return [member, name](Options& options, py::handle value) {
+    Vector& target = options.*member;
+    target = vector_argument<Vector>(value, name, Finite::allowed, static_cast<int>(target.size()));
+  };
+}
 
 template <int N>
 void bind_controller_n(py::module_& module) {
   using Ctrl = Controller<N>;
   using Command = ControlCommand<N>;
   using Vector = VectorN<N>;
-  py::class_<Command>(module, suffixed("ControlCommand", N).c_str(),
+  py::class_<Command>(module, "ControlCommand",
                       "Result of one controller step: torque (n,) N m and status bits.")
       .def_readonly("torque", &Command::torque)
       .def_property_readonly("status",
@@ -26,13 +42,15 @@ void bind_controller_n(py::module_& module) {
       .def_readonly("manipulability", &Command::manipulability);
 
   using Options = ControllerOptions<N>;
-  py::class_<Options>(module, suffixed("ControllerOptions", N).c_str(),
-                      "Controller options (compiled); the controller validates them.")
-      .def(py::init<>())
+  py::class_<Options>(module, "ControllerOptions",
+                      "Controller options (compiled) for an arm of `joints` joints; the "
+                      "controller validates them.")
+      .def(py::init<int>(), py::arg("joints"))
       .def_readwrite("inverse", &Options::inverse)
       .def_readwrite("null_space_law", &Options::null_space_law)
       .def_readwrite("control_period", &Options::control_period)
-      .def_readwrite("posture", &Options::posture)
+      .def_property("posture", joint_vector_getter(&Options::posture),
+                    joint_vector_setter(&Options::posture, "posture"))
       .def_readwrite("posture_stiffness", &Options::posture_stiffness)
       .def_readwrite("posture_damping", &Options::posture_damping)
       .def_readwrite("singularity_warning", &Options::singularity_warning)
@@ -41,13 +59,19 @@ void bind_controller_n(py::module_& module) {
       .def_readwrite("safe_damping", &Options::safe_damping)
       .def_readwrite("hold_cycles", &Options::hold_cycles)
       .def_readwrite("input_limits", &Options::input_limits)
-      .def_readwrite("torque_limit", &Options::torque_limit)
-      .def_readwrite("torque_rate_limit", &Options::torque_rate_limit)
+      .def_property("torque_limit", joint_vector_getter(&Options::torque_limit),
+                    joint_vector_setter(&Options::torque_limit, "torque_limit"))
+      .def_property("torque_rate_limit", joint_vector_getter(&Options::torque_rate_limit),
+                    joint_vector_setter(&Options::torque_rate_limit, "torque_rate_limit"))
       .def(
-          "validate", &Options::validate, py::arg("name") = std::string(),
+          "validate",
+          [](const Options& options, const std::string& name) {
+            options.validate(name, static_cast<int>(options.posture.size()));
+          },
+          py::arg("name") = std::string(),
           "Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.");
 
-  py::class_<Ctrl>(module, suffixed("Controller", N).c_str(),
+  py::class_<Ctrl>(module, "Controller",
                    "The paper's controller (compiled). Use nsforce.Controller.")
       .def(py::init<const PlanarRobot<N>&, const ControllerGains&, const SecondaryTask&,
                     const ControllerOptions<N>&>(),
@@ -59,17 +83,17 @@ void bind_controller_n(py::module_& module) {
           [](Ctrl& c, py::handle q, py::handle dq, const TaskReference& reference,
              py::handle measured_force) -> Command {
             // Non-finite values pass: the step flags them (Status::invalid_input).
-            return c.step(vector_argument<Vector>(q, "q", Finite::allowed),
-                          vector_argument<Vector>(dq, "dq", Finite::allowed), reference,
-                          vector_argument<Vector2>(measured_force, "measured_force",
-                                                   Finite::allowed));
+            return c.step(
+                vector_argument<Vector>(q, "q", Finite::allowed, c.joint_count()),
+                vector_argument<Vector>(dq, "dq", Finite::allowed, c.joint_count()), reference,
+                vector_argument<Vector2>(measured_force, "measured_force", Finite::allowed));
           },
           py::arg("q"), py::arg("dq"), py::arg("reference"), py::arg("measured_force"))
       .def(
           "noop_step",
           [](Ctrl& /*controller*/, py::handle /*q*/, py::handle /*dq*/,
              const TaskReference& /*reference*/,
-             py::handle /*measured_force*/) -> Command { return Command{}; },
+             py::handle /*measured_force*/) -> Command { return Command(); },
           py::arg("q"), py::arg("dq"), py::arg("reference"), py::arg("measured_force"),
           "Does nothing, with step's signature and return type: the binding's own cost, for "
           "benchmarks.")
@@ -79,21 +103,51 @@ void bind_controller_n(py::module_& module) {
             return static_cast<std::uint32_t>(c.set_gains(gains));
           },
           py::arg("gains"))
-      .def("reset", py::overload_cast<const Vector&>(&Ctrl::reset), py::arg("applied_torque"))
+      .def(
+          "reset",
+          [](Ctrl& c, py::handle applied_torque) {
+            c.reset(vector_argument<Vector>(applied_torque, "applied_torque", Finite::allowed,
+                                            c.joint_count()));
+          },
+          py::arg("applied_torque"))
       .def_property_readonly("options", &Ctrl::options)
       .def_property_readonly("gains", &Ctrl::gains)
       .def_property_readonly("secondary", &Ctrl::secondary)
       .def_property_readonly("robot", &Ctrl::robot)
-      .def("desired_null_space_velocity", &Ctrl::desired_null_space_velocity, py::arg("q"))
-      .def("desired_null_space_acceleration", &Ctrl::desired_null_space_acceleration, py::arg("q"),
-           py::arg("dq"));
+      .def(
+          "desired_null_space_velocity",
+          [](Ctrl& c, py::handle q) { return c.desired_null_space_velocity(angles(c.robot(), q)); },
+          py::arg("q"))
+      .def(
+          "desired_null_space_acceleration",
+          [](Ctrl& c, py::handle q, py::handle dq) {
+            return c.desired_null_space_acceleration(angles(c.robot(), q), rates(c.robot(), dq));
+          },
+          py::arg("q"), py::arg("dq"));
 
-  module.def("torque_cost_gradient", &torque_cost_gradient<N>, py::arg("robot"), py::arg("q"),
-             py::arg("force"));
-  module.def("torque_cost", &torque_cost<N>, py::arg("robot"), py::arg("q"), py::arg("force"));
-  module.def("manipulability", &manipulability<N>, py::arg("robot"), py::arg("q"));
-  module.def("manipulability_gradient", &manipulability_gradient<N>, py::arg("robot"),
-             py::arg("q"));
+  using Robot = PlanarRobot<N>;
+  module.def(
+      "torque_cost_gradient",
+      [](const Robot& robot, py::handle q, const Vector2& force) {
+        return torque_cost_gradient(robot, angles(robot, q), force);
+      },
+      py::arg("robot"), py::arg("q"), py::arg("force"));
+  module.def(
+      "torque_cost",
+      [](const Robot& robot, py::handle q, const Vector2& force) {
+        return torque_cost(robot, angles(robot, q), force);
+      },
+      py::arg("robot"), py::arg("q"), py::arg("force"));
+  module.def(
+      "manipulability",
+      [](const Robot& robot, py::handle q) { return manipulability(robot, angles(robot, q)); },
+      py::arg("robot"), py::arg("q"));
+  module.def(
+      "manipulability_gradient",
+      [](const Robot& robot, py::handle q) {
+        return manipulability_gradient(robot, angles(robot, q));
+      },
+      py::arg("robot"), py::arg("q"));
 }
 
 }  // namespace nsforce::bindings

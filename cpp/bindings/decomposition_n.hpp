@@ -1,5 +1,5 @@
 // Bindings of Decomposition<N> and decompose (decomposition.hpp).
-// Included by joint_count.hpp: compiled once per joint count, in joints_<N>.cpp.
+// Compiled once, for N = kRuntimeJoints, in joints_model.cpp or joints_control.cpp.
 #pragma once
 
 #include "arguments.hpp"
@@ -12,7 +12,7 @@ void bind_decomposition_n(py::module_& module) {
   using Decomp = Decomposition<N>;
   using Vector = VectorN<N>;
   const auto copy = py::return_value_policy::copy;
-  py::class_<Decomp>(module, suffixed("Decomposition", N).c_str(),
+  py::class_<Decomp>(module, "Decomposition",
                      "Task / null-space decomposition at one state. Use nsforce.decompose.")
       .def_property_readonly("jbar", &Decomp::jbar, copy)
       .def_property_readonly("nbar", &Decomp::nbar, copy)
@@ -33,9 +33,10 @@ void bind_decomposition_n(py::module_& module) {
   module.def(
       "decompose",
       [](const PlanarRobot<N>& robot, py::handle q, py::handle dq, bool dynamically_consistent) {
-        RobotData<N> data;
-        robot.compute(vector_argument<Vector>(q, "q", Finite::required),
-                      vector_argument<Vector>(dq, "dq", Finite::required), data);
+        RobotData<N> data(robot.joint_count());
+        robot.compute(vector_argument<Vector>(q, "q", Finite::required, robot.joint_count()),
+                      vector_argument<Vector>(dq, "dq", Finite::required, robot.joint_count()),
+                      data);
         Decomp decomposition;
         const Status status =
             decomposition.compute(data, dynamically_consistent ? InverseType::dynamically_consistent

@@ -1,6 +1,6 @@
 // Bindings of InitialPose<N>, initial_pose and find_initial_pose (initial_pose.hpp), and the
 // exception find_initial_pose throws.
-// Included by joint_count.hpp: compiled once per joint count, in joints_<N>.cpp.
+// Compiled once, for N = kRuntimeJoints, in joints_model.cpp or joints_control.cpp.
 #pragma once
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "arguments.hpp"
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
@@ -41,8 +42,7 @@ template <int N>
 void bind_initial_pose_n(py::module_& module) {
   using Pose = InitialPose<N>;
   using Vector = VectorN<N>;
-  py::class_<Pose>(module, suffixed("InitialPose", N).c_str(),
-                   "Outcome of initial_pose (compiled, read-only).")
+  py::class_<Pose>(module, "InitialPose", "Outcome of initial_pose (compiled, read-only).")
       .def_readonly("q", &Pose::q)
       .def_readonly("converged", &Pose::converged)
       .def_readonly("iterations", &Pose::iterations)
@@ -52,8 +52,10 @@ void bind_initial_pose_n(py::module_& module) {
   module.def(
       "initial_pose",
       [](const PlanarRobot<N>& robot, const SecondaryTask& secondary, const Vector2& target,
-         const Vector& seed, const InitialPoseSettings& settings) {
-        return initial_pose(robot, secondary, target, seed, settings);
+         py::handle seed, const InitialPoseSettings& settings) {
+        return initial_pose(
+            robot, secondary, target,
+            vector_argument<Vector>(seed, "seed", Finite::allowed, robot.joint_count()), settings);
       },
       py::arg("robot"), py::arg("secondary"), py::arg("target"), py::arg("seed"),
       py::arg("settings"),
@@ -62,7 +64,9 @@ void bind_initial_pose_n(py::module_& module) {
   module.def(
       "find_initial_pose",
       [](const PlanarRobot<N>& robot, const SecondaryTask& secondary, const Vector2& target,
-         const Vector& seed, const InitialPoseSettings& settings) -> Vector {
+         py::handle seed_value, const InitialPoseSettings& settings) -> Vector {
+        const Vector seed =
+            vector_argument<Vector>(seed_value, "seed", Finite::allowed, robot.joint_count());
         const Pose pose = initial_pose(robot, secondary, target, seed, settings);
         if (!pose.converged) {
           throw InitialPoseFailure(

@@ -9,7 +9,7 @@ PYBIND11_MODULE(_core, module) {
   namespace nb = nsforce::bindings;
   module.doc() =
       "Compiled core of nsforce (C++17, Eigen). Use the public names of the nsforce package; the "
-      "classes here are instantiated per number of joints (suffix 3..7).";
+      "classes here take the joint count from the robot (MIN_JOINTS to MAX_JOINTS).";
   module.attr("__version__") = NSFORCE_VERSION;
   module.attr("MIN_JOINTS") = nb::kMinJoints;
   module.attr("MAX_JOINTS") = nb::kMaxJoints;
@@ -32,6 +32,6 @@ PYBIND11_MODULE(_core, module) {
   nb::bind_simulation(module);
   nb::bind_initial_pose(module);
   nb::bind_batch(module);
-  nb::for_each_joint_count(
-      [&module](auto joints) { nb::bind_joint_count<decltype(joints)::value>(module); });
+  nb::bind_model(module);
+  nb::bind_control(module);
 }

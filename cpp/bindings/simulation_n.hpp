@@ -1,10 +1,11 @@
 // Bindings of SimulationLog<N>, simulate and compute_metrics for N joints (simulation.hpp,
 // simulation_log.hpp, metrics.hpp).
-// Included by joint_count.hpp: compiled once per joint count, in joints_<N>.cpp.
+// Compiled once, for N = kRuntimeJoints, in joints_model.cpp or joints_control.cpp.
 #pragma once
 
 #include <cstddef>
 
+#include "arguments.hpp"
 #include "bindings.hpp"
 
 namespace nsforce::bindings {
@@ -13,7 +14,7 @@ template <int N>
 void bind_simulation_n(py::module_& module) {
   using Log = SimulationLog<N>;
   using Vector = VectorN<N>;
-  py::class_<Log>(module, suffixed("SimulationLog", N).c_str(), "Closed-loop log (compiled).")
+  py::class_<Log>(module, "SimulationLog", "Closed-loop log (compiled).")
       .def_readonly("time", &Log::time)
       .def_readonly("q", &Log::q)
       .def_readonly("dq", &Log::dq)
@@ -31,7 +32,10 @@ void bind_simulation_n(py::module_& module) {
   module.def(
       "simulate",
       [](const Controller<N>& controller, const Plant<N>& plant, const Trajectory& path,
-         const Vector& q0, const Vector& dq0, const SimulationSettings& settings) {
+         py::handle q0_value, py::handle dq0_value, const SimulationSettings& settings) {
+        const int n = controller.joint_count();
+        const Vector q0 = vector_argument<Vector>(q0_value, "q0", Finite::allowed, n);
+        const Vector dq0 = vector_argument<Vector>(dq0_value, "dq0", Finite::allowed, n);
         Log log;
         {
           py::gil_scoped_release release;

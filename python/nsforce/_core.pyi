@@ -1,447 +1,17 @@
 # Type stubs of the compiled module nsforce._core (generated; do not edit by hand).
 # Regenerate after changing cpp/bindings/ (tests/python/test_stubs.py fails when this is stale):
 #   pybind11-stubgen nsforce._core -o /tmp/stubs --numpy-array-use-type-var
-#   sed -E 's/(\b(q|dq|tau|measured_force): )typing\.Any/\1numpy.typing.ArrayLike/g' \
+#   sed -E 's/(\b(q|dq|tau|measured_force|lengths|masses|com_distances|inertias|gravity|seed|q0|dq0|applied_torque|seed_value|q0_value|dq0_value|arg1): )typing\.Any/\1numpy.typing.ArrayLike/g' \
 #       /tmp/stubs/nsforce/_core.pyi > python/nsforce/_core.pyi   (then restore this header)
 """
-Compiled core of nsforce (C++17, Eigen). Use the public names of the nsforce package; the classes here are instantiated per number of joints (suffix 3..7).
+Compiled core of nsforce (C++17, Eigen). Use the public names of the nsforce package; the classes here take the joint count from the robot (MIN_JOINTS to MAX_JOINTS).
 """
 from __future__ import annotations
 import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BatchJobs3', 'BatchJobs4', 'BatchJobs5', 'BatchJobs6', 'BatchJobs7', 'BatchResults3', 'BatchResults4', 'BatchResults5', 'BatchResults6', 'BatchResults7', 'BatchStatus', 'ContactForces3', 'ContactForces4', 'ContactForces5', 'ContactForces6', 'ContactForces7', 'ControlCommand3', 'ControlCommand4', 'ControlCommand5', 'ControlCommand6', 'ControlCommand7', 'Controller3', 'Controller4', 'Controller5', 'Controller6', 'Controller7', 'ControllerGains', 'ControllerOptions3', 'ControllerOptions4', 'ControllerOptions5', 'ControllerOptions6', 'ControllerOptions7', 'DEFAULT_PLANT_STEP', 'Decomposition3', 'Decomposition4', 'Decomposition5', 'Decomposition6', 'Decomposition7', 'Environment', 'InitialPose3', 'InitialPose4', 'InitialPose5', 'InitialPose6', 'InitialPose7', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'PlanarRobot3', 'PlanarRobot4', 'PlanarRobot5', 'PlanarRobot6', 'PlanarRobot7', 'Plant3', 'Plant4', 'Plant5', 'Plant6', 'Plant7', 'STATUS_FLAGS', 'SafeMode', 'SampledTrajectory', 'SecondaryTask', 'SimulationLog3', 'SimulationLog4', 'SimulationLog5', 'SimulationLog6', 'SimulationLog7', 'SimulationSettings', 'TaskPath', 'TaskReference', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
-class PlanarRobot3:
-    """
-    Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.
-    """
-    dof: typing.ClassVar[int] = 3
-    def __init__(self, lengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], masses: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], com_distances: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], inertias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], gravity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
-        ...
-    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
-        ...
-    def joint_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 2]"]:
-        ...
-    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
-        ...
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
-    def point_jacobian(self, q: numpy.typing.ArrayLike, link: typing.SupportsInt | typing.SupportsIndex, distance: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
-        ...
-    def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
-        ...
-    def tcp_position(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def com_distances(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @property
-    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def inertias(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @property
-    def lengths(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @property
-    def masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-class PlanarRobot4:
-    """
-    Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.
-    """
-    dof: typing.ClassVar[int] = 4
-    def __init__(self, lengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], masses: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], com_distances: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], inertias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], gravity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        ...
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 4]"]:
-        ...
-    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 4]"]:
-        ...
-    def joint_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
-        ...
-    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
-        ...
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        ...
-    def point_jacobian(self, q: numpy.typing.ArrayLike, link: typing.SupportsInt | typing.SupportsIndex, distance: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 4]"]:
-        ...
-    def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
-        ...
-    def tcp_position(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def com_distances(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @property
-    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def inertias(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @property
-    def lengths(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @property
-    def masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-class PlanarRobot5:
-    """
-    Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.
-    """
-    dof: typing.ClassVar[int] = 5
-    def __init__(self, lengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], masses: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], com_distances: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], inertias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], gravity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
-        ...
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
-        ...
-    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
-        ...
-    def joint_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 2]"]:
-        ...
-    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
-        ...
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
-        ...
-    def point_jacobian(self, q: numpy.typing.ArrayLike, link: typing.SupportsInt | typing.SupportsIndex, distance: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 5]"]:
-        ...
-    def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
-        ...
-    def tcp_position(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def com_distances(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @property
-    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def inertias(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @property
-    def lengths(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @property
-    def masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-class PlanarRobot6:
-    """
-    Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.
-    """
-    dof: typing.ClassVar[int] = 6
-    def __init__(self, lengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], masses: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], com_distances: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], inertias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], gravity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
-        ...
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 6]"]:
-        ...
-    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 6]"]:
-        ...
-    def joint_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 2]"]:
-        ...
-    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
-        ...
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
-        ...
-    def point_jacobian(self, q: numpy.typing.ArrayLike, link: typing.SupportsInt | typing.SupportsIndex, distance: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 6]"]:
-        ...
-    def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
-        ...
-    def tcp_position(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def com_distances(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @property
-    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def inertias(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @property
-    def lengths(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @property
-    def masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-class PlanarRobot7:
-    """
-    Planar serial arm (compiled, fixed number of joints). Use nsforce.PlanarRobot.
-    """
-    dof: typing.ClassVar[int] = 7
-    def __init__(self, lengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], masses: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], com_distances: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], inertias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], gravity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
-        ...
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 7]"]:
-        ...
-    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 7]"]:
-        ...
-    def joint_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[8, 2]"]:
-        ...
-    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
-        ...
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
-        ...
-    def point_jacobian(self, q: numpy.typing.ArrayLike, link: typing.SupportsInt | typing.SupportsIndex, distance: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 7]"]:
-        ...
-    def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
-        ...
-    def tcp_position(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def com_distances(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @property
-    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def inertias(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @property
-    def lengths(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @property
-    def masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-class Decomposition3:
-    """
-    Task / null-space decomposition at one state. Use nsforce.decompose.
-    """
-    @property
-    def inverse(self) -> str:
-        ...
-    @property
-    def jbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 2]"]:
-        ...
-    @property
-    def jbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 2]"]:
-        ...
-    @property
-    def mass_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
-    @property
-    def mass_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
-    @property
-    def nbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
-    @property
-    def nbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
-    @property
-    def null_space_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
-    @property
-    def null_space_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def task_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @property
-    def task_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-class Decomposition4:
-    """
-    Task / null-space decomposition at one state. Use nsforce.decompose.
-    """
-    @property
-    def inverse(self) -> str:
-        ...
-    @property
-    def jbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 2]"]:
-        ...
-    @property
-    def jbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 2]"]:
-        ...
-    @property
-    def mass_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        ...
-    @property
-    def mass_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        ...
-    @property
-    def nbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        ...
-    @property
-    def nbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        ...
-    @property
-    def null_space_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        ...
-    @property
-    def null_space_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def task_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @property
-    def task_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-class Decomposition5:
-    """
-    Task / null-space decomposition at one state. Use nsforce.decompose.
-    """
-    @property
-    def inverse(self) -> str:
-        ...
-    @property
-    def jbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
-        ...
-    @property
-    def jbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 2]"]:
-        ...
-    @property
-    def mass_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
-        ...
-    @property
-    def mass_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
-        ...
-    @property
-    def nbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
-        ...
-    @property
-    def nbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
-        ...
-    @property
-    def null_space_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
-        ...
-    @property
-    def null_space_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def task_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @property
-    def task_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-class Decomposition6:
-    """
-    Task / null-space decomposition at one state. Use nsforce.decompose.
-    """
-    @property
-    def inverse(self) -> str:
-        ...
-    @property
-    def jbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 2]"]:
-        ...
-    @property
-    def jbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 2]"]:
-        ...
-    @property
-    def mass_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
-        ...
-    @property
-    def mass_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
-        ...
-    @property
-    def nbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
-        ...
-    @property
-    def nbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
-        ...
-    @property
-    def null_space_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
-        ...
-    @property
-    def null_space_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def task_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @property
-    def task_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-class Decomposition7:
-    """
-    Task / null-space decomposition at one state. Use nsforce.decompose.
-    """
-    @property
-    def inverse(self) -> str:
-        ...
-    @property
-    def jbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 2]"]:
-        ...
-    @property
-    def jbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 2]"]:
-        ...
-    @property
-    def mass_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
-        ...
-    @property
-    def mass_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
-        ...
-    @property
-    def nbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
-        ...
-    @property
-    def nbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
-        ...
-    @property
-    def null_space_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
-        ...
-    @property
-    def null_space_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def task_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @property
-    def task_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'Controller', 'ControllerGains', 'ControllerOptions', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Environment', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'PlanarRobot', 'Plant', 'STATUS_FLAGS', 'SafeMode', 'SampledTrajectory', 'SecondaryTask', 'SimulationLog', 'SimulationSettings', 'TaskPath', 'TaskReference', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
 class InverseType:
     """
     Members:
@@ -739,686 +309,6 @@ class TaskReference:
     @velocity.setter
     def velocity(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
-class ControlCommand3:
-    """
-    Result of one controller step: torque (n,) N m and status bits.
-    """
-    @property
-    def manipulability(self) -> float:
-        ...
-    @property
-    def null_space_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @property
-    def null_space_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @property
-    def status(self) -> int:
-        ...
-    @property
-    def task_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-class ControllerOptions3:
-    """
-    Controller options (compiled); the controller validates them.
-    """
-    input_limits: InputLimits
-    inverse: InverseType
-    null_space_law: NullSpaceLaw
-    safe_mode: SafeMode
-    def __init__(self) -> None:
-        ...
-    def validate(self, name: str = '') -> None:
-        """
-        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
-        """
-    @property
-    def control_period(self) -> float:
-        ...
-    @control_period.setter
-    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hold_cycles(self) -> int:
-        ...
-    @hold_cycles.setter
-    def hold_cycles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @posture.setter
-    def posture(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
-    @property
-    def posture_damping(self) -> float:
-        ...
-    @posture_damping.setter
-    def posture_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture_stiffness(self) -> float:
-        ...
-    @posture_stiffness.setter
-    def posture_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def regularization_onset(self) -> float:
-        ...
-    @regularization_onset.setter
-    def regularization_onset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def safe_damping(self) -> float:
-        ...
-    @safe_damping.setter
-    def safe_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def singularity_warning(self) -> float:
-        ...
-    @singularity_warning.setter
-    def singularity_warning(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @torque_limit.setter
-    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
-    @property
-    def torque_rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @torque_rate_limit.setter
-    def torque_rate_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
-class Controller3:
-    """
-    The paper's controller (compiled). Use nsforce.Controller.
-    """
-    def __init__(self, robot: PlanarRobot3, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions3) -> None:
-        """
-        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
-        """
-    def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand3:
-        """
-        Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
-    def set_gains(self, gains: ControllerGains) -> int:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand3:
-        ...
-    @property
-    def gains(self) -> ControllerGains:
-        ...
-    @property
-    def options(self) -> ControllerOptions3:
-        ...
-    @property
-    def robot(self) -> PlanarRobot3:
-        ...
-    @property
-    def secondary(self) -> SecondaryTask:
-        ...
-class ControlCommand4:
-    """
-    Result of one controller step: torque (n,) N m and status bits.
-    """
-    @property
-    def manipulability(self) -> float:
-        ...
-    @property
-    def null_space_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @property
-    def null_space_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @property
-    def status(self) -> int:
-        ...
-    @property
-    def task_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-class ControllerOptions4:
-    """
-    Controller options (compiled); the controller validates them.
-    """
-    input_limits: InputLimits
-    inverse: InverseType
-    null_space_law: NullSpaceLaw
-    safe_mode: SafeMode
-    def __init__(self) -> None:
-        ...
-    def validate(self, name: str = '') -> None:
-        """
-        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
-        """
-    @property
-    def control_period(self) -> float:
-        ...
-    @control_period.setter
-    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hold_cycles(self) -> int:
-        ...
-    @hold_cycles.setter
-    def hold_cycles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @posture.setter
-    def posture(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> None:
-        ...
-    @property
-    def posture_damping(self) -> float:
-        ...
-    @posture_damping.setter
-    def posture_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture_stiffness(self) -> float:
-        ...
-    @posture_stiffness.setter
-    def posture_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def regularization_onset(self) -> float:
-        ...
-    @regularization_onset.setter
-    def regularization_onset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def safe_damping(self) -> float:
-        ...
-    @safe_damping.setter
-    def safe_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def singularity_warning(self) -> float:
-        ...
-    @singularity_warning.setter
-    def singularity_warning(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @torque_limit.setter
-    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> None:
-        ...
-    @property
-    def torque_rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @torque_rate_limit.setter
-    def torque_rate_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> None:
-        ...
-class Controller4:
-    """
-    The paper's controller (compiled). Use nsforce.Controller.
-    """
-    def __init__(self, robot: PlanarRobot4, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions4) -> None:
-        """
-        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
-        """
-    def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand4:
-        """
-        Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> None:
-        ...
-    def set_gains(self, gains: ControllerGains) -> int:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand4:
-        ...
-    @property
-    def gains(self) -> ControllerGains:
-        ...
-    @property
-    def options(self) -> ControllerOptions4:
-        ...
-    @property
-    def robot(self) -> PlanarRobot4:
-        ...
-    @property
-    def secondary(self) -> SecondaryTask:
-        ...
-class ControlCommand5:
-    """
-    Result of one controller step: torque (n,) N m and status bits.
-    """
-    @property
-    def manipulability(self) -> float:
-        ...
-    @property
-    def null_space_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @property
-    def null_space_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @property
-    def status(self) -> int:
-        ...
-    @property
-    def task_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-class ControllerOptions5:
-    """
-    Controller options (compiled); the controller validates them.
-    """
-    input_limits: InputLimits
-    inverse: InverseType
-    null_space_law: NullSpaceLaw
-    safe_mode: SafeMode
-    def __init__(self) -> None:
-        ...
-    def validate(self, name: str = '') -> None:
-        """
-        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
-        """
-    @property
-    def control_period(self) -> float:
-        ...
-    @control_period.setter
-    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hold_cycles(self) -> int:
-        ...
-    @hold_cycles.setter
-    def hold_cycles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @posture.setter
-    def posture(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> None:
-        ...
-    @property
-    def posture_damping(self) -> float:
-        ...
-    @posture_damping.setter
-    def posture_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture_stiffness(self) -> float:
-        ...
-    @posture_stiffness.setter
-    def posture_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def regularization_onset(self) -> float:
-        ...
-    @regularization_onset.setter
-    def regularization_onset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def safe_damping(self) -> float:
-        ...
-    @safe_damping.setter
-    def safe_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def singularity_warning(self) -> float:
-        ...
-    @singularity_warning.setter
-    def singularity_warning(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @torque_limit.setter
-    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> None:
-        ...
-    @property
-    def torque_rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @torque_rate_limit.setter
-    def torque_rate_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> None:
-        ...
-class Controller5:
-    """
-    The paper's controller (compiled). Use nsforce.Controller.
-    """
-    def __init__(self, robot: PlanarRobot5, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions5) -> None:
-        """
-        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
-        """
-    def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand5:
-        """
-        Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> None:
-        ...
-    def set_gains(self, gains: ControllerGains) -> int:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand5:
-        ...
-    @property
-    def gains(self) -> ControllerGains:
-        ...
-    @property
-    def options(self) -> ControllerOptions5:
-        ...
-    @property
-    def robot(self) -> PlanarRobot5:
-        ...
-    @property
-    def secondary(self) -> SecondaryTask:
-        ...
-class ControlCommand6:
-    """
-    Result of one controller step: torque (n,) N m and status bits.
-    """
-    @property
-    def manipulability(self) -> float:
-        ...
-    @property
-    def null_space_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @property
-    def null_space_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @property
-    def status(self) -> int:
-        ...
-    @property
-    def task_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-class ControllerOptions6:
-    """
-    Controller options (compiled); the controller validates them.
-    """
-    input_limits: InputLimits
-    inverse: InverseType
-    null_space_law: NullSpaceLaw
-    safe_mode: SafeMode
-    def __init__(self) -> None:
-        ...
-    def validate(self, name: str = '') -> None:
-        """
-        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
-        """
-    @property
-    def control_period(self) -> float:
-        ...
-    @control_period.setter
-    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hold_cycles(self) -> int:
-        ...
-    @hold_cycles.setter
-    def hold_cycles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @posture.setter
-    def posture(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> None:
-        ...
-    @property
-    def posture_damping(self) -> float:
-        ...
-    @posture_damping.setter
-    def posture_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture_stiffness(self) -> float:
-        ...
-    @posture_stiffness.setter
-    def posture_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def regularization_onset(self) -> float:
-        ...
-    @regularization_onset.setter
-    def regularization_onset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def safe_damping(self) -> float:
-        ...
-    @safe_damping.setter
-    def safe_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def singularity_warning(self) -> float:
-        ...
-    @singularity_warning.setter
-    def singularity_warning(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @torque_limit.setter
-    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> None:
-        ...
-    @property
-    def torque_rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @torque_rate_limit.setter
-    def torque_rate_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> None:
-        ...
-class Controller6:
-    """
-    The paper's controller (compiled). Use nsforce.Controller.
-    """
-    def __init__(self, robot: PlanarRobot6, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions6) -> None:
-        """
-        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
-        """
-    def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand6:
-        """
-        Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> None:
-        ...
-    def set_gains(self, gains: ControllerGains) -> int:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand6:
-        ...
-    @property
-    def gains(self) -> ControllerGains:
-        ...
-    @property
-    def options(self) -> ControllerOptions6:
-        ...
-    @property
-    def robot(self) -> PlanarRobot6:
-        ...
-    @property
-    def secondary(self) -> SecondaryTask:
-        ...
-class ControlCommand7:
-    """
-    Result of one controller step: torque (n,) N m and status bits.
-    """
-    @property
-    def manipulability(self) -> float:
-        ...
-    @property
-    def null_space_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @property
-    def null_space_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @property
-    def status(self) -> int:
-        ...
-    @property
-    def task_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-class ControllerOptions7:
-    """
-    Controller options (compiled); the controller validates them.
-    """
-    input_limits: InputLimits
-    inverse: InverseType
-    null_space_law: NullSpaceLaw
-    safe_mode: SafeMode
-    def __init__(self) -> None:
-        ...
-    def validate(self, name: str = '') -> None:
-        """
-        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
-        """
-    @property
-    def control_period(self) -> float:
-        ...
-    @control_period.setter
-    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def hold_cycles(self) -> int:
-        ...
-    @hold_cycles.setter
-    def hold_cycles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @posture.setter
-    def posture(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> None:
-        ...
-    @property
-    def posture_damping(self) -> float:
-        ...
-    @posture_damping.setter
-    def posture_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture_stiffness(self) -> float:
-        ...
-    @posture_stiffness.setter
-    def posture_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def regularization_onset(self) -> float:
-        ...
-    @regularization_onset.setter
-    def regularization_onset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def safe_damping(self) -> float:
-        ...
-    @safe_damping.setter
-    def safe_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def singularity_warning(self) -> float:
-        ...
-    @singularity_warning.setter
-    def singularity_warning(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @torque_limit.setter
-    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> None:
-        ...
-    @property
-    def torque_rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @torque_rate_limit.setter
-    def torque_rate_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> None:
-        ...
-class Controller7:
-    """
-    The paper's controller (compiled). Use nsforce.Controller.
-    """
-    def __init__(self, robot: PlanarRobot7, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions7) -> None:
-        """
-        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
-        """
-    def desired_null_space_acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    def desired_null_space_velocity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand7:
-        """
-        Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> None:
-        ...
-    def set_gains(self, gains: ControllerGains) -> int:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand7:
-        ...
-    @property
-    def gains(self) -> ControllerGains:
-        ...
-    @property
-    def options(self) -> ControllerOptions7:
-        ...
-    @property
-    def robot(self) -> PlanarRobot7:
-        ...
-    @property
-    def secondary(self) -> SecondaryTask:
-        ...
 class Wall:
     """
     Wall y > y_w touched at the TCP (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'wall'.
@@ -1517,201 +407,6 @@ class Environment:
         ...
     @property
     def wall(self) -> Wall:
-        ...
-class ContactForces3:
-    """
-    Contact forces at one state.
-    """
-    @property
-    def joint_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    @property
-    def obstacle_contact(self) -> bool:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def obstacle_forces(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    @property
-    def tcp_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def wall_contact(self) -> bool:
-        ...
-class Plant3:
-    """
-    RK4 plant (compiled).
-    """
-    def __init__(self, robot: PlanarRobot3, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Validates dt ('dt').
-        """
-    def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-    def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> ContactForces3:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], int]:
-        ...
-    @property
-    def dt(self) -> float:
-        ...
-class ContactForces4:
-    """
-    Contact forces at one state.
-    """
-    @property
-    def joint_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    @property
-    def obstacle_contact(self) -> bool:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def obstacle_forces(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    @property
-    def tcp_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def wall_contact(self) -> bool:
-        ...
-class Plant4:
-    """
-    RK4 plant (compiled).
-    """
-    def __init__(self, robot: PlanarRobot4, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Validates dt ('dt').
-        """
-    def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-    def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> ContactForces4:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], int]:
-        ...
-    @property
-    def dt(self) -> float:
-        ...
-class ContactForces5:
-    """
-    Contact forces at one state.
-    """
-    @property
-    def joint_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    @property
-    def obstacle_contact(self) -> bool:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def obstacle_forces(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    @property
-    def tcp_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def wall_contact(self) -> bool:
-        ...
-class Plant5:
-    """
-    RK4 plant (compiled).
-    """
-    def __init__(self, robot: PlanarRobot5, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Validates dt ('dt').
-        """
-    def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-    def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> ContactForces5:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"], int]:
-        ...
-    @property
-    def dt(self) -> float:
-        ...
-class ContactForces6:
-    """
-    Contact forces at one state.
-    """
-    @property
-    def joint_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    @property
-    def obstacle_contact(self) -> bool:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def obstacle_forces(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    @property
-    def tcp_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def wall_contact(self) -> bool:
-        ...
-class Plant6:
-    """
-    RK4 plant (compiled).
-    """
-    def __init__(self, robot: PlanarRobot6, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Validates dt ('dt').
-        """
-    def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-    def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> ContactForces6:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"], int]:
-        ...
-    @property
-    def dt(self) -> float:
-        ...
-class ContactForces7:
-    """
-    Contact forces at one state.
-    """
-    @property
-    def joint_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    @property
-    def obstacle_contact(self) -> bool:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def obstacle_forces(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    @property
-    def tcp_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def wall_contact(self) -> bool:
-        ...
-class Plant7:
-    """
-    RK4 plant (compiled).
-    """
-    def __init__(self, robot: PlanarRobot7, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Validates dt ('dt').
-        """
-    def acceleration(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
-        ...
-    def contacts(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> ContactForces7:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"], int]:
-        ...
-    @property
-    def dt(self) -> float:
         ...
 class TaskPath:
     """
@@ -2042,236 +737,6 @@ class Metrics:
     @property
     def wall_contact_lost_s(self) -> float:
         ...
-class SimulationLog3:
-    """
-    Closed-loop log (compiled).
-    """
-    @property
-    def diverged(self) -> bool:
-        ...
-    @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
-        ...
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def manipulability(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def plant_steps(self) -> int:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
-        ...
-    @property
-    def samples(self) -> int:
-        ...
-    @property
-    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"]:
-        ...
-    @property
-    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
-        ...
-    @property
-    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def x_desired(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-class SimulationLog4:
-    """
-    Closed-loop log (compiled).
-    """
-    @property
-    def diverged(self) -> bool:
-        ...
-    @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 4]"]:
-        ...
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def manipulability(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def plant_steps(self) -> int:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 4]"]:
-        ...
-    @property
-    def samples(self) -> int:
-        ...
-    @property
-    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"]:
-        ...
-    @property
-    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 4]"]:
-        ...
-    @property
-    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def x_desired(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-class SimulationLog5:
-    """
-    Closed-loop log (compiled).
-    """
-    @property
-    def diverged(self) -> bool:
-        ...
-    @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 5]"]:
-        ...
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def manipulability(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def plant_steps(self) -> int:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 5]"]:
-        ...
-    @property
-    def samples(self) -> int:
-        ...
-    @property
-    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"]:
-        ...
-    @property
-    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 5]"]:
-        ...
-    @property
-    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def x_desired(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-class SimulationLog6:
-    """
-    Closed-loop log (compiled).
-    """
-    @property
-    def diverged(self) -> bool:
-        ...
-    @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 6]"]:
-        ...
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def manipulability(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def plant_steps(self) -> int:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 6]"]:
-        ...
-    @property
-    def samples(self) -> int:
-        ...
-    @property
-    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"]:
-        ...
-    @property
-    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 6]"]:
-        ...
-    @property
-    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def x_desired(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-class SimulationLog7:
-    """
-    Closed-loop log (compiled).
-    """
-    @property
-    def diverged(self) -> bool:
-        ...
-    @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 7]"]:
-        ...
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def manipulability(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def plant_steps(self) -> int:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 7]"]:
-        ...
-    @property
-    def samples(self) -> int:
-        ...
-    @property
-    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"]:
-        ...
-    @property
-    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 7]"]:
-        ...
-    @property
-    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def x_desired(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
 class InitialPoseError(ValueError):
     """
     The initial pose could not be found (unreachable start, or no convergence).
@@ -2303,116 +768,6 @@ class InitialPoseSettings:
         ...
     @tolerance.setter
     def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class InitialPose3:
-    """
-    Outcome of initial_pose (compiled, read-only).
-    """
-    @property
-    def converged(self) -> bool:
-        ...
-    @property
-    def iterations(self) -> int:
-        ...
-    @property
-    def message(self) -> str:
-        ...
-    @property
-    def null_space_velocity_norm(self) -> float:
-        ...
-    @property
-    def position_error(self) -> float:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
-class InitialPose4:
-    """
-    Outcome of initial_pose (compiled, read-only).
-    """
-    @property
-    def converged(self) -> bool:
-        ...
-    @property
-    def iterations(self) -> int:
-        ...
-    @property
-    def message(self) -> str:
-        ...
-    @property
-    def null_space_velocity_norm(self) -> float:
-        ...
-    @property
-    def position_error(self) -> float:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-        ...
-class InitialPose5:
-    """
-    Outcome of initial_pose (compiled, read-only).
-    """
-    @property
-    def converged(self) -> bool:
-        ...
-    @property
-    def iterations(self) -> int:
-        ...
-    @property
-    def message(self) -> str:
-        ...
-    @property
-    def null_space_velocity_norm(self) -> float:
-        ...
-    @property
-    def position_error(self) -> float:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-        ...
-class InitialPose6:
-    """
-    Outcome of initial_pose (compiled, read-only).
-    """
-    @property
-    def converged(self) -> bool:
-        ...
-    @property
-    def iterations(self) -> int:
-        ...
-    @property
-    def message(self) -> str:
-        ...
-    @property
-    def null_space_velocity_norm(self) -> float:
-        ...
-    @property
-    def position_error(self) -> float:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-        ...
-class InitialPose7:
-    """
-    Outcome of initial_pose (compiled, read-only).
-    """
-    @property
-    def converged(self) -> bool:
-        ...
-    @property
-    def iterations(self) -> int:
-        ...
-    @property
-    def message(self) -> str:
-        ...
-    @property
-    def null_space_velocity_norm(self) -> float:
-        ...
-    @property
-    def position_error(self) -> float:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
         ...
 class BatchStatus:
     """
@@ -2464,13 +819,344 @@ class BatchStatus:
     @property
     def value(self) -> int:
         ...
-class BatchResults3:
+class PlanarRobot:
+    """
+    Planar serial arm (compiled; as many joints as lengths has). Use nsforce.PlanarRobot.
+    """
+    def __init__(self, lengths: numpy.typing.ArrayLike, masses: numpy.typing.ArrayLike, com_distances: numpy.typing.ArrayLike, inertias: numpy.typing.ArrayLike, gravity: numpy.typing.ArrayLike) -> None:
+        ...
+    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, n]"]:
+        ...
+    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, n]"]:
+        ...
+    def joint_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
+        ...
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    def point_jacobian(self, q: numpy.typing.ArrayLike, link: typing.SupportsInt | typing.SupportsIndex, distance: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, n]"]:
+        ...
+    def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
+        ...
+    def tcp_position(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def com_distances(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def dof(self) -> int:
+        ...
+    @property
+    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def inertias(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def lengths(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class Decomposition:
+    """
+    Task / null-space decomposition at one state. Use nsforce.decompose.
+    """
+    @property
+    def inverse(self) -> str:
+        ...
+    @property
+    def jbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def jbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def mass_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def mass_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def nbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def nbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def null_space_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def null_space_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def task_conditioning(self) -> float:
+        ...
+    @property
+    def task_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @property
+    def task_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+class ControlCommand:
+    """
+    Result of one controller step: torque (n,) N m and status bits.
+    """
+    @property
+    def manipulability(self) -> float:
+        ...
+    @property
+    def null_space_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def null_space_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def status(self) -> int:
+        ...
+    @property
+    def task_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def task_conditioning(self) -> float:
+        ...
+    @property
+    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class ControllerOptions:
+    """
+    Controller options (compiled) for an arm of `joints` joints; the controller validates them.
+    """
+    input_limits: InputLimits
+    inverse: InverseType
+    null_space_law: NullSpaceLaw
+    safe_mode: SafeMode
+    def __init__(self, joints: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def validate(self, name: str = '') -> None:
+        """
+        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
+        """
+    @property
+    def control_period(self) -> float:
+        ...
+    @control_period.setter
+    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hold_cycles(self) -> int:
+        ...
+    @hold_cycles.setter
+    def hold_cycles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def posture(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @posture.setter
+    def posture(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def posture_damping(self) -> float:
+        ...
+    @posture_damping.setter
+    def posture_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def posture_stiffness(self) -> float:
+        ...
+    @posture_stiffness.setter
+    def posture_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def regularization_onset(self) -> float:
+        ...
+    @regularization_onset.setter
+    def regularization_onset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def safe_damping(self) -> float:
+        ...
+    @safe_damping.setter
+    def safe_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def singularity_warning(self) -> float:
+        ...
+    @singularity_warning.setter
+    def singularity_warning(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @torque_limit.setter
+    def torque_limit(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def torque_rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @torque_rate_limit.setter
+    def torque_rate_limit(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+class Controller:
+    """
+    The paper's controller (compiled). Use nsforce.Controller.
+    """
+    def __init__(self, robot: PlanarRobot, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions) -> None:
+        """
+        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
+        """
+    def desired_null_space_acceleration(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def desired_null_space_velocity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand:
+        """
+        Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
+        """
+    def reset(self, applied_torque: numpy.typing.ArrayLike) -> None:
+        ...
+    def set_gains(self, gains: ControllerGains) -> int:
+        ...
+    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand:
+        ...
+    @property
+    def gains(self) -> ControllerGains:
+        ...
+    @property
+    def options(self) -> ControllerOptions:
+        ...
+    @property
+    def robot(self) -> PlanarRobot:
+        ...
+    @property
+    def secondary(self) -> SecondaryTask:
+        ...
+class ContactForces:
+    """
+    Contact forces at one state.
+    """
+    @property
+    def joint_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def obstacle_contact(self) -> bool:
+        ...
+    @property
+    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def obstacle_forces(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def tcp_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def wall_contact(self) -> bool:
+        ...
+class Plant:
+    """
+    RK4 plant (compiled).
+    """
+    def __init__(self, robot: PlanarRobot, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Validates dt ('dt').
+        """
+    def acceleration(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def contacts(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> ContactForces:
+        ...
+    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        ...
+    @property
+    def dt(self) -> float:
+        ...
+class SimulationLog:
+    """
+    Closed-loop log (compiled).
+    """
+    @property
+    def diverged(self) -> bool:
+        ...
+    @property
+    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def manipulability(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def plant_steps(self) -> int:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def samples(self) -> int:
+        ...
+    @property
+    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"]:
+        ...
+    @property
+    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def x_desired(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+class InitialPose:
+    """
+    Outcome of initial_pose (compiled, read-only).
+    """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def null_space_velocity_norm(self) -> float:
+        ...
+    @property
+    def position_error(self) -> float:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class BatchResults:
     """
     Results of BatchJobs.run (compiled): one entry per job, in job order.
     """
     def __len__(self) -> int:
         ...
-    def log(self, index: typing.SupportsInt | typing.SupportsIndex) -> SimulationLog3:
+    def log(self, index: typing.SupportsInt | typing.SupportsIndex) -> SimulationLog:
         """
         The log of job `index` (a view kept alive by these results).
         """
@@ -2507,7 +1193,7 @@ class BatchResults3:
         """
         (K,) uint8: 0 ok, 1 diverged, 2 failed (see errors).
         """
-class BatchJobs3:
+class BatchJobs:
     """
     A list of closed-loop runs for the thread pool (compiled).
     """
@@ -2515,247 +1201,11 @@ class BatchJobs3:
         ...
     def __len__(self) -> int:
         ...
-    def add(self, controller: Controller3, plant: Plant3, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: SimulationSettings) -> None:
+    def add(self, controller: Controller, plant: Plant, path: Trajectory, q0: numpy.typing.ArrayLike, dq0: numpy.typing.ArrayLike, settings: SimulationSettings) -> None:
         """
         Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
-    def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults3:
-        """
-        Runs every job on `threads` threads (0 = all hardware threads) with the GIL released; the jobs are not modified, so running again gives the same results.
-        """
-class BatchResults4:
-    """
-    Results of BatchJobs.run (compiled): one entry per job, in job order.
-    """
-    def __len__(self) -> int:
-        ...
-    def log(self, index: typing.SupportsInt | typing.SupportsIndex) -> SimulationLog4:
-        """
-        The log of job `index` (a view kept alive by these results).
-        """
-    @property
-    def end_time(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K,) float64: time of the last logged sample (s).
-        """
-    @property
-    def errors(self) -> list[str]:
-        """
-        list of str: the exception message of each failed job ('' otherwise).
-        """
-    @property
-    def keep_logs(self) -> bool:
-        ...
-    @property
-    def metrics(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K, 11) float64 in the order of METRIC_NAMES (stable as 0/1); NaN for failed jobs.
-        """
-    @property
-    def plant_steps(self) -> numpy.typing.NDArray[numpy.uint64]:
-        """
-        (K,) uint64: plant steps taken.
-        """
-    @property
-    def samples(self) -> numpy.typing.NDArray[numpy.uint64]:
-        """
-        (K,) uint64: controller samples logged.
-        """
-    @property
-    def status(self) -> numpy.typing.NDArray[numpy.uint8]:
-        """
-        (K,) uint8: 0 ok, 1 diverged, 2 failed (see errors).
-        """
-class BatchJobs4:
-    """
-    A list of closed-loop runs for the thread pool (compiled).
-    """
-    def __init__(self) -> None:
-        ...
-    def __len__(self) -> int:
-        ...
-    def add(self, controller: Controller4, plant: Plant4, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: SimulationSettings) -> None:
-        """
-        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
-        """
-    def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults4:
-        """
-        Runs every job on `threads` threads (0 = all hardware threads) with the GIL released; the jobs are not modified, so running again gives the same results.
-        """
-class BatchResults5:
-    """
-    Results of BatchJobs.run (compiled): one entry per job, in job order.
-    """
-    def __len__(self) -> int:
-        ...
-    def log(self, index: typing.SupportsInt | typing.SupportsIndex) -> SimulationLog5:
-        """
-        The log of job `index` (a view kept alive by these results).
-        """
-    @property
-    def end_time(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K,) float64: time of the last logged sample (s).
-        """
-    @property
-    def errors(self) -> list[str]:
-        """
-        list of str: the exception message of each failed job ('' otherwise).
-        """
-    @property
-    def keep_logs(self) -> bool:
-        ...
-    @property
-    def metrics(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K, 11) float64 in the order of METRIC_NAMES (stable as 0/1); NaN for failed jobs.
-        """
-    @property
-    def plant_steps(self) -> numpy.typing.NDArray[numpy.uint64]:
-        """
-        (K,) uint64: plant steps taken.
-        """
-    @property
-    def samples(self) -> numpy.typing.NDArray[numpy.uint64]:
-        """
-        (K,) uint64: controller samples logged.
-        """
-    @property
-    def status(self) -> numpy.typing.NDArray[numpy.uint8]:
-        """
-        (K,) uint8: 0 ok, 1 diverged, 2 failed (see errors).
-        """
-class BatchJobs5:
-    """
-    A list of closed-loop runs for the thread pool (compiled).
-    """
-    def __init__(self) -> None:
-        ...
-    def __len__(self) -> int:
-        ...
-    def add(self, controller: Controller5, plant: Plant5, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: SimulationSettings) -> None:
-        """
-        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
-        """
-    def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults5:
-        """
-        Runs every job on `threads` threads (0 = all hardware threads) with the GIL released; the jobs are not modified, so running again gives the same results.
-        """
-class BatchResults6:
-    """
-    Results of BatchJobs.run (compiled): one entry per job, in job order.
-    """
-    def __len__(self) -> int:
-        ...
-    def log(self, index: typing.SupportsInt | typing.SupportsIndex) -> SimulationLog6:
-        """
-        The log of job `index` (a view kept alive by these results).
-        """
-    @property
-    def end_time(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K,) float64: time of the last logged sample (s).
-        """
-    @property
-    def errors(self) -> list[str]:
-        """
-        list of str: the exception message of each failed job ('' otherwise).
-        """
-    @property
-    def keep_logs(self) -> bool:
-        ...
-    @property
-    def metrics(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K, 11) float64 in the order of METRIC_NAMES (stable as 0/1); NaN for failed jobs.
-        """
-    @property
-    def plant_steps(self) -> numpy.typing.NDArray[numpy.uint64]:
-        """
-        (K,) uint64: plant steps taken.
-        """
-    @property
-    def samples(self) -> numpy.typing.NDArray[numpy.uint64]:
-        """
-        (K,) uint64: controller samples logged.
-        """
-    @property
-    def status(self) -> numpy.typing.NDArray[numpy.uint8]:
-        """
-        (K,) uint8: 0 ok, 1 diverged, 2 failed (see errors).
-        """
-class BatchJobs6:
-    """
-    A list of closed-loop runs for the thread pool (compiled).
-    """
-    def __init__(self) -> None:
-        ...
-    def __len__(self) -> int:
-        ...
-    def add(self, controller: Controller6, plant: Plant6, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: SimulationSettings) -> None:
-        """
-        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
-        """
-    def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults6:
-        """
-        Runs every job on `threads` threads (0 = all hardware threads) with the GIL released; the jobs are not modified, so running again gives the same results.
-        """
-class BatchResults7:
-    """
-    Results of BatchJobs.run (compiled): one entry per job, in job order.
-    """
-    def __len__(self) -> int:
-        ...
-    def log(self, index: typing.SupportsInt | typing.SupportsIndex) -> SimulationLog7:
-        """
-        The log of job `index` (a view kept alive by these results).
-        """
-    @property
-    def end_time(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K,) float64: time of the last logged sample (s).
-        """
-    @property
-    def errors(self) -> list[str]:
-        """
-        list of str: the exception message of each failed job ('' otherwise).
-        """
-    @property
-    def keep_logs(self) -> bool:
-        ...
-    @property
-    def metrics(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K, 11) float64 in the order of METRIC_NAMES (stable as 0/1); NaN for failed jobs.
-        """
-    @property
-    def plant_steps(self) -> numpy.typing.NDArray[numpy.uint64]:
-        """
-        (K,) uint64: plant steps taken.
-        """
-    @property
-    def samples(self) -> numpy.typing.NDArray[numpy.uint64]:
-        """
-        (K,) uint64: controller samples logged.
-        """
-    @property
-    def status(self) -> numpy.typing.NDArray[numpy.uint8]:
-        """
-        (K,) uint8: 0 ok, 1 diverged, 2 failed (see errors).
-        """
-class BatchJobs7:
-    """
-    A list of closed-loop runs for the thread pool (compiled).
-    """
-    def __init__(self) -> None:
-        ...
-    def __len__(self) -> int:
-        ...
-    def add(self, controller: Controller7, plant: Plant7, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: SimulationSettings) -> None:
-        """
-        Appends a job (copies of everything); raises ValueError for an invalid path or settings.
-        """
-    def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults7:
+    def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults:
         """
         Runs every job on `threads` threads (0 = all hardware threads) with the GIL released; the jobs are not modified, so running again gives the same results.
         """
@@ -2765,80 +1215,17 @@ def as_array(name: str, value: typing.Any, shape: typing.Any, finite: bool = Tru
     """
 def batch_thread_count(requested: typing.SupportsInt | typing.SupportsIndex, jobs: typing.SupportsInt | typing.SupportsIndex) -> int:
     ...
-@typing.overload
-def compute_metrics(log: SimulationLog3, path: Trajectory, settings: SimulationSettings) -> Metrics:
-    """
-    The metrics of a log over t >= settings.metrics_start.
-    """
-@typing.overload
-def compute_metrics(log: SimulationLog4, path: Trajectory, settings: SimulationSettings) -> Metrics:
-    """
-    The metrics of a log over t >= settings.metrics_start.
-    """
-@typing.overload
-def compute_metrics(log: SimulationLog5, path: Trajectory, settings: SimulationSettings) -> Metrics:
-    """
-    The metrics of a log over t >= settings.metrics_start.
-    """
-@typing.overload
-def compute_metrics(log: SimulationLog6, path: Trajectory, settings: SimulationSettings) -> Metrics:
-    """
-    The metrics of a log over t >= settings.metrics_start.
-    """
-@typing.overload
-def compute_metrics(log: SimulationLog7, path: Trajectory, settings: SimulationSettings) -> Metrics:
+def compute_metrics(log: SimulationLog, path: Trajectory, settings: SimulationSettings) -> Metrics:
     """
     The metrics of a log over t >= settings.metrics_start.
     """
 def control_decimation(control_period: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> int:
     ...
-@typing.overload
-def decompose(robot: PlanarRobot3, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool) -> tuple[Decomposition3, int]:
+def decompose(robot: PlanarRobot, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool) -> tuple[Decomposition, int]:
     """
     Returns (decomposition, status bits).
     """
-@typing.overload
-def decompose(robot: PlanarRobot4, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool) -> tuple[Decomposition4, int]:
-    """
-    Returns (decomposition, status bits).
-    """
-@typing.overload
-def decompose(robot: PlanarRobot5, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool) -> tuple[Decomposition5, int]:
-    """
-    Returns (decomposition, status bits).
-    """
-@typing.overload
-def decompose(robot: PlanarRobot6, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool) -> tuple[Decomposition6, int]:
-    """
-    Returns (decomposition, status bits).
-    """
-@typing.overload
-def decompose(robot: PlanarRobot7, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool) -> tuple[Decomposition7, int]:
-    """
-    Returns (decomposition, status bits).
-    """
-@typing.overload
-def find_initial_pose(robot: PlanarRobot3, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-    """
-    initial_pose(...).q; raises InitialPoseError when it fails.
-    """
-@typing.overload
-def find_initial_pose(robot: PlanarRobot4, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-    """
-    initial_pose(...).q; raises InitialPoseError when it fails.
-    """
-@typing.overload
-def find_initial_pose(robot: PlanarRobot5, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-    """
-    initial_pose(...).q; raises InitialPoseError when it fails.
-    """
-@typing.overload
-def find_initial_pose(robot: PlanarRobot6, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-    """
-    initial_pose(...).q; raises InitialPoseError when it fails.
-    """
-@typing.overload
-def find_initial_pose(robot: PlanarRobot7, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+def find_initial_pose(robot: PlanarRobot, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: numpy.typing.ArrayLike, settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     initial_pose(...).q; raises InitialPoseError when it fails.
     """
@@ -2846,117 +1233,23 @@ def gains_problem(gains: ControllerGains) -> typing.Any:
     """
     The check of Controller.set_gains (no value in the message), or None for valid gains.
     """
-@typing.overload
-def initial_pose(robot: PlanarRobot3, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: InitialPoseSettings) -> InitialPose3:
+def initial_pose(robot: PlanarRobot, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: numpy.typing.ArrayLike, settings: InitialPoseSettings) -> InitialPose:
     """
     The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
     """
-@typing.overload
-def initial_pose(robot: PlanarRobot4, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: InitialPoseSettings) -> InitialPose4:
-    """
-    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
-    """
-@typing.overload
-def initial_pose(robot: PlanarRobot5, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: InitialPoseSettings) -> InitialPose5:
-    """
-    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
-    """
-@typing.overload
-def initial_pose(robot: PlanarRobot6, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: InitialPoseSettings) -> InitialPose6:
-    """
-    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
-    """
-@typing.overload
-def initial_pose(robot: PlanarRobot7, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: InitialPoseSettings) -> InitialPose7:
-    """
-    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
-    """
-@typing.overload
-def manipulability(robot: PlanarRobot3, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> float:
+def manipulability(robot: PlanarRobot, q: numpy.typing.ArrayLike) -> float:
     ...
-@typing.overload
-def manipulability(robot: PlanarRobot4, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> float:
-    ...
-@typing.overload
-def manipulability(robot: PlanarRobot5, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> float:
-    ...
-@typing.overload
-def manipulability(robot: PlanarRobot6, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> float:
-    ...
-@typing.overload
-def manipulability(robot: PlanarRobot7, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> float:
-    ...
-@typing.overload
-def manipulability_gradient(robot: PlanarRobot3, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-    ...
-@typing.overload
-def manipulability_gradient(robot: PlanarRobot4, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-    ...
-@typing.overload
-def manipulability_gradient(robot: PlanarRobot5, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-    ...
-@typing.overload
-def manipulability_gradient(robot: PlanarRobot6, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-    ...
-@typing.overload
-def manipulability_gradient(robot: PlanarRobot7, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+def manipulability_gradient(robot: PlanarRobot, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     ...
 def plant_step_count(duration: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> int:
     ...
-@typing.overload
-def simulate(controller: Controller3, plant: Plant3, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], settings: SimulationSettings) -> SimulationLog3:
+def simulate(controller: Controller, plant: Plant, path: Trajectory, q0: numpy.typing.ArrayLike, dq0: numpy.typing.ArrayLike, settings: SimulationSettings) -> SimulationLog:
     """
     Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
     """
-@typing.overload
-def simulate(controller: Controller4, plant: Plant4, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], settings: SimulationSettings) -> SimulationLog4:
-    """
-    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
-    """
-@typing.overload
-def simulate(controller: Controller5, plant: Plant5, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], settings: SimulationSettings) -> SimulationLog5:
-    """
-    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
-    """
-@typing.overload
-def simulate(controller: Controller6, plant: Plant6, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], settings: SimulationSettings) -> SimulationLog6:
-    """
-    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
-    """
-@typing.overload
-def simulate(controller: Controller7, plant: Plant7, path: Trajectory, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], dq0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], settings: SimulationSettings) -> SimulationLog7:
-    """
-    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
-    """
-@typing.overload
-def torque_cost(robot: PlanarRobot3, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+def torque_cost(robot: PlanarRobot, q: numpy.typing.ArrayLike, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
     ...
-@typing.overload
-def torque_cost(robot: PlanarRobot4, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-    ...
-@typing.overload
-def torque_cost(robot: PlanarRobot5, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-    ...
-@typing.overload
-def torque_cost(robot: PlanarRobot6, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-    ...
-@typing.overload
-def torque_cost(robot: PlanarRobot7, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-    ...
-@typing.overload
-def torque_cost_gradient(robot: PlanarRobot3, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-    ...
-@typing.overload
-def torque_cost_gradient(robot: PlanarRobot4, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
-    ...
-@typing.overload
-def torque_cost_gradient(robot: PlanarRobot5, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
-    ...
-@typing.overload
-def torque_cost_gradient(robot: PlanarRobot6, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
-    ...
-@typing.overload
-def torque_cost_gradient(robot: PlanarRobot7, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+def torque_cost_gradient(robot: PlanarRobot, q: numpy.typing.ArrayLike, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     ...
 DEFAULT_PLANT_STEP: float = 0.0001
 MAX_JOINTS: int = 7

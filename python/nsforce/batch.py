@@ -58,7 +58,7 @@ def _job_inputs(scenario: Scenario) -> tuple[Any, ...]:
 
 def compile_jobs(scenarios: Sequence[Scenario]) -> Any:
     """A compiled job list (``_core.BatchJobs<N>``) for scenarios of one joint count."""
-    jobs = getattr(_core, f"BatchJobs{scenarios[0].dof}")()
+    jobs = _core.BatchJobs()
     for scenario in scenarios:
         jobs.add(*_job_inputs(scenario))
     return jobs

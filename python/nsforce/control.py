@@ -32,7 +32,7 @@ INPUT_LIMIT_FIELDS: tuple[str, ...] = (
 _GAINS = _core.ControllerGains()
 _SECONDARY = _core.SecondaryTask()
 _REFERENCE = _core.TaskReference()
-_OPTIONS = _core.ControllerOptions4()  # the defaults do not depend on the number of joints
+_OPTIONS = _core.ControllerOptions(4)  # the defaults do not depend on the number of joints
 _LIMITS = _core.InputLimits()
 
 
@@ -318,7 +318,7 @@ def controller_options(
         raise ValueError(f"null_space_law must be one of {NULL_SPACE_LAWS}, got {null_space_law!r}")
     if safe_mode not in SAFE_MODES:
         raise ValueError(f"safe_mode must be one of {SAFE_MODES}, got {safe_mode!r}")
-    options = getattr(_core, f"ControllerOptions{n}")()
+    options = _core.ControllerOptions(n)
     options.inverse = _core.InverseType.__members__[inverse]
     options.null_space_law = _core.NullSpaceLaw.__members__[null_space_law]
     options.control_period = as_float("control_period", control_period)
@@ -449,9 +449,7 @@ class Controller:
         self.control_period = float(options.control_period)
         self.safe_mode = safe_mode
         self._n = n
-        self._core = getattr(_core, f"Controller{n}")(
-            robot._core, gains._core, secondary._core, options
-        )
+        self._core = _core.Controller(robot._core, gains._core, secondary._core, options)
 
     def step(
         self,

@@ -61,7 +61,7 @@ class Plant:
         self.environment = environment
         self.dt = as_float("dt", dt)
         self._n = robot.dof
-        self._core = getattr(_core, f"Plant{self._n}")(robot._core, environment._core, self.dt)
+        self._core = _core.Plant(robot._core, environment._core, self.dt)
 
     def step(self, q: ArrayLike, dq: ArrayLike, tau: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """Advance one RK4 step with ``tau`` held; returns the new ``(q, dq)``.

@@ -65,7 +65,7 @@ class PlanarRobot:
             else as_array("inertias", inertias, (n,))
         )
         gravity_array = as_array("gravity", gravity, (2,))
-        core_class = getattr(_core, f"PlanarRobot{n}")
+        core_class = _core.PlanarRobot
         self._core = core_class(
             lengths_array, masses_array, com_array, inertia_array, gravity_array
         )

@@ -24,8 +24,8 @@ template class nsforce::Plant<7>;
 
 template struct nsforce::ContactForces<3>;
 template struct nsforce::ContactForces<7>;
-template nsforce::ContactForces<3> nsforce::Environment::make_forces<3>() const;
-template nsforce::ContactForces<7> nsforce::Environment::make_forces<7>() const;
+template nsforce::ContactForces<3> nsforce::Environment::make_forces<3>(int) const;
+template nsforce::ContactForces<7> nsforce::Environment::make_forces<7>(int) const;
 template void nsforce::Environment::evaluate<3>(const PlanarRobot<3>&, const RobotData<3>&,
                                                 ContactForces<3>&) const noexcept;
 template void nsforce::Environment::evaluate<7>(const PlanarRobot<7>&, const RobotData<7>&,

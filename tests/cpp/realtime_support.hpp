@@ -21,20 +21,36 @@
 
 namespace nsforce_realtime {
 
+/// The arm's joint count: the paper's four.
 inline constexpr int kJoints = 4;
+/// The joint count the checks compile for: 4, or the runtime count (kRuntimeJoints) when the
+/// file that includes this defines NSFORCE_REALTIME_RUNTIME_JOINTS (the allocation checks run
+/// for both).
+#ifdef NSFORCE_REALTIME_RUNTIME_JOINTS
+inline constexpr int kCompiledJoints = nsforce::kRuntimeJoints;
+#else
+inline constexpr int kCompiledJoints = kJoints;
+#endif
 
-using Vector = nsforce::VectorN<kJoints>;
+using Vector = nsforce::VectorN<kCompiledJoints>;
 using Vector2 = nsforce::Vector2;
-using Robot = nsforce::PlanarRobot<kJoints>;
-using Controller = nsforce::Controller<kJoints>;
-using Options = nsforce::ControllerOptions<kJoints>;
-using Command = nsforce::ControlCommand<kJoints>;
-using Plant = nsforce::Plant<kJoints>;
+using Robot = nsforce::PlanarRobot<kCompiledJoints>;
+using Controller = nsforce::Controller<kCompiledJoints>;
+using Options = nsforce::ControllerOptions<kCompiledJoints>;
+using Command = nsforce::ControlCommand<kCompiledJoints>;
+using Plant = nsforce::Plant<kCompiledJoints>;
 using nsforce::SafeMode;
 using nsforce::Status;
 
+inline Vector vector_of(double a, double b, double c, double d);
+
+/// The paper's robot (PlanarRobot<4>::paper(), built from its parameters for any compiled count).
+inline Robot paper_robot() {
+  return Robot::uniform_rods(Vector::Constant(kJoints, 0.25), vector_of(1.0, 0.8, 0.6, 0.5));
+}
+
 inline Vector vector_of(double a, double b, double c, double d) {
-  Vector v;
+  Vector v(kJoints);
   v << a, b, c, d;
   return v;
 }
@@ -49,14 +65,14 @@ inline Vector start_pose() {
 
 /// The gains, secondary task and options used unless a check says otherwise: the defaults, with
 /// limits off.
-inline Controller paper_controller(const Options& options = {}) {
-  return Controller(Robot::paper(), nsforce::ControllerGains{}, nsforce::SecondaryTask{}, options);
+inline Controller paper_controller(const Options& options = Options(kJoints)) {
+  return Controller(paper_robot(), nsforce::ControllerGains{}, nsforce::SecondaryTask{}, options);
 }
 
 /// One input of Controller::step(q, dq, reference, measured_force).
 struct Inputs {
-  Vector q = Vector::Zero();
-  Vector dq = Vector::Zero();
+  Vector q = Vector::Zero(kJoints);
+  Vector dq = Vector::Zero(kJoints);
   nsforce::TaskReference reference{};
   Vector2 measured_force = Vector2::Zero();
 };
@@ -68,7 +84,7 @@ inline Inputs nominal_inputs() {
   Inputs in;
   in.q = start_pose();
   in.dq = vector_of(0.3, -0.2, 0.25, -0.15);
-  const Vector2 tcp = Robot::paper().tcp_position(in.q);
+  const Vector2 tcp = paper_robot().tcp_position(in.q);
   in.reference.position = tcp + Vector2(0.002, -0.001);
   in.reference.velocity = Vector2(0.05, 0.01);
   in.reference.acceleration = Vector2(0.2, -0.1);
@@ -208,7 +224,7 @@ std::string bits_text(const Eigen::MatrixBase<Derived>& values) {
 /// Safe-torque expectations of the checks, written from the documentation (README "Real-time
 /// use"), not from the implementation: `-safe_damping * dq_last`, evaluated element by element.
 inline Vector damping_torque(double safe_damping, const Vector& last_valid_velocity) {
-  Vector torque;
+  Vector torque(kJoints);
   for (int i = 0; i < kJoints; ++i) torque(i) = -safe_damping * last_valid_velocity(i);
   return torque;
 }
@@ -216,7 +232,7 @@ inline Vector damping_torque(double safe_damping, const Vector& last_valid_veloc
 /// The wall of the paper (the start pose's TCP is 1 mm into it) and a bar pressing 5 mm into the
 /// middle of link 2 at the start pose: both contacts are active there.
 inline nsforce::Environment contact_environment() {
-  const Robot robot = Robot::paper();
+  const Robot robot = paper_robot();
   const auto joints = robot.joint_positions(start_pose());
   const Vector2 start = joints.row(1).transpose();
   const Vector2 end = joints.row(2).transpose();

@@ -151,7 +151,7 @@ Arm make_arm(const ArmParameters& p) {
   using V = nsforce::VectorN<N>;
   const auto robot = std::make_shared<const nsforce::PlanarRobot<N>>(make_robot<N>(p));
   Arm arm;
-  arm.dof = N;
+  arm.dof = robot->joint_count();
   arm.parameters = p;
   arm.accessors = [robot] {
     return ArmParameters{robot->lengths(), robot->masses(), robot->com_distances(),

@@ -345,6 +345,9 @@ Eigen::Index opaque_index(Eigen::Index value) {
 }
 
 // ---- Control tests: both checks can fail. ------------------------------------------------------
+// (Once: they do not depend on the joint count, and test_realtime_alloc_runtime_joints.cpp
+// includes this file.)
+#ifndef NSFORCE_REALTIME_RUNTIME_JOINTS
 
 TEST(realtime_alloc_control, counter_counts_a_vector_push_back) {
   const AllocationCounts counts = count_allocations([] {
@@ -479,6 +482,8 @@ TEST(realtime_alloc_control, eigen_assert_is_active_in_every_build_type) {
   CHECK(outcome.standard_error.find("eigen_assert(") != std::string::npos);
 }
 
+#endif  // NSFORCE_REALTIME_RUNTIME_JOINTS
+
 // ---- noexcept (compile time, and reported at run time). ----------------------------------------
 
 using nsforce::ControllerGains;
@@ -507,13 +512,13 @@ constexpr bool kPlantStepIsNoexcept =
     noexcept(lvalue<Plant>().step(lvalue<Vector>(), lvalue<Vector>(), lvalue<const Vector>()));
 constexpr bool kPlantContactsIsNoexcept =
     noexcept(lvalue<Plant>().contacts(lvalue<const Vector>(), lvalue<const Vector>()));
-constexpr bool kDecompositionIsNoexcept = noexcept(lvalue<Decomposition<kJoints>>().compute(
-    lvalue<const RobotData<kJoints>>(), InverseType::moore_penrose, 0.0));
+constexpr bool kDecompositionIsNoexcept = noexcept(lvalue<Decomposition<kCompiledJoints>>().compute(
+    lvalue<const RobotData<kCompiledJoints>>(), InverseType::moore_penrose, 0.0));
 constexpr bool kRobotComputeIsNoexcept = noexcept(lvalue<const Robot>().compute(
-    lvalue<const Vector>(), lvalue<const Vector>(), lvalue<RobotData<kJoints>>()));
-constexpr bool kEnvironmentIsNoexcept = noexcept(
-    lvalue<const Environment>().evaluate(lvalue<const Robot>(), lvalue<const RobotData<kJoints>>(),
-                                         lvalue<nsforce::ContactForces<kJoints>>()));
+    lvalue<const Vector>(), lvalue<const Vector>(), lvalue<RobotData<kCompiledJoints>>()));
+constexpr bool kEnvironmentIsNoexcept = noexcept(lvalue<const Environment>().evaluate(
+    lvalue<const Robot>(), lvalue<const RobotData<kCompiledJoints>>(),
+    lvalue<nsforce::ContactForces<kCompiledJoints>>()));
 
 static_assert(kStepIsNoexcept, "Controller::step must be noexcept");
 static_assert(kSetGainsIsNoexcept, "Controller::set_gains must be noexcept");
@@ -584,9 +589,9 @@ Inputs invalid_inputs(int k) {
 }
 
 Options limited_options(double torque_limit, double rate_limit) {
-  Options options;
-  options.torque_limit = Vector::Constant(torque_limit);
-  options.torque_rate_limit = Vector::Constant(rate_limit);
+  Options options(kJoints);
+  options.torque_limit = Vector::Constant(kJoints, torque_limit);
+  options.torque_rate_limit = Vector::Constant(kJoints, rate_limit);
   return options;
 }
 
@@ -621,7 +626,7 @@ TEST(realtime_alloc, controller_nominal_every_variant) {
           nsforce::NullSpaceLaw::none}) {
       SCOPED_CONTEXT("inverse ", static_cast<int>(inverse), ", null-space law ",
                      static_cast<int>(law));
-      Options options;
+      Options options(kJoints);
       options.inverse = inverse;
       options.null_space_law = law;
       Controller controller = paper_controller(options);
@@ -642,7 +647,7 @@ TEST(realtime_alloc, controller_first_cycle_after_construction) {
   // input (the safe torque before any valid cycle).
   struct Case {
     const char* name;
-    Options options;
+    Options options(kJoints);
     bool invalid;
   };
   Options limited = limited_options(5.0, 1e3);
@@ -669,8 +674,9 @@ TEST(realtime_alloc, controller_first_cycle_after_construction) {
 
 TEST(realtime_alloc, controller_first_cycle_after_reset) {
   Controller controller = paper_controller(limited_options(5.0, 1e3));
-  const Vector applied_torques[] = {Vector::Zero(), vector_of(1.0, -2.0, 0.5, 3.0),
-                                    Vector::Constant(std::numeric_limits<double>::quiet_NaN())};
+  const Vector applied_torques[] = {Vector::Zero(kJoints), vector_of(1.0, -2.0, 0.5, 3.0),
+                                    Vector::Constant(kJoints,
+                                                     std::numeric_limits<double>::quiet_NaN())};
   StatusCounts seen;
   const AllocationCounts counts = count_allocations([&] {
     for (int k = 0; k < kStepsPerPath; ++k) {
@@ -694,7 +700,7 @@ TEST(realtime_alloc, controller_saturated) {
   StatusCounts seen;
   int magnitude_limited = 0;
   int rate_limited = 0;
-  Vector previous = Vector::Zero();
+  Vector previous = Vector::Zero(kJoints);
   const AllocationCounts counts = count_allocations([&] {
     for (int k = 0; k < kStepsPerPath; ++k) {
       Inputs in = moving_inputs(k);
@@ -721,7 +727,7 @@ TEST(realtime_alloc, controller_near_singular_regularised) {
   for (const InverseType inverse :
        {InverseType::dynamically_consistent, InverseType::moore_penrose}) {
     SCOPED_CONTEXT("inverse ", static_cast<int>(inverse));
-    Options options;
+    Options options(kJoints);
     options.inverse = inverse;
     Controller controller = paper_controller(options);
     StatusCounts seen;
@@ -825,7 +831,7 @@ TEST(realtime_alloc, controller_null_space_references) {
 // ---- Decomposition<4>::compute and PlanarRobot<4>::compute. ------------------------------------
 
 TEST(realtime_alloc, decomposition_every_path) {
-  const Robot robot = Robot::paper();
+  const Robot robot = paper_robot();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   struct Case {
     const char* name;
@@ -845,8 +851,8 @@ TEST(realtime_alloc, decomposition_every_path) {
   };
   for (const Case& c : cases) {
     SCOPED_CONTEXT(c.name);
-    nsforce::RobotData<kJoints> data;
-    Decomposition<kJoints> decomposition;
+    nsforce::RobotData<kCompiledJoints> data(kJoints);
+    Decomposition<kCompiledJoints> decomposition;
     int failed = 0;
     int regularised = 0;
     const AllocationCounts counts = count_allocations([&] {
@@ -867,11 +873,12 @@ TEST(realtime_alloc, decomposition_every_path) {
 }
 
 TEST(realtime_alloc, planar_robot_every_path) {
-  const Robot robot = Robot::uniform_rods(Vector::Constant(0.25), vector_of(1.0, 0.8, 0.6, 0.5),
-                                          Vector2(0.0, -9.81));  // the gravity branch too
+  const Robot robot =
+      Robot::uniform_rods(Vector::Constant(kJoints, 0.25), vector_of(1.0, 0.8, 0.6, 0.5),
+                          Vector2(0.0, -9.81));  // the gravity branch too
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  nsforce::RobotData<kJoints> data;
+  nsforce::RobotData<kCompiledJoints> data(kJoints);
   int finite_mass = 0;
   const AllocationCounts counts = count_allocations([&] {
     for (int k = 0; k < kStepsPerPath; ++k) {
@@ -890,7 +897,7 @@ TEST(realtime_alloc, planar_robot_every_path) {
 // ---- Plant<4> with the wall and a bar in contact. ----------------------------------------------
 
 TEST(realtime_alloc, plant_in_contact_every_path) {
-  const Robot robot = Robot::paper();
+  const Robot robot = paper_robot();
   const nsforce::Environment environment = contact_environment();
   Plant plant(robot, environment, 1e-4);
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -905,19 +912,19 @@ TEST(realtime_alloc, plant_in_contact_every_path) {
   for (const Case& c : cases) {
     SCOPED_CONTEXT(c.name);
     Vector q = kNominalInputs.q;
-    Vector dq = Vector::Zero();
+    Vector dq = Vector::Zero(kJoints);
     int both_contacts = 0;
     int failed = 0;
     const AllocationCounts counts = count_allocations([&] {
       for (int k = 0; k < kStepsPerPath; ++k) {
         if (c.kind != 3) {  // every step from the contact state: every step is in contact
           q = kNominalInputs.q;
-          dq = Vector::Constant(0.01 * std::sin(0.1 * k));
+          dq = Vector::Constant(kJoints, 0.01 * std::sin(0.1 * k));
         }
         Vector torque = holding_torque;
         if (c.kind == 1) torque(k % kJoints) = (k % 3 == 0) ? nan : (k % 3 == 1 ? inf : -inf);
         if (c.kind == 2) dq(k % kJoints) = nan;
-        const nsforce::ContactForces<kJoints>& forces = plant.contacts(q, dq);
+        const nsforce::ContactForces<kCompiledJoints>& forces = plant.contacts(q, dq);
         if (forces.wall_contact && forces.obstacle_contact) ++both_contacts;
         if (plant.step(q, dq, torque) != Status::ok) ++failed;
       }
@@ -934,13 +941,13 @@ TEST(realtime_alloc, plant_in_contact_every_path) {
 TEST(realtime_alloc, closed_loop_controller_and_plant) {
   // The intended embedding (examples/realtime_loop.cpp): sensor read, step, 10 plant substeps;
   // kStepsPerPath plant steps (the controller's paths are covered above, 10 times as many).
-  const Robot robot = Robot::paper();
+  const Robot robot = paper_robot();
   Options options = limited_options(50.0, 2e4);
   options.safe_mode = SafeMode::damping;
   Controller controller = paper_controller(options);
   Plant plant(robot, contact_environment(), 1e-4);
   Vector q = kNominalInputs.q;
-  Vector dq = Vector::Zero();
+  Vector dq = Vector::Zero(kJoints);
   StatusCounts seen;
   int plant_failures = 0;
   const AllocationCounts counts = count_allocations([&] {
@@ -966,6 +973,7 @@ TEST(realtime_alloc, closed_loop_controller_and_plant) {
 
 }  // namespace
 
+#ifndef NSFORCE_REALTIME_RUNTIME_JOINTS  // (the trajectory does not depend on the joint count)
 // ---- Trajectory::reference, evaluated every control cycle by simulate(). -----------------------
 
 TEST(realtime_alloc, trajectory_reference_of_every_kind) {
@@ -1013,3 +1021,5 @@ TEST(realtime_alloc, trajectory_reference_of_every_kind) {
     CHECK(std::isfinite(sum));
   }
 }
+
+#endif  // NSFORCE_REALTIME_RUNTIME_JOINTS

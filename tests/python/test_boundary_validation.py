@@ -873,11 +873,11 @@ def _core_robot(**changes):
     }
     for name, (index, value) in changes.items():
         values[name][index] = value
-    return _core.PlanarRobot4(*(np.array(v) for v in values.values()))
+    return _core.PlanarRobot(*(np.array(v) for v in values.values()))
 
 
 def _core_controller(gains=None, **options):
-    core_options = _core.ControllerOptions4()
+    core_options = _core.ControllerOptions(4)
     for name, value in options.items():
         if name.startswith("input_limits."):
             limits = core_options.input_limits
@@ -886,7 +886,7 @@ def _core_controller(gains=None, **options):
         else:
             setattr(core_options, name, value)
     gains = _core.ControllerGains() if gains is None else gains
-    return _core.Controller4(_core_robot(), gains, _core.SecondaryTask(), core_options)
+    return _core.Controller(_core_robot(), gains, _core.SecondaryTask(), core_options)
 
 
 def _core_struct(struct, **changes):
@@ -956,7 +956,7 @@ CORE_CASES = {
         r"^gains\.kn must be finite and >= 0, got -1e\+300$",
     ),
     "plant_dt": (
-        lambda: _core.Plant4(_core_robot(), nf.Environment()._core, -1e-4),
+        lambda: _core.Plant(_core_robot(), nf.Environment()._core, -1e-4),
         r"^dt must be positive and finite, got -1e-04$",
     ),
     "control_period": (

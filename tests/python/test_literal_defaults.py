@@ -16,6 +16,7 @@ from __future__ import annotations
 import ast
 import math
 import pathlib
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -70,7 +71,7 @@ def cpp_defaults() -> dict[tuple[type, float], list[str]]:
         "ControllerGains": _core.ControllerGains(),
         "SecondaryTask": _core.SecondaryTask(),
         "InputLimits": _core.InputLimits(),
-        "ControllerOptions4": _core.ControllerOptions4(),
+        "ControllerOptions": _core.ControllerOptions(4),
         "TaskPath": _core.TaskPath(),
         "Waypoints": _core.Waypoints(),
         "SampledTrajectory": _core.SampledTrajectory(),
@@ -115,7 +116,7 @@ def cpp_field_names() -> set[str]:
     names: set[str] = set()
     for struct in (
         _core.Wall, _core.Obstacle, _core.ControllerGains, _core.SecondaryTask,
-        _core.InputLimits, _core.ControllerOptions4, _core.TaskPath, _core.Waypoints,
+        _core.InputLimits, partial(_core.ControllerOptions, 4), _core.TaskPath, _core.Waypoints,
         _core.SampledTrajectory, _core.SimulationSettings, _core.InitialPoseSettings,
     ):  # fmt: skip
         instance = struct()

@@ -81,7 +81,7 @@ def test_dataclass_defaults_are_the_cpp_defaults(struct: type, core: object) -> 
 
 
 def test_controller_and_scenario_defaults_are_the_cpp_defaults() -> None:
-    options = _core.ControllerOptions4()
+    options = _core.ControllerOptions(4)
     signature = inspect.signature(nf.Controller)
     for name, parameter in signature.parameters.items():
         if parameter.default is inspect.Parameter.empty or parameter.default is None:

@@ -14,6 +14,7 @@ import dataclasses
 import math
 import re
 from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 import nsforce as nf
@@ -162,7 +163,7 @@ def test_controller_option_names_the_field_and_value(
 
 
 def test_every_controller_option_has_a_case() -> None:
-    options = _core.ControllerOptions4()
+    options = _core.ControllerOptions(4)
     fields = {name for name in dir(options) if not name.startswith("_") and name != "validate"}
     names = {re.sub(r"\[\d+\]$", "", case[1]).split(".")[0] for case in CONTROLLER_CASES}
     # The enums are set from their names (checked in Python, ValueError "must be one of").
@@ -257,9 +258,16 @@ CORE_STRUCTS = {
 }
 
 
+def _core_struct_type(struct_name: str) -> Callable[[], Any]:
+    """The default constructor of a ``_core`` struct; ``ControllerOptions<n>`` for n joints."""
+    if struct_name.startswith("ControllerOptions"):
+        return partial(_core.ControllerOptions, int(struct_name.removeprefix("ControllerOptions")))
+    return getattr(_core, struct_name)
+
+
 @pytest.mark.parametrize("struct_name", sorted(CORE_STRUCTS))
 def test_core_struct_each_float_field_nan(struct_name: str) -> None:
-    struct = getattr(_core, struct_name)
+    struct = _core_struct_type(struct_name)
     default = CORE_STRUCTS[struct_name]
     struct().validate()  # the defaults are valid
     fields = _float_fields(struct())
@@ -287,7 +295,7 @@ def test_core_struct_each_float_field_nan(struct_name: str) -> None:
     ],
 )
 def test_core_struct_integer_fields(struct_name: str, field: str, value: int, full: str) -> None:
-    core = getattr(_core, struct_name)()
+    core = _core_struct_type(struct_name)()
     setattr(core, field, value)
     _expect(core.validate, full, str(value))
 

@@ -27,11 +27,11 @@ namespace nsforce {
 /// can be run again with the same result.
 template <int N>
 struct BatchJob {
-  Controller<N> controller;             ///< copied as is for each run (not reset): give a fresh one
-  Plant<N> plant;                       ///< the plant with its environment
-  Trajectory path;                      ///< the reference (a TaskPath, Waypoints<2>, samples)
-  VectorN<N> q0 = VectorN<N>::Zero();   ///< initial joint angles (rad)
-  VectorN<N> dq0 = VectorN<N>::Zero();  ///< initial joint velocities (rad/s)
+  Controller<N> controller;  ///< copied as is for each run (not reset): give a fresh one
+  Plant<N> plant;            ///< the plant with its environment
+  Trajectory path;           ///< the reference (a TaskPath, Waypoints<2>, samples)
+  VectorN<N> q0 = VectorN<N>::Zero(default_joints<N>);   ///< initial joint angles (rad)
+  VectorN<N> dq0 = VectorN<N>::Zero(default_joints<N>);  ///< initial joint velocities (rad/s)
   SimulationSettings settings;  ///< duration, control period, divergence speed, metrics window
 };
 

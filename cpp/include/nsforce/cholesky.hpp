@@ -10,7 +10,8 @@ namespace nsforce {
 
 /// `H = L D L^T` (L unit lower triangular, D diagonal: the square-root-free Cholesky
 /// factorisation) of a symmetric positive definite N x N matrix (only its lower triangle is read),
-/// with loops whose bounds are compile-time constants, so the compiler unrolls them completely.
+/// with loops whose bounds are compile-time constants for a fixed N, so the compiler unrolls them
+/// completely (for kRuntimeJoints the size is the matrix's).
 ///
 /// Why not Eigen::LLT: for N = 3..7 its generic (blocked, runtime-sized inner loops) code costs
 /// four times the instructions of this one (measured with callgrind on the RK4 plant step, which
@@ -29,14 +30,20 @@ class Cholesky {
   /// definite or not finite.
   bool compute(const Matrix& matrix) noexcept {
     valid_ = false;
-    Matrix scaled;  // L D below the diagonal (entries are written before they are read)
-    for (int j = 0; j < N; ++j) {
+    const auto n = static_cast<int>(matrix.rows());
+    if (lower_.rows() != n) {  // kRuntimeJoints only: a new size (no allocation: bounded storage)
+      lower_.setIdentity(n, n);
+      diagonal_.setOnes(n);
+      inverse_diagonal_.setOnes(n);
+    }
+    Matrix scaled(n, n);  // L D below the diagonal (entries are written before they are read)
+    for (int j = 0; j < n; ++j) {
       double pivot = matrix(j, j);
       for (int k = 0; k < j; ++k) pivot -= lower_(j, k) * scaled(j, k);
       if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
       diagonal_(j) = pivot;
       inverse_diagonal_(j) = 1.0 / pivot;
-      for (int i = j + 1; i < N; ++i) {
+      for (int i = j + 1; i < n; ++i) {
         double entry = matrix(i, j);
         for (int k = 0; k < j; ++k) entry -= lower_(i, k) * scaled(j, k);
         scaled(i, j) = entry;  // L_ij d_j
@@ -56,32 +63,35 @@ class Cholesky {
 
   /// b <- H^-1 b.
   void solve_in_place(Vector& b) const noexcept {
-    for (int i = 0; i < N; ++i) {  // L y = b
+    const auto n = static_cast<int>(b.size());
+    for (int i = 0; i < n; ++i) {  // L y = b
       double value = b(i);
       for (int k = 0; k < i; ++k) value -= lower_(i, k) * b(k);
       b(i) = value;
     }
-    for (int i = N - 1; i >= 0; --i) {  // L^T x = D^-1 y
+    for (int i = n - 1; i >= 0; --i) {  // L^T x = D^-1 y
       double value = b(i) * inverse_diagonal_(i);
-      for (int k = i + 1; k < N; ++k) value -= lower_(k, i) * b(k);
+      for (int k = i + 1; k < n; ++k) value -= lower_(k, i) * b(k);
       b(i) = value;
     }
   }
 
   /// H^-1, symmetric: (L^-1)^T D^-1 L^-1.
   void inverse(Matrix& out) const noexcept {
-    Matrix lower_inverse = Matrix::Identity();  // unit lower triangular
-    for (int j = 0; j < N; ++j) {
-      for (int i = j + 1; i < N; ++i) {
+    const auto n = static_cast<int>(lower_.rows());
+    out.resize(n, n);
+    Matrix lower_inverse = Matrix::Identity(n, n);  // unit lower triangular
+    for (int j = 0; j < n; ++j) {
+      for (int i = j + 1; i < n; ++i) {
         double value = -lower_(i, j);
         for (int k = j + 1; k < i; ++k) value -= lower_(i, k) * lower_inverse(k, j);
         lower_inverse(i, j) = value;
       }
     }
-    for (int j = 0; j < N; ++j) {
-      for (int i = j; i < N; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = j; i < n; ++i) {
         double value = 0.0;
-        for (int k = i; k < N; ++k) {
+        for (int k = i; k < n; ++k) {
           value += lower_inverse(k, i) * inverse_diagonal_(k) * lower_inverse(k, j);
         }
         out(i, j) = value;
@@ -91,9 +101,9 @@ class Cholesky {
   }
 
  private:
-  Matrix lower_ = Matrix::Identity();
-  Vector diagonal_ = Vector::Ones();
-  Vector inverse_diagonal_ = Vector::Ones();
+  Matrix lower_ = Matrix::Identity(default_joints<N>, default_joints<N>);
+  Vector diagonal_ = Vector::Ones(default_joints<N>);
+  Vector inverse_diagonal_ = Vector::Ones(default_joints<N>);
   bool valid_ = false;
 };
 

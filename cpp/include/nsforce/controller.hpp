@@ -21,14 +21,22 @@ namespace nsforce {
 /// What one controller step produced: the joint torque and diagnostics (all at the step's state).
 template <int N>
 struct ControlCommand {
-  VectorN<N> torque = VectorN<N>::Zero();                   ///< tau (N m)
-  Status status = Status::ok;                               ///< what happened in this step
-  Vector2 task_acceleration = Vector2::Zero();              ///< xdd_c (m/s^2), eq. (16)
-  VectorN<N> null_space_velocity = VectorN<N>::Zero();      ///< phid (rad/s), eq. (27)
-  VectorN<N> null_space_acceleration = VectorN<N>::Zero();  ///< phidd (rad/s^2)
-  VectorN<N> null_space_error = VectorN<N>::Zero();         ///< en_dot = Nbar (phid - dq) (rad/s)
-  double task_conditioning = 0.0;                           ///< sigma_min/sigma_max of J H^-1 J^T
-  double manipulability = 0.0;                              ///< w at the step's state (m^2)
+  ControlCommand() : ControlCommand(default_joints<N>) {}
+  /// Zeros for an arm of `joints` joints (N, or its count for kRuntimeJoints).
+  explicit ControlCommand(int joints)
+      : torque(VectorN<N>::Zero(joints)),
+        null_space_velocity(VectorN<N>::Zero(joints)),
+        null_space_acceleration(VectorN<N>::Zero(joints)),
+        null_space_error(VectorN<N>::Zero(joints)) {}
+
+  VectorN<N> torque;                            ///< tau (N m)
+  Status status = Status::ok;                   ///< what happened in this step
+  Vector2 task_acceleration = Vector2::Zero();  ///< xdd_c (m/s^2), eq. (16)
+  VectorN<N> null_space_velocity;               ///< phid (rad/s), eq. (27)
+  VectorN<N> null_space_acceleration;           ///< phidd (rad/s^2)
+  VectorN<N> null_space_error;                  ///< en_dot = Nbar (phid - dq) (rad/s)
+  double task_conditioning = 0.0;               ///< sigma_min/sigma_max of J H^-1 J^T
+  double manipulability = 0.0;                  ///< w at the step's state (m^2)
 };
 
 /// The paper's controller (eq. 11 with 16 and 17, corrected in docs/method.md#equations):
@@ -43,6 +51,7 @@ struct ControlCommand {
 /// consistent, so a comparison isolates the projection.
 ///
 /// Construction validates and throws std::invalid_argument; step() is noexcept and allocation-free.
+/// For kRuntimeJoints the joint count is the robot's, and the options' vectors must match it.
 template <int N>
 class Controller {
  public:
@@ -51,11 +60,22 @@ class Controller {
 
   Controller(const PlanarRobot<N>& robot, const ControllerGains& gains,
              const SecondaryTask& secondary, const ControllerOptions<N>& options = {})
-      : robot_(robot), gains_(gains), secondary_(secondary), options_(options) {
+      : robot_(robot),
+        gains_(gains),
+        secondary_(secondary),
+        options_(options),
+        data_(robot.joint_count()),
+        command_(robot.joint_count()),
+        previous_output_(Vector::Zero(robot.joint_count())),
+        last_valid_velocity_(Vector::Zero(robot.joint_count())),
+        last_valid_torque_(Vector::Zero(robot.joint_count())) {
     gains.validate("gains");
     secondary.validate("secondary");
-    options.validate("");
+    options.validate("", robot.joint_count());
   }
+
+  /// The number of joints (the robot's).
+  int joint_count() const noexcept { return robot_.joint_count(); }
 
   const PlanarRobot<N>& robot() const noexcept { return robot_; }
   const ControllerGains& gains() const noexcept { return gains_; }
@@ -74,10 +94,11 @@ class Controller {
   /// Forgets the history: no last valid velocity or torque; the rate limiter starts from
   /// `applied_torque` (the torque the drives apply now; zero by default), so the first command
   /// after a reset is bumpless.
-  void reset() noexcept { reset(Vector::Zero()); }
+  void reset() noexcept { reset(Vector::Zero(joint_count())); }
   void reset(const Vector& applied_torque) noexcept {
-    command_ = ControlCommand<N>{};
-    previous_output_ = applied_torque.allFinite() ? applied_torque : Vector::Zero();
+    command_ = ControlCommand<N>(joint_count());
+    const bool usable = applied_torque.size() == joint_count() && applied_torque.allFinite();
+    previous_output_ = usable ? applied_torque : Vector::Zero(joint_count());
     last_valid_velocity_.setZero();
     last_valid_torque_.setZero();
     has_valid_velocity_ = false;
@@ -100,7 +121,7 @@ class Controller {
     out.status = Status::ok;
     if (!input_valid(q, dq, reference, measured_force)) {
       // Nothing was computed at this state: no diagnostics left over from the last valid step.
-      out = ControlCommand<N>{};
+      out = ControlCommand<N>(joint_count());
       out.status = Status::invalid_input;
       return finish_with_safe_torque(out);
     }
@@ -125,8 +146,8 @@ class Controller {
   /// phidd = d/dt phid(q(t)) = (d phid / dq) dq, exact.
   Vector desired_null_space_acceleration(const Vector& q, const Vector& dq) noexcept {
     robot_.compute(q, dq, data_);
-    if (consistent_.compute(data_) != Status::ok) return Vector::Zero();
-    ControlCommand<N> scratch;
+    if (consistent_.compute(data_) != Status::ok) return Vector::Zero(joint_count());
+    ControlCommand<N> scratch(joint_count());
     null_space_references(scratch, true);
     return scratch.null_space_acceleration;
   }
@@ -134,6 +155,8 @@ class Controller {
  private:
   bool input_valid(const Vector& q, const Vector& dq, const TaskReference& reference,
                    const Vector2& measured_force) const noexcept {
+    // A kRuntimeJoints vector of another length is invalid input (a fixed N cannot have one).
+    if (q.size() != joint_count() || dq.size() != joint_count()) return false;
     const InputLimits& l = options_.input_limits;
     // `|v| <= limit` is false for NaN, so each check rejects non-finite values too.
     auto within = [](const auto& values, double limit) {
@@ -155,13 +178,13 @@ class Controller {
         tau.setZero();
         break;
       case SafeMode::damping:
-        tau = has_valid_velocity_ ? damping : Vector::Zero();
+        tau = has_valid_velocity_ ? damping : Vector::Zero(joint_count());
         break;
       case SafeMode::hold:
         if (has_valid_torque_ && invalid_cycles_ <= options_.hold_cycles) {
           tau = last_valid_torque_;
         } else {
-          tau = has_valid_velocity_ ? damping : Vector::Zero();
+          tau = has_valid_velocity_ ? damping : Vector::Zero(joint_count());
         }
         break;
     }
@@ -176,7 +199,7 @@ class Controller {
   void limit_output(ControlCommand<N>& out) noexcept {
     Vector& tau = out.torque;
     bool saturated = false;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < joint_count(); ++i) {
       const double step_limit = options_.torque_rate_limit(i) * options_.control_period;
       const double rate_limited = std::min(std::max(tau(i), previous_output_(i) - step_limit),
                                            previous_output_(i) + step_limit);
@@ -226,7 +249,7 @@ class Controller {
     tau += data_.gravity_torque;
 
     // Null space.
-    Vector null_acceleration;  // phi + Jbar_dot J dq
+    Vector null_acceleration(joint_count());  // phi + Jbar_dot J dq
     null_acceleration.noalias() = proj.jbar_dot() * velocity;
     switch (options_.null_space_law) {
       case NullSpaceLaw::velocity: {
@@ -289,14 +312,14 @@ class Controller {
   ControllerGains gains_;
   SecondaryTask secondary_;
   ControllerOptions<N> options_;
-  RobotData<N> data_{};
+  RobotData<N> data_;
   Decomposition<N> consistent_{};
   Decomposition<N> projection_{};
   SecondaryTaskTerms<N> terms_{};
-  ControlCommand<N> command_{};
-  Vector previous_output_ = Vector::Zero();
-  Vector last_valid_velocity_ = Vector::Zero();
-  Vector last_valid_torque_ = Vector::Zero();
+  ControlCommand<N> command_;
+  Vector previous_output_;
+  Vector last_valid_velocity_;
+  Vector last_valid_torque_;
   bool has_valid_velocity_ = false;
   bool has_valid_torque_ = false;
   int invalid_cycles_ = 0;

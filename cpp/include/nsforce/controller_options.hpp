@@ -156,12 +156,20 @@ struct InputLimits {
 /// input limits and output limits.
 template <int N>
 struct ControllerOptions {
+  ControllerOptions() : ControllerOptions(default_joints<N>) {}
+  /// The defaults for an arm of `joints` joints (N, or its count for kRuntimeJoints): posture 0,
+  /// no torque or torque-rate limit.
+  explicit ControllerOptions(int joints)
+      : posture(VectorN<N>::Zero(joints)),
+        torque_limit(VectorN<N>::Constant(joints, std::numeric_limits<double>::infinity())),
+        torque_rate_limit(VectorN<N>::Constant(joints, std::numeric_limits<double>::infinity())) {}
+
   InverseType inverse = InverseType::dynamically_consistent;
   NullSpaceLaw null_space_law = NullSpaceLaw::velocity;
   double control_period = 1e-3;  ///< s (used by the torque-rate limit)
   /// Posture law: tau_0 = posture_stiffness (posture - q) - posture_damping dq, projected by
   /// Nbar^T.
-  VectorN<N> posture = VectorN<N>::Zero();
+  VectorN<N> posture;
   double posture_stiffness = 20.0;  ///< N m / rad
   double posture_damping = 2.0;     ///< N m s / rad
   /// Status::near_singular is raised when sigma_min / sigma_max of J H^-1 J^T falls below this.
@@ -174,13 +182,14 @@ struct ControllerOptions {
   int hold_cycles = 10;       ///< cycles the hold mode keeps the last valid torque
   InputLimits input_limits{};
   /// Per-joint |tau_i| limit (N m); +inf = off.
-  VectorN<N> torque_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
+  VectorN<N> torque_limit;
   /// Per-joint |tau_i - tau_prev_i| / control_period limit (N m / s); +inf = off.
-  VectorN<N> torque_rate_limit = VectorN<N>::Constant(std::numeric_limits<double>::infinity());
+  VectorN<N> torque_rate_limit;
 
   /// Throws std::invalid_argument naming the field (bare names by default: `posture_stiffness`,
-  /// `torque_limit[2]`, `input_limits.force`) and the value.
-  void validate(const std::string& name = "") const {
+  /// `torque_limit[2]`, `input_limits.force`) and the value, or the per-joint vector that does
+  /// not have `joints` entries (the arm's joint count; N by default).
+  void validate(const std::string& name = "", int joints = default_joints<N>) const {
     const auto field = [&name](const char* field_name) {
       return detail::field_name(name, field_name);
     };
@@ -194,6 +203,9 @@ struct ControllerOptions {
                     "zero (0), damping (1) or hold (2)", static_cast<int>(safe_mode));
     detail::require(detail::is_positive_finite(control_period), field("control_period"), -1,
                     "positive and finite", control_period);
+    detail::require_joint_entries(posture, joints, field("posture"));
+    detail::require_joint_entries(torque_limit, joints, field("torque_limit"));
+    detail::require_joint_entries(torque_rate_limit, joints, field("torque_rate_limit"));
     detail::require_each(posture, detail::is_finite, field("posture"), "finite");
     const auto positive = [](double value) { return value > 0.0; };
     detail::require_each(torque_limit, positive, field("torque_limit"), "positive (inf = off)");

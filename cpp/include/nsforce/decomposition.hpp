@@ -156,7 +156,7 @@ class Decomposition {
     work_n2_.noalias() -= jbar_ * weighted_gram_dot;
     jbar_dot_.noalias() = work_n2_ * weighted_inverse;
 
-    nbar_.setIdentity();
+    nbar_.setIdentity(jac.cols(), jac.cols());
     nbar_.noalias() -= jbar_ * jac;
     nbar_dot_.noalias() = -jbar_dot_ * jac;
     nbar_dot_.noalias() -= jbar_ * jac_dot;
@@ -169,7 +169,7 @@ class Decomposition {
       null_space_inertia_inverse_ = mass_inverse_;
       null_space_inertia_inverse_.noalias() -= jbar_ * mass_inverse_jacobian_t_.transpose();
     } else {
-      Matrix product;
+      Matrix product(jac.cols(), jac.cols());
       product.noalias() = mass * nbar_;
       null_space_inertia_.noalias() = nbar_.transpose() * product;
       product.noalias() = mass_inverse_ * nbar_.transpose();
@@ -228,20 +228,20 @@ class Decomposition {
   }
 
   Cholesky<N> mass_factor_{};
-  Matrix mass_inverse_ = Matrix::Identity();
-  Matrix mass_dot_ = Matrix::Zero();
-  MatrixN2<N> mass_inverse_jacobian_t_ = MatrixN2<N>::Zero();
-  MatrixN2<N> weighted_right_ = MatrixN2<N>::Zero();
-  MatrixN2<N> weighted_right_dot_ = MatrixN2<N>::Zero();
-  MatrixN2<N> work_n2_ = MatrixN2<N>::Zero();
+  Matrix mass_inverse_ = Matrix::Identity(default_joints<N>, default_joints<N>);
+  Matrix mass_dot_ = Matrix::Zero(default_joints<N>, default_joints<N>);
+  MatrixN2<N> mass_inverse_jacobian_t_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
+  MatrixN2<N> weighted_right_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
+  MatrixN2<N> weighted_right_dot_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
+  MatrixN2<N> work_n2_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
   Matrix2 task_inertia_inverse_ = Matrix2::Identity();
   Matrix2 task_inertia_ = Matrix2::Identity();
-  MatrixN2<N> jbar_ = MatrixN2<N>::Zero();
-  MatrixN2<N> jbar_dot_ = MatrixN2<N>::Zero();
-  Matrix nbar_ = Matrix::Identity();
-  Matrix nbar_dot_ = Matrix::Zero();
-  Matrix null_space_inertia_ = Matrix::Zero();
-  Matrix null_space_inertia_inverse_ = Matrix::Zero();
+  MatrixN2<N> jbar_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
+  MatrixN2<N> jbar_dot_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
+  Matrix nbar_ = Matrix::Identity(default_joints<N>, default_joints<N>);
+  Matrix nbar_dot_ = Matrix::Zero(default_joints<N>, default_joints<N>);
+  Matrix null_space_inertia_ = Matrix::Zero(default_joints<N>, default_joints<N>);
+  Matrix null_space_inertia_inverse_ = Matrix::Zero(default_joints<N>, default_joints<N>);
   double task_conditioning_ = 0.0;
   InverseType inverse_ = InverseType::dynamically_consistent;
   bool valid_ = false;

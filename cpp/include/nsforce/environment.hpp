@@ -64,16 +64,18 @@ struct Obstacle {
 /// Contact forces at one state. Sized once for an environment; evaluate() never reallocates.
 template <int N>
 struct ContactForces {
-  VectorN<N> joint_torque = VectorN<N>::Zero();  ///< tau_E = sum_c J_c^T f_c (N m)
-  Vector2 tcp_force = Vector2::Zero();           ///< F_E: the force the TCP exerts ON the wall (N)
+  VectorN<N> joint_torque = VectorN<N>::Zero(default_joints<N>);  ///< tau_E = sum J_c^T f_c (N m)
+  Vector2 tcp_force = Vector2::Zero();       ///< F_E: the force the TCP exerts ON the wall (N)
   Vector2 obstacle_force = Vector2::Zero();  ///< sum of the forces on the robot from every bar (N)
   std::vector<Vector2> obstacle_forces;      ///< force on the robot from each bar (N)
   bool wall_contact = false;
   bool obstacle_contact = false;
 
   ContactForces() = default;
-  explicit ContactForces(std::size_t obstacle_count)
-      : obstacle_forces(obstacle_count, Vector2::Zero()) {}
+  /// Zeros for `obstacle_count` bars and an arm of `joints` joints (N, or its count for
+  /// kRuntimeJoints).
+  explicit ContactForces(std::size_t obstacle_count, int joints = default_joints<N>)
+      : joint_torque(VectorN<N>::Zero(joints)), obstacle_forces(obstacle_count, Vector2::Zero()) {}
 };
 
 /// The wall (optional) and any number of bars. Configured once (validated, throws
@@ -93,10 +95,10 @@ class Environment {
   const Wall& wall() const noexcept { return wall_; }
   const std::vector<Obstacle>& obstacles() const noexcept { return obstacles_; }
 
-  /// A ContactForces sized for this environment.
+  /// A ContactForces sized for this environment and an arm of `joints` joints.
   template <int N>
-  ContactForces<N> make_forces() const {
-    return ContactForces<N>(obstacles_.size());
+  ContactForces<N> make_forces(int joints = default_joints<N>) const {
+    return ContactForces<N>(obstacles_.size(), joints);
   }
 
   /// Contact forces at the state in `data` (kinematics filled). `forces` must come from
@@ -104,7 +106,7 @@ class Environment {
   template <int N>
   void evaluate(const PlanarRobot<N>& robot, const RobotData<N>& data,
                 ContactForces<N>& forces) const noexcept {
-    forces.joint_torque.setZero();
+    forces.joint_torque.setZero(robot.joint_count());
     forces.tcp_force.setZero();
     forces.obstacle_force.setZero();
     forces.wall_contact = false;
@@ -134,7 +136,7 @@ class Environment {
       const Obstacle& bar = obstacles_[index];
       Vector2 total = Vector2::Zero();
       Vector2 joint = Vector2::Zero();
-      for (int link = 0; link < N; ++link) {
+      for (int link = 0; link < robot.joint_count(); ++link) {
         const Vector2 direction(data.cos_absolute(link), data.sin_absolute(link));
         const double length = robot.lengths()(link);
         const double along = std::clamp((bar.center - joint).dot(direction), 0.0, length);

@@ -37,7 +37,7 @@ struct InitialPoseSettings {
 /// Outcome of initial_pose().
 template <int N>
 struct InitialPose {
-  VectorN<N> q = VectorN<N>::Zero();
+  VectorN<N> q = VectorN<N>::Zero(default_joints<N>);
   bool converged = false;
   int iterations = 0;
   double null_space_velocity_norm = 0.0;  ///< |phid| at the end (rad/s)
@@ -114,7 +114,8 @@ InitialPose<N> initial_pose_search(const PlanarRobot<N>& robot,
 /// `max_iterations`), then polish the IK, so the arm starts at the optimum of the secondary cost
 /// ("brought to the optimal pose before contact"). phid is the controller's (eq. 27, the same
 /// function: desired_null_space_velocity()) for `robot` and `secondary`, without a controller.
-/// Throws std::invalid_argument for invalid `secondary` ("secondary") or `settings` ("initial");
+/// Throws std::invalid_argument for invalid `secondary` ("secondary") or `settings` ("initial"),
+/// or a `seed` without one entry per joint;
 /// a search that fails is reported in the result (`converged`, `message`), never thrown.
 template <int N>
 InitialPose<N> initial_pose(const PlanarRobot<N>& robot, const SecondaryTask& secondary,
@@ -122,7 +123,8 @@ InitialPose<N> initial_pose(const PlanarRobot<N>& robot, const SecondaryTask& se
                             const InitialPoseSettings& settings = {}) {
   secondary.validate("secondary");
   settings.validate("initial");
-  NullSpaceReference<N> workspace;
+  detail::require_joint_entries(seed, robot.joint_count(), "seed");
+  NullSpaceReference<N> workspace(robot.joint_count());
   auto null_space_velocity = [&robot, &secondary, &workspace](const VectorN<N>& q) {
     return workspace.velocity(robot, secondary, q);
   };

@@ -28,8 +28,8 @@ void null_space_reference(const RobotData<N>& data, const Decomposition<N>& cons
                       (secondary.torque_weight != 0.0 || secondary.manipulability_weight != 0.0);
   if (!active ||
       !secondary_task_terms(data, secondary.force, secondary, with_rate, terms, gram_onset)) {
-    velocity.setZero();
-    acceleration.setZero();
+    velocity.setZero(data.joints());
+    acceleration.setZero(data.joints());
     return;
   }
   const MatrixNN<N>& projected_inverse = consistent.null_space_inertia_inverse();  // Nbar H^-1
@@ -53,18 +53,23 @@ VectorN<N> desired_null_space_velocity(const PlanarRobot<N>& robot, const Second
                                        const VectorN<N>& q, RobotData<N>& data,
                                        Decomposition<N>& consistent,
                                        SecondaryTaskTerms<N>& terms) noexcept {
-  robot.compute(q, VectorN<N>::Zero(), data);
-  if (consistent.compute(data) != Status::ok) return VectorN<N>::Zero();
-  VectorN<N> velocity = VectorN<N>::Zero();
-  VectorN<N> unused = VectorN<N>::Zero();
+  const int n = robot.joint_count();
+  robot.compute(q, VectorN<N>::Zero(n), data);
+  if (consistent.compute(data) != Status::ok) return VectorN<N>::Zero(n);
+  VectorN<N> velocity = VectorN<N>::Zero(n);
+  VectorN<N> unused = VectorN<N>::Zero(n);
   null_space_reference(data, consistent, secondary, 1.0, false, 0.0, terms, velocity, unused);
   return velocity;
 }
 
-/// A workspace for desired_null_space_velocity() without a controller (the initial-pose search).
+/// A workspace for desired_null_space_velocity() without a controller (the initial-pose search),
+/// sized for a `joints`-joint arm.
 template <int N>
 struct NullSpaceReference {
-  RobotData<N> data{};
+  NullSpaceReference() : NullSpaceReference(default_joints<N>) {}
+  explicit NullSpaceReference(int joints) : data(joints) {}
+
+  RobotData<N> data;
   Decomposition<N> consistent{};
   SecondaryTaskTerms<N> terms{};
 

@@ -44,10 +44,10 @@ struct SecondaryTask {
 /// The gradient vector psi of the secondary cost and its rate along dq, at one state.
 template <int N>
 struct SecondaryTaskTerms {
-  VectorN<N> gradient = VectorN<N>::Zero();       ///< psi (eq. 28)
-  VectorN<N> gradient_rate = VectorN<N>::Zero();  ///< d psi / dt = (d psi / dq) dq
-  double torque_cost = 0.0;                       ///< p = |J^T F|^2 (N^2 m^2)
-  double manipulability = 0.0;                    ///< w = sqrt(det(J J^T)) (m^2)
+  VectorN<N> gradient = VectorN<N>::Zero(default_joints<N>);       ///< psi (eq. 28)
+  VectorN<N> gradient_rate = VectorN<N>::Zero(default_joints<N>);  ///< (d psi / dq) dq
+  double torque_cost = 0.0;                                        ///< p = |J^T F|^2 (N^2 m^2)
+  double manipulability = 0.0;                                     ///< w = sqrt(det(J J^T)) (m^2)
 };
 
 namespace detail {
@@ -56,6 +56,8 @@ namespace detail {
 /// `dJ/dq_k[:, j] = -T_{max(j,k)}`. Their rates `Tdot_m = sum_{a>=m} l_a u_perp_a thd_a`.
 template <int N>
 void chain_tails(const RobotData<N>& data, Matrix2N<N>& tails, Matrix2N<N>& tail_rates) noexcept {
+  tails.resize(kTaskDim, data.joints());
+  tail_rates.resize(kTaskDim, data.joints());
   tails.row(0) = data.jacobian.row(1);
   tails.row(1) = -data.jacobian.row(0);
   tail_rates.row(0) = data.jacobian_dot.row(1);
@@ -66,13 +68,15 @@ void chain_tails(const RobotData<N>& data, Matrix2N<N>& tails, Matrix2N<N>& tail
 template <int N>
 void contract_with_tails(const MatrixN2<N>& rows, const Matrix2N<N>& tails,
                          VectorN<N>& out) noexcept {
+  const auto n = static_cast<int>(rows.rows());
+  out.resize(n);
   double suffix = 0.0;
-  for (int k = N - 1; k >= 0; --k) {
+  for (int k = n - 1; k >= 0; --k) {
     suffix += rows.row(k).dot(tails.col(k).transpose());
     out(k) = suffix;
   }
   Eigen::Matrix<double, 1, 2> prefix = Eigen::Matrix<double, 1, 2>::Zero();
-  for (int k = 1; k < N; ++k) {
+  for (int k = 1; k < n; ++k) {
     prefix += rows.row(k - 1);
     out(k) += prefix.dot(tails.col(k).transpose());
   }
@@ -114,8 +118,8 @@ bool secondary_task_terms(const RobotData<N>& data, const Vector2& force, const 
   gram.noalias() = jac * jac.transpose();
   const double det = gram.determinant();
   if (!(det > 0.0) || !std::isfinite(det)) {
-    terms.gradient.setZero();
-    terms.gradient_rate.setZero();
+    terms.gradient.setZero(data.joints());
+    terms.gradient_rate.setZero(data.joints());
     terms.manipulability = 0.0;
     return false;
   }
@@ -124,8 +128,8 @@ bool secondary_task_terms(const RobotData<N>& data, const Vector2& force, const 
   Matrix2 gram_inverse;
   bool damped = false;
   if (!detail::regularized_inverse_2x2(gram, regularization_onset, gram_inverse, damped)) {
-    terms.gradient.setZero();
-    terms.gradient_rate.setZero();
+    terms.gradient.setZero(data.joints());
+    terms.gradient_rate.setZero(data.joints());
     return false;
   }
   const MatrixN2<N> pinv = jac.transpose() * gram_inverse;
@@ -136,7 +140,7 @@ bool secondary_task_terms(const RobotData<N>& data, const Vector2& force, const 
   terms.gradient =
       -task.torque_weight * torque_gradient + task.manipulability_weight * manip_gradient;
   if (!with_rate) {
-    terms.gradient_rate.setZero();
+    terms.gradient_rate.setZero(data.joints());
     return true;
   }
 
@@ -180,8 +184,8 @@ double torque_cost(const PlanarRobot<N>& robot, const VectorN<N>& q,
 template <int N>
 VectorN<N> torque_cost_gradient(const PlanarRobot<N>& robot, const VectorN<N>& q,
                                 const Vector2& force) noexcept {
-  RobotData<N> data;
-  robot.compute_kinematics(q, VectorN<N>::Zero(), data);
+  RobotData<N> data(robot.joint_count());
+  robot.compute_kinematics(q, VectorN<N>::Zero(robot.joint_count()), data);
   Matrix2N<N> tails;
   Matrix2N<N> tail_rates;
   detail::chain_tails(data, tails, tail_rates);
@@ -203,8 +207,8 @@ double manipulability(const PlanarRobot<N>& robot, const VectorN<N>& q) noexcept
 /// Gradient `dw/dq_k = w tr(J+ dJ/dq_k)`; zero at a singularity (w = 0).
 template <int N>
 VectorN<N> manipulability_gradient(const PlanarRobot<N>& robot, const VectorN<N>& q) noexcept {
-  RobotData<N> data;
-  robot.compute_kinematics(q, VectorN<N>::Zero(), data);
+  RobotData<N> data(robot.joint_count());
+  robot.compute_kinematics(q, VectorN<N>::Zero(robot.joint_count()), data);
   SecondaryTask only_manipulability;
   only_manipulability.torque_weight = 0.0;
   only_manipulability.manipulability_weight = 1.0;

@@ -20,25 +20,48 @@ namespace nsforce {
 /// Filled by PlanarRobot::compute(); reused every step, never reallocated.
 template <int N>
 struct RobotData {
-  VectorN<N> joint_angles = VectorN<N>::Zero();       ///< q (rad)
-  VectorN<N> joint_velocities = VectorN<N>::Zero();   ///< dq (rad/s)
-  VectorN<N> absolute_angles = VectorN<N>::Zero();    ///< th_i = q_1 + ... + q_i (rad)
-  VectorN<N> absolute_rates = VectorN<N>::Zero();     ///< thd_i (rad/s)
-  VectorN<N> cos_absolute = VectorN<N>::Ones();       ///< cos th_i
-  VectorN<N> sin_absolute = VectorN<N>::Zero();       ///< sin th_i
-  MatrixNN<N> cos_relative = MatrixNN<N>::Ones();     ///< cos(th_a - th_b)
-  MatrixNN<N> sin_relative = MatrixNN<N>::Zero();     ///< sin(th_a - th_b)
-  Vector2 tcp_position = Vector2::Zero();             ///< x (m)
-  Matrix2N<N> jacobian = Matrix2N<N>::Zero();         ///< J = dx/dq (m/rad)
-  Matrix2N<N> jacobian_dot = Matrix2N<N>::Zero();     ///< dJ/dt (m/(rad s))
-  MatrixNN<N> mass_matrix = MatrixNN<N>::Identity();  ///< H(q) (kg m^2)
-  MatrixNN<N> coriolis_matrix = MatrixNN<N>::Zero();  ///< Christoffel C(q, dq) (kg m^2/s)
-  VectorN<N> coriolis_torque = VectorN<N>::Zero();    ///< C(q, dq) dq (N m)
-  VectorN<N> gravity_torque = VectorN<N>::Zero();     ///< g(q) (N m)
+  RobotData() : RobotData(default_joints<N>) {}
+  /// Zeros (ones for the cosines, H = I) for an arm of `joints` joints: N, or any count up to
+  /// kMaxRuntimeJoints for kRuntimeJoints.
+  explicit RobotData(int joints)
+      : joint_angles(VectorN<N>::Zero(joints)),
+        joint_velocities(VectorN<N>::Zero(joints)),
+        absolute_angles(VectorN<N>::Zero(joints)),
+        absolute_rates(VectorN<N>::Zero(joints)),
+        cos_absolute(VectorN<N>::Ones(joints)),
+        sin_absolute(VectorN<N>::Zero(joints)),
+        cos_relative(MatrixNN<N>::Ones(joints, joints)),
+        sin_relative(MatrixNN<N>::Zero(joints, joints)),
+        jacobian(Matrix2N<N>::Zero(kTaskDim, joints)),
+        jacobian_dot(Matrix2N<N>::Zero(kTaskDim, joints)),
+        mass_matrix(MatrixNN<N>::Identity(joints, joints)),
+        coriolis_matrix(MatrixNN<N>::Zero(joints, joints)),
+        coriolis_torque(VectorN<N>::Zero(joints)),
+        gravity_torque(VectorN<N>::Zero(joints)) {}
+
+  VectorN<N> joint_angles;                 ///< q (rad)
+  VectorN<N> joint_velocities;             ///< dq (rad/s)
+  VectorN<N> absolute_angles;              ///< th_i = q_1 + ... + q_i (rad)
+  VectorN<N> absolute_rates;               ///< thd_i (rad/s)
+  VectorN<N> cos_absolute;                 ///< cos th_i
+  VectorN<N> sin_absolute;                 ///< sin th_i
+  MatrixNN<N> cos_relative;                ///< cos(th_a - th_b)
+  MatrixNN<N> sin_relative;                ///< sin(th_a - th_b)
+  Vector2 tcp_position = Vector2::Zero();  ///< x (m)
+  Matrix2N<N> jacobian;                    ///< J = dx/dq (m/rad)
+  Matrix2N<N> jacobian_dot;                ///< dJ/dt (m/(rad s))
+  MatrixNN<N> mass_matrix;                 ///< H(q) (kg m^2)
+  MatrixNN<N> coriolis_matrix;             ///< Christoffel C(q, dq) (kg m^2/s)
+  VectorN<N> coriolis_torque;              ///< C(q, dq) dq (N m)
+  VectorN<N> gravity_torque;               ///< g(q) (N m)
+
+  /// The joint count this workspace is sized for.
+  int joints() const noexcept { return static_cast<int>(joint_angles.size()); }
 };
 
 /// Planar serial arm: N revolute joints about z moving in the x-y plane
-/// (docs/method.md#conventions).
+/// (docs/method.md#conventions). N is a compile-time count, or kRuntimeJoints for a count taken
+/// from the parameters' length (2 to kMaxRuntimeJoints).
 ///
 /// `q_i` are relative angles, `th_i = q_1 + ... + q_i`, the base is at the origin and `q = 0` is
 /// the arm stretched along +x. Link i has length `l_i > 0` (m), mass `m_i > 0` (kg), centre of mass
@@ -53,13 +76,16 @@ struct RobotData {
 /// S^T` and the Christoffel matrix is `C = S F S^T` with `F_ab = P_ab sin(th_a - th_b) thd_b`.
 template <int N>
 class PlanarRobot {
-  static_assert(N >= 2 && N <= 16, "PlanarRobot<N>: N must be between 2 and 16");
+  static_assert(N == kRuntimeJoints || (N >= 2 && N <= 16),
+                "PlanarRobot<N>: N must be between 2 and 16, or kRuntimeJoints");
 
  public:
   using Vector = VectorN<N>;
   using Matrix = MatrixNN<N>;
   using Jacobian = Matrix2N<N>;
-  using JointPositions = Eigen::Matrix<double, N + 1, 2>;
+  using JointPositions = Eigen::Matrix<double, N == kRuntimeJoints ? Eigen::Dynamic : N + 1, 2,
+                                       Eigen::ColMajor, max_joints<N> + 1, 2>;
+  /// The compile-time joint count: N, or kRuntimeJoints (see joint_count()).
   static constexpr int dof = N;
 
   /// Validates and stores the parameters. Throws std::invalid_argument naming the field and the
@@ -71,7 +97,16 @@ class PlanarRobot {
         com_distances_(com_distances),
         inertias_(inertias),
         gravity_(gravity) {
-    for (int i = 0; i < N; ++i) {
+    const auto joints = lengths.size();
+    detail::require_entries(joints >= 2 && joints <= max_joints<N>, "lengths",
+                            "2 to " + std::to_string(max_joints<N>) + " entries (one per joint)",
+                            joints);
+    detail::require_joint_entries(masses, joints, "masses");
+    detail::require_joint_entries(com_distances, joints, "com_distances");
+    detail::require_joint_entries(inertias, joints, "inertias");
+    coupling_.resize(joints, joints);
+    first_moment_.resize(joints);
+    for (int i = 0; i < static_cast<int>(joints); ++i) {
       detail::require(std::isfinite(lengths(i)) && lengths(i) > 0.0, "lengths", i,
                       "positive and finite", lengths(i));
       detail::require(std::isfinite(masses(i)) && masses(i) > 0.0, "masses", i,
@@ -104,6 +139,9 @@ class PlanarRobot {
     masses << 1.0, 0.8, 0.6, 0.5;
     return uniform_rods(lengths, masses);
   }
+
+  /// The number of joints: N, or the parameters' length for kRuntimeJoints.
+  int joint_count() const noexcept { return static_cast<int>(lengths_.size()); }
 
   const Vector& lengths() const noexcept { return lengths_; }
   const Vector& masses() const noexcept { return masses_; }
@@ -138,11 +176,13 @@ class PlanarRobot {
   const RobotData<N>& compute_forward_terms_near(const RobotData<N>& near, const Vector& q,
                                                  const Vector& dq,
                                                  RobotData<N>& data) const noexcept {
+    const int n = joint_count();
+    fit(data);
     data.joint_angles = q;
     data.joint_velocities = dq;
     double offset = 0.0;
     double rate = 0.0;
-    for (int a = 0; a < N; ++a) {
+    for (int a = 0; a < n; ++a) {
       offset += q(a) - near.joint_angles(a);
       rate += dq(a);
       data.absolute_angles(a) = near.absolute_angles(a) + offset;
@@ -158,6 +198,12 @@ class PlanarRobot {
   }
 
  private:
+  /// Sizes a kRuntimeJoints workspace made for another arm (or default-constructed, empty) for
+  /// this one; nothing for a fixed N. No allocation: the storage is bounded.
+  void fit(RobotData<N>& data) const noexcept {
+    if (data.joints() != joint_count()) data = RobotData<N>(joint_count());
+  }
+
   /// sin and cos of `angle`: Taylor polynomials (to x^7 and x^8) for |angle| <= 1e-2, else libm.
   static void small_angle_sin_cos(double angle, double& sine, double& cosine) noexcept {
     if (!(std::abs(angle) <= 1e-2)) {
@@ -174,11 +220,12 @@ class PlanarRobot {
   /// H, C dq, g, the TCP and J from the trigonometry of `data`.
   const RobotData<N>& forward_terms_from_trigonometry(RobotData<N>& data) const noexcept {
     compute_jacobian<false>(data);
-    Matrix absolute_mass;
-    Vector absolute_coriolis_torque;  // F thd, with F_ab = P_ab sin(th_a - th_b) thd_b
-    for (int a = 0; a < N; ++a) {
+    const int n = joint_count();
+    Matrix absolute_mass(n, n);
+    Vector absolute_coriolis_torque(n);  // F thd, with F_ab = P_ab sin(th_a - th_b) thd_b
+    for (int a = 0; a < n; ++a) {
       double torque = 0.0;
-      for (int b = 0; b < N; ++b) {
+      for (int b = 0; b < n; ++b) {
         absolute_mass(a, b) = coupling_(a, b) * data.cos_relative(a, b);
         torque += coupling_(a, b) * data.sin_relative(a, b) * data.absolute_rates(b) *
                   data.absolute_rates(b);
@@ -189,7 +236,7 @@ class PlanarRobot {
     suffix_sandwich(absolute_mass, data.mass_matrix);
     // C dq = S F S^T dq = S (F thd): suffix sums.
     double accumulated = 0.0;
-    for (int j = N - 1; j >= 0; --j) {
+    for (int j = n - 1; j >= 0; --j) {
       accumulated += absolute_coriolis_torque(j);
       data.coriolis_torque(j) = accumulated;
     }
@@ -206,12 +253,14 @@ class PlanarRobot {
 
  private:
   /// Angles, rates, their sines and cosines (absolute and relative).
-  static void compute_trigonometry(const Vector& q, const Vector& dq, RobotData<N>& data) noexcept {
+  void compute_trigonometry(const Vector& q, const Vector& dq, RobotData<N>& data) const noexcept {
+    const int n = joint_count();
+    fit(data);
     data.joint_angles = q;
     data.joint_velocities = dq;
     double angle = 0.0;
     double rate = 0.0;
-    for (int a = 0; a < N; ++a) {
+    for (int a = 0; a < n; ++a) {
       angle += q(a);
       rate += dq(a);
       data.absolute_angles(a) = angle;
@@ -224,10 +273,11 @@ class PlanarRobot {
 
   /// cos(th_a - th_b) is symmetric, sin(th_a - th_b) antisymmetric: half of each, mirrored.
   static void relative_trigonometry(RobotData<N>& data) noexcept {
-    for (int a = 0; a < N; ++a) {
+    const int n = data.joints();
+    for (int a = 0; a < n; ++a) {
       data.cos_relative(a, a) = 1.0;
       data.sin_relative(a, a) = 0.0;
-      for (int b = a + 1; b < N; ++b) {
+      for (int b = a + 1; b < n; ++b) {
         const double cosine = data.cos_absolute(a) * data.cos_absolute(b) +
                               data.sin_absolute(a) * data.sin_absolute(b);
         const double sine = data.sin_absolute(a) * data.cos_absolute(b) -
@@ -244,9 +294,10 @@ class PlanarRobot {
   /// J[:, j] = sum_{a>=j} l_a u_perp_a;  Jdot[:, j] = -sum_{a>=j} l_a u_a thd_a (suffix sums).
   template <bool WithDot>
   void compute_jacobian(RobotData<N>& data) const noexcept {
+    const int n = joint_count();
     Vector2 column = Vector2::Zero();
     Vector2 column_dot = Vector2::Zero();
-    for (int j = N - 1; j >= 0; --j) {
+    for (int j = n - 1; j >= 0; --j) {
       const double c = data.cos_absolute(j);
       const double s = data.sin_absolute(j);
       column(0) -= lengths_(j) * s;
@@ -265,8 +316,9 @@ class PlanarRobot {
 
   /// g_j = -sum_{a>=j} G_a (u_perp_a . g_vec)
   void compute_gravity(RobotData<N>& data) const noexcept {
+    const int n = joint_count();
     double accumulated = 0.0;
-    for (int j = N - 1; j >= 0; --j) {
+    for (int j = n - 1; j >= 0; --j) {
       const double perp_dot_gravity =
           -data.sin_absolute(j) * gravity_(0) + data.cos_absolute(j) * gravity_(1);
       accumulated -= first_moment_(j) * perp_dot_gravity;
@@ -279,10 +331,11 @@ class PlanarRobot {
   void compute_dynamics(RobotData<N>& data) const noexcept {
     // E (absolute-angle mass matrix) and F (absolute-angle Christoffel matrix), then the suffix
     // sums H = S E S^T, C = S F S^T.
-    Matrix absolute_mass;
-    Matrix absolute_coriolis;
-    for (int b = 0; b < N; ++b) {
-      for (int a = 0; a < N; ++a) {
+    const int n = joint_count();
+    Matrix absolute_mass(n, n);
+    Matrix absolute_coriolis(n, n);
+    for (int b = 0; b < n; ++b) {
+      for (int a = 0; a < n; ++a) {
         absolute_mass(a, b) = coupling_(a, b) * data.cos_relative(a, b);
         absolute_coriolis(a, b) =
             coupling_(a, b) * data.sin_relative(a, b) * data.absolute_rates(b);
@@ -299,9 +352,10 @@ class PlanarRobot {
 
   /// TCP position x(q) (m), shape (2,).
   Vector2 tcp_position(const Vector& q) const noexcept {
+    const int n = joint_count();
     Vector2 position = Vector2::Zero();
     double angle = 0.0;
-    for (int a = 0; a < N; ++a) {
+    for (int a = 0; a < n; ++a) {
       angle += q(a);
       position(0) += lengths_(a) * std::cos(angle);
       position(1) += lengths_(a) * std::sin(angle);
@@ -311,10 +365,11 @@ class PlanarRobot {
 
   /// Base, joints and TCP positions (m), shape (N + 1, 2); row 0 is the base at the origin.
   JointPositions joint_positions(const Vector& q) const noexcept {
-    JointPositions positions;
+    const int n = joint_count();
+    JointPositions positions(n + 1, 2);
     positions.row(0).setZero();
     double angle = 0.0;
-    for (int a = 0; a < N; ++a) {
+    for (int a = 0; a < n; ++a) {
       angle += q(a);
       positions(a + 1, 0) = positions(a, 0) + lengths_(a) * std::cos(angle);
       positions(a + 1, 1) = positions(a, 1) + lengths_(a) * std::sin(angle);
@@ -325,8 +380,8 @@ class PlanarRobot {
   /// Jacobian (2 x N, m/rad) of the material point at signed distance `distance` (m) along link
   /// `link` (0-based). Columns beyond `link` are zero. `link` outside [0, N) gives a zero matrix.
   Jacobian point_jacobian(const Vector& q, int link, double distance) const noexcept {
-    VectorN<N> cos_abs;
-    VectorN<N> sin_abs;
+    Vector cos_abs(joint_count());
+    Vector sin_abs(joint_count());
     absolute_trig(q, cos_abs, sin_abs);
     return point_jacobian_from_trig(cos_abs, sin_abs, link, distance);
   }
@@ -334,8 +389,9 @@ class PlanarRobot {
   /// point_jacobian() from precomputed cos/sin of the absolute angles (e.g. RobotData's).
   Jacobian point_jacobian_from_trig(const Vector& cos_abs, const Vector& sin_abs, int link,
                                     double distance) const noexcept {
-    Jacobian jac = Jacobian::Zero();
-    if (link < 0 || link >= N) return jac;
+    const int n = joint_count();
+    Jacobian jac = Jacobian::Zero(kTaskDim, n);
+    if (link < 0 || link >= n) return jac;
     Vector2 column = Vector2::Zero();
     for (int j = link; j >= 0; --j) {
       const double effective = (j == link) ? distance : lengths_(j);
@@ -348,33 +404,35 @@ class PlanarRobot {
 
   /// TCP Jacobian J(q) (2 x N, m/rad), paper eq. (1).
   Jacobian jacobian(const Vector& q) const noexcept {
-    RobotData<N> data;
-    compute_kinematics(q, Vector::Zero(), data);
+    RobotData<N> data(joint_count());
+    compute_kinematics(q, Vector::Zero(joint_count()), data);
     return data.jacobian;
   }
 
   /// Time derivative of the TCP Jacobian along dq (2 x N).
   Jacobian jacobian_dot(const Vector& q, const Vector& dq) const noexcept {
-    RobotData<N> data;
+    RobotData<N> data(joint_count());
     compute_kinematics(q, dq, data);
     return data.jacobian_dot;
   }
 
   /// Partial derivative dJ/dq_k (2 x N): `dJ/dq_k[:, j] = -sum_{a >= max(j, k)} l_a u_a`.
   Jacobian jacobian_derivative(const Vector& q, int k) const noexcept {
-    VectorN<N> cos_abs;
-    VectorN<N> sin_abs;
+    Vector cos_abs(joint_count());
+    Vector sin_abs(joint_count());
     absolute_trig(q, cos_abs, sin_abs);
     return jacobian_derivative_from_trig(cos_abs, sin_abs, k);
   }
 
-  /// All partial derivatives dJ/dq_k, k = 0..N-1.
-  std::array<Jacobian, N> jacobian_derivatives(const Vector& q) const noexcept {
-    VectorN<N> cos_abs;
-    VectorN<N> sin_abs;
+  /// All partial derivatives dJ/dq_k, k = 0..N-1 (the first joint_count() entries for
+  /// kRuntimeJoints).
+  std::array<Jacobian, max_joints<N>> jacobian_derivatives(const Vector& q) const noexcept {
+    const int n = joint_count();
+    Vector cos_abs(joint_count());
+    Vector sin_abs(joint_count());
     absolute_trig(q, cos_abs, sin_abs);
-    std::array<Jacobian, N> derivatives;
-    for (int k = 0; k < N; ++k) {
+    std::array<Jacobian, max_joints<N>> derivatives;
+    for (int k = 0; k < n; ++k) {
       derivatives[static_cast<std::size_t>(k)] = jacobian_derivative_from_trig(cos_abs, sin_abs, k);
     }
     return derivatives;
@@ -383,9 +441,10 @@ class PlanarRobot {
   /// dJ/dq_k from precomputed cos/sin of the absolute angles.
   Jacobian jacobian_derivative_from_trig(const Vector& cos_abs, const Vector& sin_abs,
                                          int k) const noexcept {
-    Jacobian derivative = Jacobian::Zero();
+    const int n = joint_count();
+    Jacobian derivative = Jacobian::Zero(kTaskDim, n);
     Vector2 tail = Vector2::Zero();
-    for (int j = N - 1; j >= 0; --j) {
+    for (int j = n - 1; j >= 0; --j) {
       if (j >= k) {
         tail(0) -= lengths_(j) * cos_abs(j);
         tail(1) -= lengths_(j) * sin_abs(j);
@@ -397,28 +456,28 @@ class PlanarRobot {
 
   /// Joint-space inertia H(q) (N x N, kg m^2), symmetric positive definite.
   Matrix mass_matrix(const Vector& q) const noexcept {
-    RobotData<N> data;
-    compute(q, Vector::Zero(), data);
+    RobotData<N> data(joint_count());
+    compute(q, Vector::Zero(joint_count()), data);
     return data.mass_matrix;
   }
 
   /// Christoffel Coriolis/centrifugal matrix C(q, dq) (N x N): `Hdot = C + C^T`.
   Matrix coriolis_matrix(const Vector& q, const Vector& dq) const noexcept {
-    RobotData<N> data;
+    RobotData<N> data(joint_count());
     compute(q, dq, data);
     return data.coriolis_matrix;
   }
 
   /// Gravity torque g(q) (N m), `g = -sum_i m_i Jc_i^T g_vec`.
   Vector gravity_torque(const Vector& q) const noexcept {
-    RobotData<N> data;
-    compute(q, Vector::Zero(), data);
+    RobotData<N> data(joint_count());
+    compute(q, Vector::Zero(joint_count()), data);
     return data.gravity_torque;
   }
 
   /// Forward dynamics `qdd = H^-1 (tau - C dq - g)` (paper eq. 9 without contacts), rad/s^2.
   Vector forward_dynamics(const Vector& q, const Vector& dq, const Vector& tau) const noexcept {
-    RobotData<N> data;
+    RobotData<N> data(joint_count());
     compute(q, dq, data);
     return forward_dynamics(data, tau);
   }
@@ -428,7 +487,7 @@ class PlanarRobot {
   Vector forward_dynamics(const RobotData<N>& data, const Vector& tau) const noexcept {
     Cholesky<N> factor;
     if (!factor.compute(data.mass_matrix)) {
-      return Vector::Constant(std::numeric_limits<double>::quiet_NaN());
+      return Vector::Constant(joint_count(), std::numeric_limits<double>::quiet_NaN());
     }
     Vector acceleration = tau - data.coriolis_torque - data.gravity_torque;
     factor.solve_in_place(acceleration);
@@ -442,10 +501,11 @@ class PlanarRobot {
 
   /// Potential energy `-sum_i m_i g_vec . p_ci` (J), zero without gravity.
   double potential_energy(const Vector& q) const noexcept {
+    const int n = joint_count();
     double energy = 0.0;
     double angle = 0.0;
     Vector2 joint = Vector2::Zero();
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       angle += q(i);
       const Vector2 direction(std::cos(angle), std::sin(angle));
       const Vector2 centre = joint + com_distances_(i) * direction;
@@ -457,8 +517,9 @@ class PlanarRobot {
 
  private:
   void absolute_trig(const Vector& q, Vector& cos_abs, Vector& sin_abs) const noexcept {
+    const int n = joint_count();
     double angle = 0.0;
-    for (int a = 0; a < N; ++a) {
+    for (int a = 0; a < n; ++a) {
       angle += q(a);
       cos_abs(a) = std::cos(angle);
       sin_abs(a) = std::sin(angle);
@@ -467,17 +528,18 @@ class PlanarRobot {
 
   /// out = S in S^T with S upper-triangular ones: out_jk = sum_{a>=j, b>=k} in_ab.
   static void suffix_sandwich(const Matrix& in, Matrix& out) noexcept {
-    Matrix rows;
-    for (int b = 0; b < N; ++b) {
+    const auto n = static_cast<int>(in.rows());
+    Matrix rows(n, n);
+    for (int b = 0; b < n; ++b) {
       double sum = 0.0;
-      for (int a = N - 1; a >= 0; --a) {
+      for (int a = n - 1; a >= 0; --a) {
         sum += in(a, b);
         rows(a, b) = sum;
       }
     }
-    for (int j = 0; j < N; ++j) {
+    for (int j = 0; j < n; ++j) {
       double sum = 0.0;
-      for (int k = N - 1; k >= 0; --k) {
+      for (int k = n - 1; k >= 0; --k) {
         sum += rows(j, k);
         out(j, k) = sum;
       }
@@ -491,13 +553,14 @@ class PlanarRobot {
       if (a == i) return com_distances_(i);
       return 0.0;
     };
-    for (int a = 0; a < N; ++a) {
+    const int n = joint_count();
+    for (int a = 0; a < n; ++a) {
       double moment = 0.0;
-      for (int i = a; i < N; ++i) moment += masses_(i) * effective(i, a);
+      for (int i = a; i < n; ++i) moment += masses_(i) * effective(i, a);
       first_moment_(a) = moment;
-      for (int b = 0; b < N; ++b) {
+      for (int b = 0; b < n; ++b) {
         double coupling = 0.0;
-        for (int i = std::max(a, b); i < N; ++i) {
+        for (int i = std::max(a, b); i < n; ++i) {
           coupling += masses_(i) * effective(i, a) * effective(i, b);
         }
         coupling_(a, b) = coupling;

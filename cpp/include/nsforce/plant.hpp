@@ -31,7 +31,9 @@ class Plant {
       : robot_(robot),
         environment_(environment),
         dt_(dt),
-        forces_(environment.template make_forces<N>()) {
+        data_(robot.joint_count()),
+        first_stage_(robot.joint_count()),
+        forces_(environment.template make_forces<N>(robot.joint_count())) {
     detail::require(std::isfinite(dt) && dt > 0.0, "dt", -1, "positive and finite", dt);
   }
 
@@ -45,25 +47,29 @@ class Plant {
     return acceleration_from(data_, tau, qdd);
   }
 
-  /// One RK4 step in place. Returns Status::ok, or Status::factorization_failed (state left as the
-  /// non-finite result, for the caller to detect divergence) when a stage fails. The later stages
-  /// take their trigonometry from the first (PlanarRobot::compute_forward_terms_near).
+  /// One RK4 step in place. Returns Status::ok; Status::invalid_input (nothing done) when a
+  /// kRuntimeJoints vector does not have the robot's joint count; or Status::factorization_failed
+  /// (state left as the non-finite result, for the caller to detect divergence) when a stage fails.
+  /// The later stages take their trigonometry from the first
+  /// (PlanarRobot::compute_forward_terms_near).
   Status step(Vector& q, Vector& dq, const Vector& tau) noexcept {
+    const int n = robot_.joint_count();
+    if (q.size() != n || dq.size() != n || tau.size() != n) return Status::invalid_input;
     const double h = dt_;
     Vector k1q = dq;
-    Vector k1v;
+    Vector k1v(n);
     robot_.compute_forward_terms(q, dq, first_stage_);
     bool ok = acceleration_from(first_stage_, tau, k1v);
     Vector k2q = dq + 0.5 * h * k1v;
-    Vector k2v;
+    Vector k2v(n);
     robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k1q, k2q, data_);
     ok = acceleration_from(data_, tau, k2v) && ok;
     Vector k3q = dq + 0.5 * h * k2v;
-    Vector k3v;
+    Vector k3v(n);
     robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k2q, k3q, data_);
     ok = acceleration_from(data_, tau, k3v) && ok;
     Vector k4q = dq + h * k3v;
-    Vector k4v;
+    Vector k4v(n);
     robot_.compute_forward_terms_near(first_stage_, q + h * k3q, k4q, data_);
     ok = acceleration_from(data_, tau, k4v) && ok;
     q += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
@@ -86,7 +92,8 @@ class Plant {
   bool acceleration_from(const RobotData<N>& data, const Vector& tau, Vector& qdd) noexcept {
     environment_.evaluate(robot_, data, forces_);
     if (!factor_.compute(data.mass_matrix)) {
-      qdd.setConstant(std::numeric_limits<double>::quiet_NaN());  // the failure shows in the state
+      qdd.setConstant(data.joints(),
+                      std::numeric_limits<double>::quiet_NaN());  // shows in the state
       return false;
     }
     qdd = tau + forces_.joint_torque - data.gravity_torque - data.coriolis_torque;
@@ -94,8 +101,8 @@ class Plant {
     return std::isfinite(qdd.sum());
   }
 
-  RobotData<N> data_{};
-  RobotData<N> first_stage_{};
+  RobotData<N> data_;
+  RobotData<N> first_stage_;
   ContactForces<N> forces_;
   Cholesky<N> factor_{};
 };

@@ -83,19 +83,26 @@ inline int checked_decimation(const Trajectory& path, const SimulationSettings& 
 /// settings.control_period, plant.dt()) plant steps, its torque held in between; F_E is sampled at
 /// the controller instants. Stops early, with `diverged`, when the state is not finite or |dq|
 /// reaches `settings.max_joint_speed`. Throws std::invalid_argument for an invalid path or
-/// settings (checked_decimation()); runs on `controller` and `plant` as they are (not reset).
+/// settings (checked_decimation()), or (kRuntimeJoints) a plant, q0 or dq0 whose joint count is
+/// not the controller's; runs on `controller` and `plant` as they are (not reset).
 template <int N>
 void simulate(Controller<N>& controller, Plant<N>& plant, const Trajectory& path,
               const VectorN<N>& q0, const VectorN<N>& dq0, const SimulationSettings& settings,
               SimulationLog<N>& log) {
   const std::size_t steps = plant_step_count(settings.duration, plant.dt());
   const auto decimation = static_cast<std::size_t>(checked_decimation(path, settings, plant.dt()));
+  const int joints = controller.joint_count();
+  detail::require(plant.robot().joint_count() == joints, "plant", -1,
+                  "a model of as many joints as the controller's (" + std::to_string(joints) + ")",
+                  plant.robot().joint_count());
+  detail::require_joint_entries(q0, joints, "q0");
+  detail::require_joint_entries(dq0, joints, "dq0");
   const std::size_t samples = (steps + decimation - 1) / decimation;
-  log.allocate(samples);
+  log.allocate(samples, joints);
   log.diverged = false;
   VectorN<N> q = q0;
   VectorN<N> dq = dq0;
-  VectorN<N> torque = VectorN<N>::Zero();
+  VectorN<N> torque = VectorN<N>::Zero(joints);
   std::size_t row = 0;
   std::size_t step = 0;
   for (; step < steps; ++step) {

@@ -26,12 +26,13 @@ struct SimulationLog {
   std::size_t plant_steps = 0;                             ///< plant steps taken
   bool diverged = false;  ///< non-finite state or |dq| >= max_joint_speed
 
-  void allocate(std::size_t rows) {
+  /// Zeros for `rows` samples of an arm of `joints` joints (N, or its count for kRuntimeJoints).
+  void allocate(std::size_t rows, int joints = default_joints<N>) {
     const auto k = static_cast<Eigen::Index>(rows);
     time.setZero(k);
-    q.setZero(k, N);
-    dq.setZero(k, N);
-    torque.setZero(k, N);
+    q.setZero(k, joints);
+    dq.setZero(k, joints);
+    torque.setZero(k, joints);
     x.setZero(k, 2);
     x_desired.setZero(k, 2);
     force.setZero(k, 2);
@@ -43,10 +44,11 @@ struct SimulationLog {
 
   void truncate(std::size_t rows) {
     const auto k = static_cast<Eigen::Index>(rows);
+    const Eigen::Index joints = q.cols();
     time.conservativeResize(k);
-    q.conservativeResize(k, N);
-    dq.conservativeResize(k, N);
-    torque.conservativeResize(k, N);
+    q.conservativeResize(k, joints);
+    dq.conservativeResize(k, joints);
+    torque.conservativeResize(k, joints);
     x.conservativeResize(k, 2);
     x_desired.conservativeResize(k, 2);
     force.conservativeResize(k, 2);

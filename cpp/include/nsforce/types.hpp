@@ -1,4 +1,4 @@
-// nsforce: fixed-size Eigen aliases and the status bit set shared by every header.
+// nsforce: the Eigen aliases (fixed or bounded size) and the status bit set shared by every header.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,16 +10,33 @@ namespace nsforce {
 /// Dimension of the task space: the planar TCP position (x, y).
 inline constexpr int kTaskDim = 2;
 
+/// The joint count of code compiled once for every arm size (`PlanarRobot<kRuntimeJoints>`,
+/// `Controller<kRuntimeJoints>`, ...): the count is the robot's, chosen at run time, up to
+/// kMaxRuntimeJoints. Its vectors and matrices keep Eigen's fixed maximum storage, so they live
+/// inside their objects and nothing allocates; docs/developing.md#the-runtime-joint-count says when
+/// to choose it over a compile-time N.
+inline constexpr int kRuntimeJoints = Eigen::Dynamic;
+/// The largest joint count of kRuntimeJoints objects. Below Eigen's cache-friendly product
+/// threshold (8), so their products stay the small, coefficient-based kind a fixed N gets.
+inline constexpr int kMaxRuntimeJoints = 7;
+
+/// N itself, or kMaxRuntimeJoints for kRuntimeJoints: the storage size of a joint vector.
 template <int N>
-using VectorN = Eigen::Matrix<double, N, 1>;
+inline constexpr int max_joints = N == kRuntimeJoints ? kMaxRuntimeJoints : N;
+/// The joint count of a default-constructed object: N, or 0 (empty) for kRuntimeJoints.
 template <int N>
-using MatrixNN = Eigen::Matrix<double, N, N>;
+inline constexpr int default_joints = N == kRuntimeJoints ? 0 : N;
+
+template <int N>
+using VectorN = Eigen::Matrix<double, N, 1, Eigen::ColMajor, max_joints<N>, 1>;
+template <int N>
+using MatrixNN = Eigen::Matrix<double, N, N, Eigen::ColMajor, max_joints<N>, max_joints<N>>;
 /// 2 x N: a task-space Jacobian.
 template <int N>
-using Matrix2N = Eigen::Matrix<double, kTaskDim, N>;
+using Matrix2N = Eigen::Matrix<double, kTaskDim, N, Eigen::ColMajor, kTaskDim, max_joints<N>>;
 /// N x 2: a generalized inverse of a task Jacobian.
 template <int N>
-using MatrixN2 = Eigen::Matrix<double, N, kTaskDim>;
+using MatrixN2 = Eigen::Matrix<double, N, kTaskDim, Eigen::ColMajor, max_joints<N>, kTaskDim>;
 using Vector2 = Eigen::Vector2d;
 using Matrix2 = Eigen::Matrix2d;
 

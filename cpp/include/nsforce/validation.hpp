@@ -86,6 +86,23 @@ inline void require(bool condition, const std::string& field, int index, const s
   if (!condition) throw std::invalid_argument(field_message(field, index, what, value));
 }
 
+/// Throws std::invalid_argument("<field> must have <expected>, got <size>") unless `condition`
+/// holds: the size check of a vector whose length is the arm's joint count (`expected` says
+/// which, e.g. "4 entries (one per joint)" or "2 to 7 entries (one per joint)").
+inline void require_entries(bool condition, const std::string& field, const std::string& expected,
+                            Eigen::Index size) {
+  if (!condition) {
+    throw std::invalid_argument(field + " must have " + expected + ", got " + std::to_string(size));
+  }
+}
+
+/// require_entries() for `values` of a `joints`-joint arm: one entry per joint.
+template <typename Vector>
+void require_joint_entries(const Vector& values, Eigen::Index joints, const std::string& field) {
+  require_entries(values.size() == joints, field,
+                  std::to_string(joints) + " entries (one per joint)", values.size());
+}
+
 /// require() for every entry of a fixed-size vector: `field[i]` names the first refused entry.
 template <typename Vector, typename Predicate>
 void require_each(const Vector& values, Predicate&& accepted, const std::string& field,

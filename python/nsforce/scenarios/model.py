@@ -35,7 +35,7 @@ _GENERIC_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9, 0.6, -0.6, 0.3)
 
 # The defaults, read once from the extension (one place per value: the C++ structs).
 _SETTINGS = _core.SimulationSettings()
-_OPTIONS = _core.ControllerOptions4()  # the defaults do not depend on the number of joints
+_OPTIONS = _core.ControllerOptions(4)  # the defaults do not depend on the number of joints
 
 
 class StiffContactWarning(UserWarning):
@@ -165,7 +165,7 @@ class Scenario:
         object.__setattr__(self, "initial_q", q0)
         object.__setattr__(self, "initial_pose_iterations", iterations)
         options.posture = q0
-        controller = getattr(_core, f"Controller{self.dof}")(
+        controller = _core.Controller(
             self.model._core, self.gains._core, self.secondary._core, options
         )
         dq0 = np.zeros(self.dof)

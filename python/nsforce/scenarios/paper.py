@@ -7,7 +7,7 @@ from nsforce.control import ControllerGains
 from nsforce.environment import Obstacle
 from nsforce.scenarios.model import Scenario
 
-_OPTIONS = _core.ControllerOptions4()  # the defaults, read once from the extension
+_OPTIONS = _core.ControllerOptions(4)  # the defaults, read once from the extension
 
 
 def paper_scenario(
