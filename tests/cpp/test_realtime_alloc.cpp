@@ -339,7 +339,7 @@ ChildOutcome run_in_child(Body&& body) {
 }
 
 /// An index the optimiser cannot see through (for the out-of-range death test).
-Eigen::Index opaque_index(Eigen::Index value) {
+[[maybe_unused]] Eigen::Index opaque_index(Eigen::Index value) {
   volatile Eigen::Index copy = value;
   return copy;
 }
@@ -647,13 +647,13 @@ TEST(realtime_alloc, controller_first_cycle_after_construction) {
   // input (the safe torque before any valid cycle).
   struct Case {
     const char* name;
-    Options options(kJoints);
+    Options options;
     bool invalid;
   };
   Options limited = limited_options(5.0, 1e3);
   Options damping = limited;
   damping.safe_mode = SafeMode::damping;
-  const Case cases[] = {{"valid, limits off", Options{}, false},
+  const Case cases[] = {{"valid, limits off", Options(kJoints), false},
                         {"valid, limits on", limited, false},
                         {"invalid, damping mode, limits on", damping, true}};
   for (const Case& c : cases) {
@@ -753,7 +753,7 @@ TEST(realtime_alloc, controller_invalid_input_every_safe_mode) {
   for (const bool limits : {false, true}) {
     for (const SafeMode mode : kSafeModes) {
       SCOPED_CONTEXT(mode_name(mode), limits ? ", limits on" : ", limits off");
-      Options options = limits ? limited_options(5.0, 1e3) : Options{};
+      Options options = limits ? limited_options(5.0, 1e3) : Options(kJoints);
       options.safe_mode = mode;
       Controller controller = paper_controller(options);
       StatusCounts seen;

@@ -145,9 +145,9 @@ TEST(runtime_joints, controller_plant_and_closed_loop_equal_the_fixed_size_code)
     nsforce::SimulationLog<N> fixed_log;
     nsforce::SimulationLog<kRuntimeJoints> runtime_log;
     nsforce::simulate(fixed_controller, fixed_plant, path, nsforce::VectorN<N>(q0),
-                      nsforce::VectorN<N>::Zero(), settings, fixed_log);
+                      nsforce::VectorN<N>(nsforce::VectorN<N>::Zero()), settings, fixed_log);
     nsforce::simulate(runtime_controller, runtime_plant, path, RuntimeVector(q0),
-                      RuntimeVector::Zero(N), settings, runtime_log);
+                      RuntimeVector(RuntimeVector::Zero(N)), settings, runtime_log);
     REQUIRE(!fixed_log.diverged);
     REQUIRE(fixed_log.samples == runtime_log.samples);
     CHECK(fixed_log.force.col(1).maxCoeff() > 1.0);  // the wall is touched: contacts are compared
@@ -162,10 +162,11 @@ TEST(runtime_joints, controller_plant_and_closed_loop_equal_the_fixed_size_code)
 }
 
 TEST(runtime_joints, joint_count_mismatches_are_named) {
-  const auto vector = [](int size, double value) { return RuntimeVector::Constant(size, value); };
-  CHECK_THROWS_WITH(Runtime(vector(8, 0.2), vector(8, 1.0), vector(8, 0.1), vector(8, 0.01)),
-                    std::invalid_argument,
-                    "lengths must have 2 to 7 entries (one per joint), got 8");
+  const auto vector = [](int size, double value) -> RuntimeVector {
+    return RuntimeVector::Constant(size, value);
+  };
+  // (More than kMaxRuntimeJoints entries cannot be held by these vectors at all; the Python
+  // binding refuses them before building one.)
   CHECK_THROWS_WITH(Runtime(vector(1, 0.2), vector(1, 1.0), vector(1, 0.1), vector(1, 0.01)),
                     std::invalid_argument,
                     "lengths must have 2 to 7 entries (one per joint), got 1");

@@ -1,14 +1,14 @@
 """The paper's experiment is pinned: a stored log, the stored metrics of every variant, the README.
 
 `tests/data/paper_run.npz` is the log of ``simulate(paper_scenario())`` and
-`tests/data/variant_metrics.json` the metrics of every variant of ``nsforce compare``, both recorded
-on 2026-12-17 (Xeon, 2 vCPU, GCC 12.2, the portable -O3 build of ``pip install .``) before the
-redesign of issue "The house", which had to leave them unchanged, and recorded again on 2026-12-18
-when the Python package moved to the runtime joint count (docs/developing.md#the-runtime-joint-count):
-Eigen sums some small products of bounded size in another order than of fixed size, which moved the
-log by at most 7.3e-13 and the metrics by at most 6.9e-12 (relative), the controller's status bits
-not at all. A change that moves them moves a figure the README promises: it must say so and record
-new data, never widen these tolerances.
+`tests/data/variant_metrics.json` the metrics of every variant of ``nsforce compare``, both
+recorded on 2026-12-17 (Xeon, 2 vCPU, GCC 12.2, the portable -O3 build of ``pip install .``) before
+the redesign of issue "The house", which had to leave them unchanged, and recorded again on
+2026-12-18 when the Python package moved to the runtime joint count
+(docs/developing.md#the-runtime-joint-count): Eigen sums some small products of bounded size in
+another order than of fixed size, which moved the log by at most 7.3e-13 and the metrics by at most
+6.9e-12 (relative), the controller's status bits not at all. A change that moves them moves a
+figure the README promises: it must say so and record new data, never widen these tolerances.
 
 The README's table of the experiment's numbers is checked digit for digit against the same runs,
 so the figures a reader sees are the ones the code gives.
