@@ -100,26 +100,27 @@ if(NSFORCE_BUILD_PYTHON)
   find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
   find_package(pybind11 CONFIG REQUIRED)
   file(GLOB NSFORCE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
-  # Build time (docs/developing.md#build-time). The two joints_*.cpp sources compile the heavy
-  # templates (model; controller and closed loop), once, for the runtime joint count. The
-  # sources that do not depend on the joint count hold configuration structs and conversions, no
-  # per-step code: they build as one unity source (pybind11 parsed once for them) at -O1, which
-  # halves their compile time. The three build in parallel.
-  set(NSFORCE_JOINT_SOURCES ${NSFORCE_BINDING_SOURCES})
-  list(FILTER NSFORCE_JOINT_SOURCES INCLUDE REGEX "/joints_[a-z]+\\.cpp$")
-  set(NSFORCE_COMMON_SOURCES ${NSFORCE_BINDING_SOURCES})
-  list(FILTER NSFORCE_COMMON_SOURCES EXCLUDE REGEX "/joints_[a-z]+\\.cpp$")
-  add_library(nsforce_bindings_common OBJECT ${NSFORCE_COMMON_SOURCES})
-  set_target_properties(nsforce_bindings_common PROPERTIES
+  # Build time (docs/developing.md#build-time). instances_*.cpp compile the nsforce templates the
+  # extension calls, once, for the runtime joint count, at -O3 and without pybind11; the binding
+  # sources see them as extern templates (instances.hpp) and hold only the glue (argument
+  # conversion, classes, docstrings), so they build at -O1, as one unity source (split in two,
+  # each half took 57-62 s against 75 s for the whole: pybind11's fixed cost per source). The
+  # three sources build in parallel.
+  set(NSFORCE_INSTANCE_SOURCES ${NSFORCE_BINDING_SOURCES})
+  list(FILTER NSFORCE_INSTANCE_SOURCES INCLUDE REGEX "/instances_[a-z]+\\.cpp$")
+  set(NSFORCE_GLUE_SOURCES ${NSFORCE_BINDING_SOURCES})
+  list(FILTER NSFORCE_GLUE_SOURCES EXCLUDE REGEX "/instances_[a-z]+\\.cpp$")
+  add_library(nsforce_bindings_glue OBJECT ${NSFORCE_GLUE_SOURCES})
+  set_target_properties(nsforce_bindings_glue PROPERTIES
     UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0 POSITION_INDEPENDENT_CODE ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_link_libraries(nsforce_bindings_common PRIVATE pybind11::module nsforce::nsforce)
-  target_compile_options(nsforce_bindings_common PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
-  target_compile_definitions(nsforce_bindings_common PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
-  nsforce_strict_warnings(nsforce_bindings_common)
+  target_link_libraries(nsforce_bindings_glue PRIVATE pybind11::module nsforce::nsforce)
+  target_compile_options(nsforce_bindings_glue PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+  target_compile_definitions(nsforce_bindings_glue PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
+  nsforce_strict_warnings(nsforce_bindings_glue)
   # NO_EXTRAS: no LTO (it doubles the build time of these template-heavy sources for no gain).
-  pybind11_add_module(_core NO_EXTRAS ${NSFORCE_JOINT_SOURCES})
-  target_link_libraries(_core PRIVATE nsforce_bindings_common nsforce::nsforce)
+  pybind11_add_module(_core NO_EXTRAS ${NSFORCE_INSTANCE_SOURCES})
+  target_link_libraries(_core PRIVATE nsforce_bindings_glue nsforce::nsforce)
   nsforce_strict_warnings(_core)
   install(TARGETS _core LIBRARY DESTINATION nsforce)
 endif()

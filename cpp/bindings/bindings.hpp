@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "instances.hpp"
 #include "nsforce/nsforce.hpp"
 
 namespace nsforce::bindings {

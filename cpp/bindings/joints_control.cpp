@@ -1,6 +1,7 @@
 // The bindings of the controller and the closed loop, for every joint count the package offers
 // (kRuntimeJoints): Controller and its options, the secondary-task functions, Plant, simulate,
-// the batch. The other source that compiles the heavy templates (docs/developing.md#build-time).
+// the batch. The controller and the loop themselves are compiled in instances_control.cpp
+// (docs/developing.md#build-time).
 #include "batch_n.hpp"
 #include "bindings.hpp"
 #include "controller_n.hpp"

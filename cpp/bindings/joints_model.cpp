@@ -1,6 +1,6 @@
 // The bindings of the arm model, for every joint count the package offers (kRuntimeJoints):
-// PlanarRobot, Decomposition and decompose, the initial pose. One of the two sources that compile
-// the heavy templates; they build in parallel (docs/developing.md#build-time).
+// PlanarRobot, Decomposition and decompose, the initial pose. The model itself is compiled in
+// instances_model.cpp (docs/developing.md#build-time).
 #include "bindings.hpp"
 #include "decomposition_n.hpp"
 #include "initial_pose_n.hpp"

@@ -30,13 +30,16 @@ class Cholesky {
   /// definite or not finite.
   bool compute(const Matrix& matrix) noexcept {
     valid_ = false;
-    const auto n = static_cast<int>(matrix.rows());
-    if (lower_.rows() != n) {  // kRuntimeJoints only: a new size (no allocation: bounded storage)
-      lower_.setIdentity(n, n);
-      diagonal_.setOnes(n);
-      inverse_diagonal_.setOnes(n);
+    const int n = joint_count_of<N>(matrix.rows());
+    if constexpr (N == kRuntimeJoints) {
+      if (lower_.rows() != n) {  // a new size (no allocation: the storage is bounded)
+        lower_.setIdentity(n, n);
+        diagonal_.setOnes(n);
+        inverse_diagonal_.setOnes(n);
+      }
     }
-    Matrix scaled(n, n);  // L D below the diagonal (entries are written before they are read)
+    Matrix scaled;  // L D below the diagonal (entries are written before they are read)
+    if constexpr (N == kRuntimeJoints) scaled.resize(n, n);
     for (int j = 0; j < n; ++j) {
       double pivot = matrix(j, j);
       for (int k = 0; k < j; ++k) pivot -= lower_(j, k) * scaled(j, k);
@@ -63,7 +66,7 @@ class Cholesky {
 
   /// b <- H^-1 b.
   void solve_in_place(Vector& b) const noexcept {
-    const auto n = static_cast<int>(b.size());
+    const int n = joint_count_of<N>(b.size());
     for (int i = 0; i < n; ++i) {  // L y = b
       double value = b(i);
       for (int k = 0; k < i; ++k) value -= lower_(i, k) * b(k);
@@ -78,7 +81,7 @@ class Cholesky {
 
   /// H^-1, symmetric: (L^-1)^T D^-1 L^-1.
   void inverse(Matrix& out) const noexcept {
-    const auto n = static_cast<int>(lower_.rows());
+    const int n = joint_count_of<N>(lower_.rows());
     out.resize(n, n);
     Matrix lower_inverse = Matrix::Identity(n, n);  // unit lower triangular
     for (int j = 0; j < n; ++j) {

@@ -68,7 +68,7 @@ void chain_tails(const RobotData<N>& data, Matrix2N<N>& tails, Matrix2N<N>& tail
 template <int N>
 void contract_with_tails(const MatrixN2<N>& rows, const Matrix2N<N>& tails,
                          VectorN<N>& out) noexcept {
-  const auto n = static_cast<int>(rows.rows());
+  const int n = joint_count_of<N>(rows.rows());
   out.resize(n);
   double suffix = 0.0;
   for (int k = n - 1; k >= 0; --k) {

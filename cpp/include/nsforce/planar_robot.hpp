@@ -56,7 +56,7 @@ struct RobotData {
   VectorN<N> gravity_torque;               ///< g(q) (N m)
 
   /// The joint count this workspace is sized for.
-  int joints() const noexcept { return static_cast<int>(joint_angles.size()); }
+  int joints() const noexcept { return joint_count_of<N>(joint_angles.size()); }
 };
 
 /// Planar serial arm: N revolute joints about z moving in the x-y plane
@@ -141,7 +141,7 @@ class PlanarRobot {
   }
 
   /// The number of joints: N, or the parameters' length for kRuntimeJoints.
-  int joint_count() const noexcept { return static_cast<int>(lengths_.size()); }
+  int joint_count() const noexcept { return joint_count_of<N>(lengths_.size()); }
 
   const Vector& lengths() const noexcept { return lengths_; }
   const Vector& masses() const noexcept { return masses_; }
@@ -201,7 +201,9 @@ class PlanarRobot {
   /// Sizes a kRuntimeJoints workspace made for another arm (or default-constructed, empty) for
   /// this one; nothing for a fixed N. No allocation: the storage is bounded.
   void fit(RobotData<N>& data) const noexcept {
-    if (data.joints() != joint_count()) data = RobotData<N>(joint_count());
+    if constexpr (N == kRuntimeJoints) {
+      if (data.joints() != joint_count()) data = RobotData<N>(joint_count());
+    }
   }
 
   /// sin and cos of `angle`: Taylor polynomials (to x^7 and x^8) for |angle| <= 1e-2, else libm.
@@ -528,7 +530,7 @@ class PlanarRobot {
 
   /// out = S in S^T with S upper-triangular ones: out_jk = sum_{a>=j, b>=k} in_ab.
   static void suffix_sandwich(const Matrix& in, Matrix& out) noexcept {
-    const auto n = static_cast<int>(in.rows());
+    const int n = joint_count_of<N>(in.rows());
     Matrix rows(n, n);
     for (int b = 0; b < n; ++b) {
       double sum = 0.0;

@@ -27,6 +27,14 @@ inline constexpr int max_joints = N == kRuntimeJoints ? kMaxRuntimeJoints : N;
 template <int N>
 inline constexpr int default_joints = N == kRuntimeJoints ? 0 : N;
 
+/// The joint count of an object whose vectors have `size` entries: N itself for a fixed N (a
+/// compile-time constant, so that loops over it unroll as they would over N), `size` for
+/// kRuntimeJoints.
+template <int N>
+constexpr int joint_count_of(Eigen::Index size) noexcept {
+  return N == kRuntimeJoints ? static_cast<int>(size) : N;
+}
+
 template <int N>
 using VectorN = Eigen::Matrix<double, N, 1, Eigen::ColMajor, max_joints<N>, 1>;
 template <int N>

@@ -1,0 +1,58 @@
+// The nsforce templates the extension calls, for the runtime joint count (kRuntimeJoints), in two
+// lists: the arm model and the controller with the closed loop. instances_model.cpp and
+// instances_control.cpp compile them (at -O3, without pybind11); every binding source sees them
+// here as explicit instantiation declarations (extern template), so it calls them instead of
+// compiling them again, and the bindings' own glue builds at -O1 (docs/developing.md#build-time).
+#pragma once
+
+#include "nsforce/nsforce.hpp"
+
+// NSFORCE_MODEL_INSTANCES(extern) declares, NSFORCE_MODEL_INSTANCES() defines.
+#define NSFORCE_MODEL_INSTANCES(KEYWORD)                                                           \
+  KEYWORD template struct nsforce::RobotData<nsforce::kRuntimeJoints>;                             \
+  KEYWORD template class nsforce::PlanarRobot<nsforce::kRuntimeJoints>;                            \
+  KEYWORD template class nsforce::Cholesky<nsforce::kRuntimeJoints>;                               \
+  KEYWORD template class nsforce::Decomposition<nsforce::kRuntimeJoints>;                          \
+  KEYWORD template struct nsforce::SecondaryTaskTerms<nsforce::kRuntimeJoints>;                    \
+  KEYWORD template struct nsforce::NullSpaceReference<nsforce::kRuntimeJoints>;                    \
+  KEYWORD template struct nsforce::InitialPose<nsforce::kRuntimeJoints>;                           \
+  KEYWORD template nsforce::InitialPose<nsforce::kRuntimeJoints> nsforce::initial_pose(            \
+      const PlanarRobot<kRuntimeJoints>&, const SecondaryTask&, const Vector2&,                    \
+      const VectorN<kRuntimeJoints>&, const InitialPoseSettings&);                                 \
+  KEYWORD template double nsforce::torque_cost(const PlanarRobot<kRuntimeJoints>&,                 \
+                                               const VectorN<kRuntimeJoints>&,                     \
+                                               const Vector2&) noexcept;                           \
+  KEYWORD template nsforce::VectorN<nsforce::kRuntimeJoints> nsforce::torque_cost_gradient(        \
+      const PlanarRobot<kRuntimeJoints>&, const VectorN<kRuntimeJoints>&,                          \
+      const Vector2&) noexcept;                                                                    \
+  KEYWORD template double nsforce::manipulability(const PlanarRobot<kRuntimeJoints>&,              \
+                                                  const VectorN<kRuntimeJoints>&) noexcept;        \
+  KEYWORD template nsforce::VectorN<nsforce::kRuntimeJoints> nsforce::manipulability_gradient(     \
+      const PlanarRobot<kRuntimeJoints>&, const VectorN<kRuntimeJoints>&) noexcept
+
+// NSFORCE_CONTROL_INSTANCES(extern) declares, NSFORCE_CONTROL_INSTANCES() defines.
+#define NSFORCE_CONTROL_INSTANCES(KEYWORD)                                                         \
+  KEYWORD template struct nsforce::ControllerOptions<nsforce::kRuntimeJoints>;                     \
+  KEYWORD template struct nsforce::ControlCommand<nsforce::kRuntimeJoints>;                        \
+  KEYWORD template class nsforce::Controller<nsforce::kRuntimeJoints>;                             \
+  KEYWORD template struct nsforce::ContactForces<nsforce::kRuntimeJoints>;                         \
+  KEYWORD template nsforce::ContactForces<nsforce::kRuntimeJoints>                                 \
+  nsforce::Environment::make_forces<nsforce::kRuntimeJoints>(int) const;                           \
+  KEYWORD template void nsforce::Environment::evaluate<nsforce::kRuntimeJoints>(                   \
+      const PlanarRobot<kRuntimeJoints>&, const RobotData<kRuntimeJoints>&,                        \
+      ContactForces<kRuntimeJoints>&) const noexcept;                                              \
+  KEYWORD template class nsforce::Plant<nsforce::kRuntimeJoints>;                                  \
+  KEYWORD template struct nsforce::SimulationLog<nsforce::kRuntimeJoints>;                         \
+  KEYWORD template void nsforce::simulate(Controller<kRuntimeJoints>&, Plant<kRuntimeJoints>&,     \
+                                          const Trajectory&, const VectorN<kRuntimeJoints>&,       \
+                                          const VectorN<kRuntimeJoints>&,                          \
+                                          const SimulationSettings&,                               \
+                                          SimulationLog<kRuntimeJoints>&);                         \
+  KEYWORD template nsforce::Metrics nsforce::compute_metrics(                                      \
+      const SimulationLog<kRuntimeJoints>&, const Trajectory&, const SimulationSettings&);         \
+  KEYWORD template void nsforce::simulate_batch(const std::vector<BatchJob<kRuntimeJoints>>&,      \
+                                                std::vector<BatchResult<kRuntimeJoints>>&,         \
+                                                const BatchOptions&)
+
+NSFORCE_MODEL_INSTANCES(extern);
+NSFORCE_CONTROL_INSTANCES(extern);
