@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "nsforce/controller.hpp"
 #include "nsforce/plant.hpp"
@@ -79,36 +80,24 @@ inline int checked_decimation(const Trajectory& path, const SimulationSettings& 
   return detail::control_decimation(settings.control_period, dt, "settings.control_period");
 }
 
-/// Runs the closed loop from (q0, dq0): the controller every control_decimation(
-/// settings.control_period, plant.dt()) plant steps, its torque held in between; F_E is sampled at
-/// the controller instants. Stops early, with `diverged`, when the state is not finite or |dq|
-/// reaches `settings.max_joint_speed`. Throws std::invalid_argument for an invalid path or
-/// settings (checked_decimation()), or (kRuntimeJoints) a plant, q0 or dq0 whose joint count is
-/// not the controller's; runs on `controller` and `plant` as they are (not reset).
-template <int N>
-void simulate(Controller<N>& controller, Plant<N>& plant, const Trajectory& path,
-              const VectorN<N>& q0, const VectorN<N>& dq0, const SimulationSettings& settings,
-              SimulationLog<N>& log) {
-  const std::size_t steps = plant_step_count(settings.duration, plant.dt());
-  const auto decimation = static_cast<std::size_t>(checked_decimation(path, settings, plant.dt()));
-  const int joints = controller.joint_count();
-  detail::require(plant.robot().joint_count() == joints, "plant", -1,
-                  "a model of as many joints as the controller's (" + std::to_string(joints) + ")",
-                  plant.robot().joint_count());
-  detail::require_joint_entries(q0, joints, "q0");
-  detail::require_joint_entries(dq0, joints, "dq0");
-  const std::size_t samples = (steps + decimation - 1) / decimation;
-  log.allocate(samples, joints);
-  log.diverged = false;
-  VectorN<N> q = q0;
-  VectorN<N> dq = dq0;
-  VectorN<N> torque = VectorN<N>::Zero(joints);
+namespace detail {
+
+/// The loop of simulate() on a plant of M joints for a controller of N: M = N, or, for N =
+/// kRuntimeJoints, a fixed M equal to the run-time count. The state lives in the plant's vectors
+/// and goes to the controller and the log converted (no allocation: the sizes are bounded).
+template <int N, int M>
+void closed_loop(Controller<N>& controller, Plant<M>& plant, const Trajectory& path,
+                 const VectorN<N>& q0, const VectorN<N>& dq0, const SimulationSettings& settings,
+                 std::size_t steps, std::size_t decimation, SimulationLog<N>& log) {
+  VectorN<M> q = q0;
+  VectorN<M> dq = dq0;
+  VectorN<M> torque = VectorN<M>::Zero(controller.joint_count());
   std::size_t row = 0;
   std::size_t step = 0;
   for (; step < steps; ++step) {
     if (step % decimation == 0) {
       const double t = static_cast<double>(step) * plant.dt();
-      const ContactForces<N>& contacts = plant.contacts(q, dq);
+      const ContactForces<M>& contacts = plant.contacts(q, dq);
       const Vector2 measured_force = contacts.tcp_force;
       const Vector2 obstacle_force = contacts.obstacle_force;
       const TaskReference reference = path.reference(t);
@@ -138,7 +127,79 @@ void simulate(Controller<N>& controller, Plant<N>& plant, const Trajectory& path
   }
   log.plant_steps = step;
   log.samples = row;
-  if (row != samples) log.truncate(row);
+  if (row != static_cast<std::size_t>(log.time.size())) log.truncate(row);
+}
+
+/// The joint counts for which simulate() of a kRuntimeJoints controller runs its plant as fixed-
+/// size code: the RK4 plant steps are most of a run's time, and twice as fast with their loop
+/// bounds known (docs/developing.md#the-runtime-joint-count).
+inline constexpr int kFirstFixedPlantJoints = 3;
+
+/// closed_loop() on a copy of `plant` compiled for M joints (the same model, environment and
+/// step), when the run-time count is M; false (nothing done) otherwise.
+template <int M>
+bool closed_loop_on_fixed_plant(Controller<kRuntimeJoints>& controller,
+                                const Plant<kRuntimeJoints>& plant, const Trajectory& path,
+                                const VectorN<kRuntimeJoints>& q0,
+                                const VectorN<kRuntimeJoints>& dq0,
+                                const SimulationSettings& settings, std::size_t steps,
+                                std::size_t decimation, SimulationLog<kRuntimeJoints>& log) {
+  const PlanarRobot<kRuntimeJoints>& robot = plant.robot();
+  if (robot.joint_count() != M) return false;
+  Plant<M> fixed(PlanarRobot<M>(robot.lengths(), robot.masses(), robot.com_distances(),
+                                robot.inertias(), robot.gravity()),
+                 plant.environment(), plant.dt());
+  closed_loop(controller, fixed, path, q0, dq0, settings, steps, decimation, log);
+  return true;
+}
+
+template <int... Offsets>
+bool closed_loop_on_any_fixed_plant(std::integer_sequence<int, Offsets...> /*counts*/,
+                                    Controller<kRuntimeJoints>& controller,
+                                    const Plant<kRuntimeJoints>& plant, const Trajectory& path,
+                                    const VectorN<kRuntimeJoints>& q0,
+                                    const VectorN<kRuntimeJoints>& dq0,
+                                    const SimulationSettings& settings, std::size_t steps,
+                                    std::size_t decimation, SimulationLog<kRuntimeJoints>& log) {
+  return (closed_loop_on_fixed_plant<kFirstFixedPlantJoints + Offsets>(
+              controller, plant, path, q0, dq0, settings, steps, decimation, log) ||
+          ...);
+}
+
+}  // namespace detail
+
+/// Runs the closed loop from (q0, dq0): the controller every control_decimation(
+/// settings.control_period, plant.dt()) plant steps, its torque held in between; F_E is sampled at
+/// the controller instants. Stops early, with `diverged`, when the state is not finite or |dq|
+/// reaches `settings.max_joint_speed`. Throws std::invalid_argument for an invalid path or
+/// settings (checked_decimation()), or (kRuntimeJoints) a plant, q0 or dq0 whose joint count is
+/// not the controller's; runs on `controller` and `plant` as they are (not reset). For
+/// kRuntimeJoints with 3 to kMaxRuntimeJoints joints the plant steps run on a fixed-size copy of
+/// `plant` (the same model: equal to round-off), the controller as it is.
+template <int N>
+void simulate(Controller<N>& controller, Plant<N>& plant, const Trajectory& path,
+              const VectorN<N>& q0, const VectorN<N>& dq0, const SimulationSettings& settings,
+              SimulationLog<N>& log) {
+  const std::size_t steps = plant_step_count(settings.duration, plant.dt());
+  const auto decimation = static_cast<std::size_t>(checked_decimation(path, settings, plant.dt()));
+  const int joints = controller.joint_count();
+  detail::require(plant.robot().joint_count() == joints, "plant", -1,
+                  "a model of as many joints as the controller's (" + std::to_string(joints) + ")",
+                  plant.robot().joint_count());
+  detail::require_joint_entries(q0, joints, "q0");
+  detail::require_joint_entries(dq0, joints, "dq0");
+  const std::size_t samples = (steps + decimation - 1) / decimation;
+  log.allocate(samples, joints);
+  log.diverged = false;
+  if constexpr (N == kRuntimeJoints) {
+    constexpr int counts = kMaxRuntimeJoints - detail::kFirstFixedPlantJoints + 1;
+    if (detail::closed_loop_on_any_fixed_plant(std::make_integer_sequence<int, counts>{},
+                                               controller, plant, path, q0, dq0, settings, steps,
+                                               decimation, log)) {
+      return;
+    }
+  }
+  detail::closed_loop(controller, plant, path, q0, dq0, settings, steps, decimation, log);
 }
 
 }  // namespace nsforce
