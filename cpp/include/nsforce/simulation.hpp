@@ -131,9 +131,10 @@ void closed_loop(Controller<N>& controller, Plant<M>& plant, const Trajectory& p
 }
 
 /// The joint counts for which simulate() of a kRuntimeJoints controller runs its plant as fixed-
-/// size code: the RK4 plant steps are most of a run's time, and twice as fast with their loop
-/// bounds known (docs/developing.md#the-runtime-joint-count).
-inline constexpr int kFirstFixedPlantJoints = 3;
+/// size code: the paper's arm. The RK4 plant steps are most of a run's time, and twice as fast
+/// with their loop bounds known; each count costs about 9 s of compile time of the Python
+/// extension (docs/developing.md#the-runtime-joint-count).
+using FixedPlantJoints = std::integer_sequence<int, 4>;
 
 /// closed_loop() on a copy of `plant` compiled for M joints (the same model, environment and
 /// step), when the run-time count is M; false (nothing done) otherwise.
@@ -153,16 +154,16 @@ bool closed_loop_on_fixed_plant(Controller<kRuntimeJoints>& controller,
   return true;
 }
 
-template <int... Offsets>
-bool closed_loop_on_any_fixed_plant(std::integer_sequence<int, Offsets...> /*counts*/,
+template <int... Counts>
+bool closed_loop_on_any_fixed_plant(std::integer_sequence<int, Counts...> /*counts*/,
                                     Controller<kRuntimeJoints>& controller,
                                     const Plant<kRuntimeJoints>& plant, const Trajectory& path,
                                     const VectorN<kRuntimeJoints>& q0,
                                     const VectorN<kRuntimeJoints>& dq0,
                                     const SimulationSettings& settings, std::size_t steps,
                                     std::size_t decimation, SimulationLog<kRuntimeJoints>& log) {
-  return (closed_loop_on_fixed_plant<kFirstFixedPlantJoints + Offsets>(
-              controller, plant, path, q0, dq0, settings, steps, decimation, log) ||
+  return (closed_loop_on_fixed_plant<Counts>(controller, plant, path, q0, dq0, settings, steps,
+                                             decimation, log) ||
           ...);
 }
 
@@ -174,8 +175,9 @@ bool closed_loop_on_any_fixed_plant(std::integer_sequence<int, Offsets...> /*cou
 /// reaches `settings.max_joint_speed`. Throws std::invalid_argument for an invalid path or
 /// settings (checked_decimation()), or (kRuntimeJoints) a plant, q0 or dq0 whose joint count is
 /// not the controller's; runs on `controller` and `plant` as they are (not reset). For
-/// kRuntimeJoints with 3 to kMaxRuntimeJoints joints the plant steps run on a fixed-size copy of
-/// `plant` (the same model: equal to round-off), the controller as it is.
+/// kRuntimeJoints and a joint count of detail::FixedPlantJoints (the paper's 4), the plant steps
+/// run on a fixed-size copy of `plant` (the same model and the same bits), the controller as it
+/// is.
 template <int N>
 void simulate(Controller<N>& controller, Plant<N>& plant, const Trajectory& path,
               const VectorN<N>& q0, const VectorN<N>& dq0, const SimulationSettings& settings,
@@ -192,10 +194,8 @@ void simulate(Controller<N>& controller, Plant<N>& plant, const Trajectory& path
   log.allocate(samples, joints);
   log.diverged = false;
   if constexpr (N == kRuntimeJoints) {
-    constexpr int counts = kMaxRuntimeJoints - detail::kFirstFixedPlantJoints + 1;
-    if (detail::closed_loop_on_any_fixed_plant(std::make_integer_sequence<int, counts>{},
-                                               controller, plant, path, q0, dq0, settings, steps,
-                                               decimation, log)) {
+    if (detail::closed_loop_on_any_fixed_plant(detail::FixedPlantJoints{}, controller, plant, path,
+                                               q0, dq0, settings, steps, decimation, log)) {
       return;
     }
   }
