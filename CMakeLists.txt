@@ -103,9 +103,11 @@ if(NSFORCE_BUILD_PYTHON)
   # Build time (docs/developing.md#build-time). instances_*.cpp compile the nsforce templates the
   # extension calls, once, for the runtime joint count, at -O3 and without pybind11; the binding
   # sources see them as extern templates (instances.hpp) and hold only the glue (argument
-  # conversion, classes, docstrings), so they build at -O1, as one unity source (split in two,
-  # each half took 57-62 s against 75 s for the whole: pybind11's fixed cost per source). The
-  # three sources build in parallel.
+  # conversion, classes, docstrings), built at -Og as one unity source: pybind11's headers cost
+  # each source 9 to 13 s, so a split glue takes more CPU, and -Og takes 14 % less time than -O1
+  # for the same per-call speed. The two instance sources share one job slot (one after the
+  # other, about as long as the glue), so that the glue gets a core of its own: three jobs on two
+  # cores made it the last to finish.
   set(NSFORCE_INSTANCE_SOURCES ${NSFORCE_BINDING_SOURCES})
   list(FILTER NSFORCE_INSTANCE_SOURCES INCLUDE REGEX "/instances_[a-z]+\\.cpp$")
   set(NSFORCE_GLUE_SOURCES ${NSFORCE_BINDING_SOURCES})
@@ -115,12 +117,14 @@ if(NSFORCE_BUILD_PYTHON)
     UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0 POSITION_INDEPENDENT_CODE ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_link_libraries(nsforce_bindings_glue PRIVATE pybind11::module nsforce::nsforce)
-  target_compile_options(nsforce_bindings_glue PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+  target_compile_options(nsforce_bindings_glue PRIVATE $<$<NOT:$<CONFIG:Debug>>:-Og>)
   target_compile_definitions(nsforce_bindings_glue PRIVATE NSFORCE_VERSION="${PROJECT_VERSION}")
   nsforce_strict_warnings(nsforce_bindings_glue)
   # NO_EXTRAS: no LTO (it doubles the build time of these template-heavy sources for no gain).
   pybind11_add_module(_core NO_EXTRAS ${NSFORCE_INSTANCE_SOURCES})
   target_link_libraries(_core PRIVATE nsforce_bindings_glue nsforce::nsforce)
+  set_property(GLOBAL APPEND PROPERTY JOB_POOLS nsforce_instances=1)
+  set_target_properties(_core PROPERTIES JOB_POOL_COMPILE nsforce_instances)
   nsforce_strict_warnings(_core)
   install(TARGETS _core LIBRARY DESTINATION nsforce)
 endif()

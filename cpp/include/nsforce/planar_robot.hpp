@@ -83,8 +83,12 @@ class PlanarRobot {
   using Vector = VectorN<N>;
   using Matrix = MatrixNN<N>;
   using Jacobian = Matrix2N<N>;
-  using JointPositions = Eigen::Matrix<double, N == kRuntimeJoints ? Eigen::Dynamic : N + 1, 2,
-                                       Eigen::ColMajor, max_joints<N> + 1, 2>;
+  /// Rows of joint_positions(): the base and every joint's end (N + 1, at run time for
+  /// kRuntimeJoints). A named constant: GCC 12 does not emit joint_positions() in an explicit
+  /// instantiation when this conditional is written inside the template argument list.
+  static constexpr int kPositionRows = N == kRuntimeJoints ? Eigen::Dynamic : N + 1;
+  using JointPositions =
+      Eigen::Matrix<double, kPositionRows, 2, Eigen::ColMajor, max_joints<N> + 1, 2>;
   /// The compile-time joint count: N, or kRuntimeJoints (see joint_count()).
   static constexpr int dof = N;
 
