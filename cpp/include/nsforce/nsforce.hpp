@@ -11,6 +11,7 @@
 #include "nsforce/metrics.hpp"
 #include "nsforce/null_space_reference.hpp"
 #include "nsforce/objectives.hpp"
+#include "nsforce/orientation.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/plant.hpp"
 #include "nsforce/simulation.hpp"
