@@ -1,7 +1,10 @@
-// nsforce: the task / null-space decomposition of paper sections III-IV (eq. 7, 8, 10).
+// nsforce: the task / null-space decomposition of paper sections III-IV (eq. 7, 8, 10), for an
+// N-joint arm and an M-dimensional task.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -72,9 +75,59 @@ inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2
   return inverse.allFinite();
 }
 
+/// The inverse of a symmetric positive semi-definite M x M task matrix A (any M) with the
+/// regularisation of regularized_inverse_2x2, measured on the scaled matrix `D A D`, D =
+/// diag(`scale`): a task that mixes units (metres and radians) compares its eigenvalues in one
+/// unit (docs/method.md#tasks-of-any-dimension). `conditioning` is the ratio of the smallest to
+/// the largest eigenvalue of `D A D`. At or above `onset` (or with onset = 0) the result is the
+/// exact inverse (a Cholesky solve of A); below, `D V diag(l / (l^2 + mu^2)) V^T D` with `D A D = V
+/// diag(l) V^T` and the same variable damping mu. False when A is not positive definite (exact
+/// inverse) or a result is not finite. Fixed-size Eigen solvers only: no allocation.
+template <int M>
+bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, double onset,
+                         MatrixMM<M>& inverse, bool& damped, double& conditioning) noexcept {
+  damped = false;
+  conditioning = 0.0;
+  MatrixMM<M> scaled = scale.asDiagonal() * matrix * scale.asDiagonal();
+  scaled = (0.5 * (scaled + scaled.transpose())).eval();
+  if (!scaled.allFinite()) return false;
+  Eigen::SelfAdjointEigenSolver<MatrixMM<M>> eigen;
+  const bool regularizing = onset > 0.0;
+  eigen.compute(scaled, regularizing ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+  if (eigen.info() != Eigen::Success) return false;
+  const VectorM<M>& values = eigen.eigenvalues();  // ascending
+  const double largest = values(M - 1);
+  if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+  const double smallest = std::max(0.0, values(0));
+  conditioning = smallest / largest;
+  if (!regularizing || conditioning >= onset) {
+    const Eigen::LLT<MatrixMM<M>> factor(0.5 * (matrix + matrix.transpose()));
+    if (factor.info() != Eigen::Success) return false;
+    inverse = factor.solve(MatrixMM<M>::Identity());
+    return inverse.allFinite();
+  }
+  damped = true;
+  const double relative = conditioning / onset;
+  const double damping_scale = onset * largest;
+  const double damping_sq = (1.0 - relative * relative) * damping_scale * damping_scale;
+  VectorM<M> gains;
+  for (int i = 0; i < M; ++i) {
+    const double value = std::max(0.0, values(i));
+    gains(i) = value / (value * value + damping_sq);
+  }
+  const MatrixMM<M> scaled_inverse =
+      eigen.eigenvectors() * gains.asDiagonal() * eigen.eigenvectors().transpose();
+  inverse = scale.asDiagonal() * scaled_inverse * scale.asDiagonal();
+  return inverse.allFinite();
+}
+
 }  // namespace detail
 
-/// Decomposition of the motion into task and null space at one state (docs/method.md#equations).
+/// Decomposition of the motion into task and null space at one state (docs/method.md#equations),
+/// for N joints (a compile-time count or kRuntimeJoints) and an M-dimensional task: M = 2 is the
+/// planar position task (closed-form 2 x 2 inverses), any other M (the planar pose, 3; spatial
+/// position, 3; spatial pose, 6) takes the general path (detail::regularized_inverse, its
+/// eigenvalues measured in the units set_task_scale() chooses).
 ///
 /// For the dynamically consistent inverse (paper eq. 8)
 /// \f$ M = (J H^{-1} J^T)^{-1},\ \bar J = H^{-1} J^T M,\ \bar N = I - \bar J J,
@@ -91,46 +144,94 @@ inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2
 ///
 /// With `regularization_onset = r > 0` (the controller's choice, never `nsforce.decompose`'s), the
 /// inverse of `J H^-1 J^T` (and of `J J^T` for the Moore-Penrose inverse) becomes a damped inverse
-/// when the ratio of its eigenvalues falls below `r` (detail::regularized_inverse_2x2), so M stays
+/// when the ratio of its eigenvalues falls below `r` (detail::regularized_inverse_2x2 and
+/// detail::regularized_inverse), so M stays
 /// bounded through singularities. The price: where the damping is active, `Jbar` is no longer the
 /// exact dynamically consistent inverse
 /// (`J Jbar != I` along the singular direction, `J H^-1 Nbar^T != 0`), and the derivatives are
 /// those of the regularised expressions only approximately. `regularized()` says when it was
 /// active.
-template <int N>
+template <int N, int M = kTaskDim>
 class Decomposition {
+  static_assert(M >= 2 && M <= 6, "Decomposition<N, M>: the task has 2 to 6 dimensions");
+
  public:
   using Vector = VectorN<N>;
   using Matrix = MatrixNN<N>;
+  using TaskVector = VectorM<M>;
+  using TaskMatrix = MatrixMM<M>;
+  /// M x N (the task Jacobian) and N x M (its generalized inverses).
+  using Jacobian = MatrixMN<M, N>;
+  using Inverse = MatrixNM<N, M>;
+  static constexpr int task_dim = M;
 
   Decomposition() = default;
 
-  /// Computes every quantity from a workspace filled by PlanarRobot::compute().
+  /// The planar position task (M = 2) from a workspace filled by PlanarRobot::compute(): H, Hdot =
+  /// C + C^T, J and Jdot. For another M a planar workspace has the wrong Jacobian: use the overload
+  /// below (this one reports invalid_input).
   Status compute(const RobotData<N>& data,
                  InverseType inverse = InverseType::dynamically_consistent,
                  double regularization_onset = 0.0) noexcept {
+    if constexpr (M == kTaskDim) {
+      mass_dot_ = data.coriolis_matrix + data.coriolis_matrix.transpose();  // Hdot = C + C^T
+      return compute_with_mass_dot(data.mass_matrix, data.jacobian, data.jacobian_dot, inverse,
+                                   regularization_onset);
+    } else {
+      static_cast<void>(data);
+      static_cast<void>(inverse);
+      static_cast<void>(regularization_onset);
+      valid_ = false;
+      return Status::invalid_input;
+    }
+  }
+
+  /// Every quantity from the model terms of any model (docs/method.md#tasks-of-any-dimension):
+  /// the mass matrix H (N x N), its time derivative Hdot (N x N; `C + C^T` for a Christoffel C),
+  /// the task Jacobian J (M x N) and its time derivative Jdot (M x N).
+  Status compute(const Matrix& mass, const Matrix& mass_dot, const Jacobian& jacobian,
+                 const Jacobian& jacobian_dot,
+                 InverseType inverse = InverseType::dynamically_consistent,
+                 double regularization_onset = 0.0) noexcept {
+    mass_dot_ = mass_dot;
+    return compute_with_mass_dot(mass, jacobian, jacobian_dot, inverse, regularization_onset);
+  }
+
+  /// The unit of the task rows in the conditioning and the regularisation (M entries, positive):
+  /// `D = diag(scale)` turns `J H^-1 J^T` into `D J H^-1 J^T D` before its eigenvalues are
+  /// compared. Ones (the default) for a task in one unit; a characteristic length (m) on the
+  /// angular rows of a pose task. Non-finite or non-positive entries are ignored (ones stay).
+  void set_task_scale(const TaskVector& scale) noexcept {
+    if (scale.allFinite() && (scale.array() > 0.0).all()) task_scale_ = scale;
+    unit_scale_ = (task_scale_.array() == 1.0).all();
+  }
+  const TaskVector& task_scale() const noexcept { return task_scale_; }
+
+ private:
+  /// compute() with mass_dot_ already set.
+  Status compute_with_mass_dot(const Matrix& mass, const Jacobian& jac, const Jacobian& jac_dot,
+                               InverseType inverse, double regularization_onset) noexcept {
     inverse_ = inverse;
     regularized_ = false;
-    const Matrix& mass = data.mass_matrix;
-    const Matrix2N<N>& jac = data.jacobian;
-    const Matrix2N<N>& jac_dot = data.jacobian_dot;
+    if (mass.rows() != jac.cols() || jac_dot.cols() != jac.cols() ||
+        mass_dot_.rows() != jac.cols()) {
+      valid_ = false;
+      return Status::invalid_input;
+    }
 
     if (!mass_factor_.compute(mass)) return fail();
     mass_factor_.inverse(mass_inverse_);
     mass_inverse_jacobian_t_.noalias() = mass_inverse_ * jac.transpose();  // H^-1 J^T
     task_inertia_inverse_.noalias() = jac * mass_inverse_jacobian_t_;      // J H^-1 J^T
-    task_conditioning_ = detail::conditioning_2x2(task_inertia_inverse_);
     bool clamped = false;
-    if (!detail::regularized_inverse_2x2(task_inertia_inverse_, regularization_onset, task_inertia_,
-                                         clamped)) {
+    if (!task_inverse(task_inertia_inverse_, regularization_onset, task_inertia_, clamped,
+                      task_conditioning_)) {
       return fail();
     }
     regularized_ = clamped;
 
-    mass_dot_ = data.coriolis_matrix + data.coriolis_matrix.transpose();  // Hdot = C + C^T
-
     // B = W^-1 J^T, A = J B, Jsharp = B A^-1 and their time derivatives.
-    Matrix2 weighted_inverse;  // A^-1
+    TaskMatrix weighted_inverse;  // A^-1
     if (inverse == InverseType::dynamically_consistent) {
       weighted_right_ = mass_inverse_jacobian_t_;
       weighted_inverse = task_inertia_;
@@ -140,16 +241,17 @@ class Decomposition {
       weighted_right_dot_.noalias() = mass_inverse_ * work_n2_;
     } else {
       weighted_right_ = jac.transpose();
-      Matrix2 gram;
+      TaskMatrix gram;
       gram.noalias() = jac * jac.transpose();
-      if (!detail::regularized_inverse_2x2(gram, regularization_onset, weighted_inverse, clamped)) {
+      double gram_conditioning = 0.0;
+      if (!task_inverse(gram, regularization_onset, weighted_inverse, clamped, gram_conditioning)) {
         return fail();
       }
       regularized_ = regularized_ || clamped;
       weighted_right_dot_ = jac_dot.transpose();
     }
     jbar_.noalias() = weighted_right_ * weighted_inverse;
-    Matrix2 weighted_gram_dot;  // Adot = Jdot B + J Bdot
+    TaskMatrix weighted_gram_dot;  // Adot = Jdot B + J Bdot
     weighted_gram_dot.noalias() = jac_dot * weighted_right_;
     weighted_gram_dot.noalias() += jac * weighted_right_dot_;
     work_n2_ = weighted_right_dot_;
@@ -180,36 +282,61 @@ class Decomposition {
     return Status::ok;
   }
 
+  /// The (regularised) inverse of a task matrix and its conditioning: the closed forms for the
+  /// planar position task in one unit, the general path otherwise.
+  bool task_inverse(const TaskMatrix& matrix, double onset, TaskMatrix& inverse, bool& damped,
+                    double& conditioning) const noexcept {
+    if constexpr (M == kTaskDim) {
+      if (unit_scale_) {
+        conditioning = detail::conditioning_2x2(matrix);
+        return detail::regularized_inverse_2x2(matrix, onset, inverse, damped);
+      }
+      // (D A D)^-1 = D^-1 A^-1 D^-1: the closed forms on the scaled matrix, scaled back.
+      const TaskMatrix scaled = task_scale_.asDiagonal() * matrix * task_scale_.asDiagonal();
+      conditioning = detail::conditioning_2x2(scaled);
+      TaskMatrix scaled_inverse;
+      if (!detail::regularized_inverse_2x2(scaled, onset, scaled_inverse, damped)) return false;
+      inverse = task_scale_.asDiagonal() * scaled_inverse * task_scale_.asDiagonal();
+      return true;
+    } else {
+      return detail::regularized_inverse<M>(matrix, task_scale_, onset, inverse, damped,
+                                            conditioning);
+    }
+  }
+
+ public:
   /// True after a successful compute().
   bool valid() const noexcept { return valid_; }
   InverseType inverse() const noexcept { return inverse_; }
   /// True when the last compute() used the damped inverse (see regularization_onset).
   bool regularized() const noexcept { return regularized_; }
 
-  /// Generalized inverse of J (N x 2): Jbar (eq. 8) or J+.
-  const MatrixN2<N>& jbar() const noexcept { return jbar_; }
+  /// Generalized inverse of J (N x M): Jbar (eq. 8) or J+.
+  const Inverse& jbar() const noexcept { return jbar_; }
   /// Null-space projector I - Jbar J (N x N), idempotent.
   const Matrix& nbar() const noexcept { return nbar_; }
-  /// Task-space inertia M = (J H^-1 J^T)^-1 (2 x 2, kg), for both inverses.
-  const Matrix2& task_inertia() const noexcept { return task_inertia_; }
-  /// J H^-1 J^T (2 x 2, 1/kg).
-  const Matrix2& task_inertia_inverse() const noexcept { return task_inertia_inverse_; }
-  /// Null-space effective inertia H_n (N x N, rank N - 2).
+  /// Task-space inertia M = (J H^-1 J^T)^-1 (M x M; kg for positions, kg m^2 for angles), for
+  /// both inverses.
+  const TaskMatrix& task_inertia() const noexcept { return task_inertia_; }
+  /// J H^-1 J^T (M x M; 1/kg for positions).
+  const TaskMatrix& task_inertia_inverse() const noexcept { return task_inertia_inverse_; }
+  /// Null-space effective inertia H_n (N x N, rank N - M).
   const Matrix& null_space_inertia() const noexcept { return null_space_inertia_; }
   /// Reflexive generalized inverse H_n^+ of H_n (N x N); not the Moore-Penrose pinv(H_n).
   const Matrix& null_space_inertia_inverse() const noexcept { return null_space_inertia_inverse_; }
-  /// d(Jbar)/dt (N x 2), exact.
-  const MatrixN2<N>& jbar_dot() const noexcept { return jbar_dot_; }
+  /// d(Jbar)/dt (N x M), exact.
+  const Inverse& jbar_dot() const noexcept { return jbar_dot_; }
   /// d(Nbar)/dt (N x N), exact.
   const Matrix& nbar_dot() const noexcept { return nbar_dot_; }
-  /// H^-1 (N x N) and H^-1 J^T (N x 2), from the one Cholesky factor.
+  /// H^-1 (N x N) and H^-1 J^T (N x M), from the one Cholesky factor.
   const Matrix& mass_inverse() const noexcept { return mass_inverse_; }
-  const MatrixN2<N>& mass_inverse_jacobian_t() const noexcept { return mass_inverse_jacobian_t_; }
-  /// Hdot = C + C^T (N x N).
+  const Inverse& mass_inverse_jacobian_t() const noexcept { return mass_inverse_jacobian_t_; }
+  /// Hdot (N x N): C + C^T from a planar workspace, or the one given.
   const Matrix& mass_dot() const noexcept { return mass_dot_; }
   /// The Cholesky factor of H, for solves that must reuse it.
   const Cholesky<N>& mass_factor() const noexcept { return mass_factor_; }
-  /// Smallest over largest singular value of J H^-1 J^T (0 at a singularity, 1 when isotropic).
+  /// Smallest over largest singular value of J H^-1 J^T (0 at a singularity, 1 when isotropic),
+  /// of `D J H^-1 J^T D` with the task scale D.
   double task_conditioning() const noexcept { return task_conditioning_; }
 
  private:
@@ -230,20 +357,22 @@ class Decomposition {
   Cholesky<N> mass_factor_{};
   Matrix mass_inverse_ = Matrix::Identity(default_joints<N>, default_joints<N>);
   Matrix mass_dot_ = Matrix::Zero(default_joints<N>, default_joints<N>);
-  MatrixN2<N> mass_inverse_jacobian_t_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
-  MatrixN2<N> weighted_right_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
-  MatrixN2<N> weighted_right_dot_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
-  MatrixN2<N> work_n2_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
-  Matrix2 task_inertia_inverse_ = Matrix2::Identity();
-  Matrix2 task_inertia_ = Matrix2::Identity();
-  MatrixN2<N> jbar_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
-  MatrixN2<N> jbar_dot_ = MatrixN2<N>::Zero(default_joints<N>, kTaskDim);
+  Inverse mass_inverse_jacobian_t_ = Inverse::Zero(default_joints<N>, M);
+  Inverse weighted_right_ = Inverse::Zero(default_joints<N>, M);
+  Inverse weighted_right_dot_ = Inverse::Zero(default_joints<N>, M);
+  Inverse work_n2_ = Inverse::Zero(default_joints<N>, M);
+  TaskMatrix task_inertia_inverse_ = TaskMatrix::Identity();
+  TaskMatrix task_inertia_ = TaskMatrix::Identity();
+  Inverse jbar_ = Inverse::Zero(default_joints<N>, M);
+  Inverse jbar_dot_ = Inverse::Zero(default_joints<N>, M);
   Matrix nbar_ = Matrix::Identity(default_joints<N>, default_joints<N>);
   Matrix nbar_dot_ = Matrix::Zero(default_joints<N>, default_joints<N>);
   Matrix null_space_inertia_ = Matrix::Zero(default_joints<N>, default_joints<N>);
   Matrix null_space_inertia_inverse_ = Matrix::Zero(default_joints<N>, default_joints<N>);
+  TaskVector task_scale_ = TaskVector::Ones();
   double task_conditioning_ = 0.0;
   InverseType inverse_ = InverseType::dynamically_consistent;
+  bool unit_scale_ = true;
   bool valid_ = false;
   bool regularized_ = false;
 };

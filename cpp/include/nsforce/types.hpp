@@ -7,7 +7,7 @@
 
 namespace nsforce {
 
-/// Dimension of the task space: the planar TCP position (x, y).
+/// Dimension of the planar position task, the TCP's (x, y): the default task of the planar arm.
 inline constexpr int kTaskDim = 2;
 
 /// The joint count of code compiled once for every arm size (`PlanarRobot<kRuntimeJoints>`,
@@ -39,12 +39,23 @@ template <int N>
 using VectorN = Eigen::Matrix<double, N, 1, Eigen::ColMajor, max_joints<N>, 1>;
 template <int N>
 using MatrixNN = Eigen::Matrix<double, N, N, Eigen::ColMajor, max_joints<N>, max_joints<N>>;
-/// 2 x N: a task-space Jacobian.
+/// M x N: the Jacobian of an M-dimensional task (M >= 2).
+template <int M, int N>
+using MatrixMN = Eigen::Matrix<double, M, N, Eigen::ColMajor, M, max_joints<N>>;
+/// N x M: a generalized inverse of an M x N task Jacobian.
+template <int N, int M>
+using MatrixNM = Eigen::Matrix<double, N, M, Eigen::ColMajor, max_joints<N>, M>;
+/// Task-space vectors and matrices (M entries, M x M).
+template <int M>
+using VectorM = Eigen::Matrix<double, M, 1>;
+template <int M>
+using MatrixMM = Eigen::Matrix<double, M, M>;
+/// 2 x N: the planar position task's Jacobian.
 template <int N>
-using Matrix2N = Eigen::Matrix<double, kTaskDim, N, Eigen::ColMajor, kTaskDim, max_joints<N>>;
-/// N x 2: a generalized inverse of a task Jacobian.
+using Matrix2N = MatrixMN<kTaskDim, N>;
+/// N x 2: a generalized inverse of it.
 template <int N>
-using MatrixN2 = Eigen::Matrix<double, N, kTaskDim, Eigen::ColMajor, max_joints<N>, kTaskDim>;
+using MatrixN2 = MatrixNM<N, kTaskDim>;
 using Vector2 = Eigen::Vector2d;
 using Matrix2 = Eigen::Matrix2d;
 
