@@ -11,6 +11,8 @@
 #define NSFORCE_MODEL_INSTANCES(KEYWORD)                                                           \
   KEYWORD template struct nsforce::RobotData<nsforce::kRuntimeJoints>;                             \
   KEYWORD template class nsforce::PlanarRobot<nsforce::kRuntimeJoints>;                            \
+  KEYWORD template struct nsforce::SpatialRobotData<nsforce::kRuntimeJoints>;                      \
+  KEYWORD template class nsforce::SpatialRobot<nsforce::kRuntimeJoints>;                           \
   KEYWORD template class nsforce::Cholesky<nsforce::kRuntimeJoints>;                               \
   KEYWORD template class nsforce::Decomposition<nsforce::kRuntimeJoints>;                          \
   KEYWORD template struct nsforce::SecondaryTaskTerms<nsforce::kRuntimeJoints>;                    \

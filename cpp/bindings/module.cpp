@@ -34,4 +34,5 @@ PYBIND11_MODULE(_core, module) {
   nb::bind_batch(module);
   nb::bind_model(module);
   nb::bind_control(module);
+  nb::bind_spatial_robot(module);
 }
