@@ -36,6 +36,7 @@ from nsforce.scenarios import (
     paper_scenario,
 )
 from nsforce.simulation import SimulationResult, load_result, simulate
+from nsforce.spatial_robot import SpatialRobot
 from nsforce.status import Status
 from nsforce.sweeps import Sweep, SweepAxis, SweepInterrupted, load_sweep, run_sweep
 
@@ -55,6 +56,7 @@ __all__ = [
     "Scenario",
     "SecondaryTask",
     "SimulationResult",
+    "SpatialRobot",
     "Status",
     "StiffContactWarning",
     "Sweep",
