@@ -398,8 +398,8 @@ class SpatialRobot {
     }
   }
 
-  /// H (composite rigid bodies) and, WithCoriolis, the Christoffel C, in one backward pass (after
-  /// forward_kinematics, and forward_velocities for C).
+  /// H (composite rigid bodies) and, with `with_coriolis`, the Christoffel C, in one backward
+  /// pass (after forward_kinematics, and forward_velocities for C).
   void fill_mass_and_coriolis(Data& data, bool with_coriolis) const noexcept {
     const int n = joint_count();
     Matrix6 composite = Matrix6::Zero();
