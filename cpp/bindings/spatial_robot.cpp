@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arguments.hpp"
@@ -99,25 +100,133 @@ Robot make_robot(py::handle origin_xyz, py::handle origin_rpy, py::handle axis, 
   return Robot(joints, tcp, vector_argument<Vector3>(gravity, "gravity", Finite::allowed));
 }
 
-/// One (N, 3) array of a per-joint vector field of the table.
-template <typename Field>
-py::array_t<double> joint_rows(const Robot& robot, Field field) {
-  const int n = robot.joint_count();
-  py::array_t<double> out({n, 3});
+/// A (rows, cols) float64 array from the column-major `values`: the model's results are returned
+/// through these helpers, not through pybind11's Eigen conversion, which costs compile time per
+/// matrix type.
+py::array_t<double> column_major_array(const double* values, py::ssize_t rows, py::ssize_t cols) {
+  py::array_t<double> out({rows, cols});
   auto view = out.mutable_unchecked<2>();
-  for (int i = 0; i < n; ++i) {
-    const Vector3& value = field(robot.joints()[static_cast<std::size_t>(i)]);
-    for (int k = 0; k < 3; ++k) view(i, k) = value(k);
+  for (py::ssize_t c = 0; c < cols; ++c) {
+    for (py::ssize_t r = 0; r < rows; ++r) view(r, c) = values[c * rows + r];
   }
   return out;
+}
+
+template <typename Matrix>
+py::array_t<double> matrix_array(const Matrix& m) {
+  return column_major_array(m.data(), m.rows(), m.cols());
+}
+
+template <typename Vector>
+py::array_t<double> vector_array(const Vector& v) {
+  py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
+  auto view = out.mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < v.size(); ++i) view(i) = v(i);
+  return out;
+}
+
+/// The validated table as arrays: origin_xyz, origin_rpy, axis, com (n, 3), mass (n,), inertia
+/// (n, 3, 3), tcp_xyz, tcp_rpy, gravity (3,), lower_limits, upper_limits, torque_limits (n,).
+py::dict parameters(const Robot& robot) {
+  const int n = robot.joint_count();
+  py::array_t<double> xyz({n, 3});
+  py::array_t<double> rpy({n, 3});
+  py::array_t<double> axis({n, 3});
+  py::array_t<double> com({n, 3});
+  py::array_t<double> mass(n);
+  py::array_t<double> inertia({n, 3, 3});
+  auto x = xyz.mutable_unchecked<2>();
+  auto r = rpy.mutable_unchecked<2>();
+  auto a = axis.mutable_unchecked<2>();
+  auto c = com.mutable_unchecked<2>();
+  auto m = mass.mutable_unchecked<1>();
+  auto in = inertia.mutable_unchecked<3>();
+  for (int i = 0; i < n; ++i) {
+    const SpatialJoint& joint = robot.joints()[static_cast<std::size_t>(i)];
+    for (int k = 0; k < 3; ++k) {
+      x(i, k) = joint.origin_xyz(k);
+      r(i, k) = joint.origin_rpy(k);
+      a(i, k) = joint.axis(k);
+      c(i, k) = joint.com(k);
+      for (int l = 0; l < 3; ++l) in(i, k, l) = joint.inertia(k, l);
+    }
+    m(i) = joint.mass;
+  }
+  py::dict out;
+  out["origin_xyz"] = xyz;
+  out["origin_rpy"] = rpy;
+  out["axis"] = axis;
+  out["mass"] = mass;
+  out["com"] = com;
+  out["inertia"] = inertia;
+  out["tcp_xyz"] = vector_array(robot.tcp().xyz);
+  out["tcp_rpy"] = vector_array(robot.tcp().rpy);
+  out["gravity"] = vector_array(robot.gravity());
+  out["lower_limits"] = vector_array(robot.lower_limits());
+  out["upper_limits"] = vector_array(robot.upper_limits());
+  out["torque_limits"] = vector_array(robot.torque_limits());
+  return out;
+}
+
+// The methods: free functions of three signatures (not lambdas), so that pybind11 compiles its
+// call machinery once per signature instead of once per method (compile time).
+using Method1 = py::object (*)(const Robot&, py::handle);
+using Method2 = py::object (*)(const Robot&, py::handle, py::handle);
+
+py::object spatial_tcp_pose(const Robot& robot, py::handle q) {
+  Robot::Data data(robot.joint_count());
+  robot.forward_kinematics(angles(robot, q), data);
+  return py::make_tuple(vector_array(data.tcp_position), matrix_array(data.tcp_rotation));
+}
+py::object spatial_jacobian(const Robot& robot, py::handle q) {
+  return matrix_array(robot.jacobian(angles(robot, q)));
+}
+py::object spatial_jacobian_derivatives(const Robot& robot, py::handle q) {
+  const auto derivatives = robot.jacobian_derivatives(angles(robot, q));
+  const int n = robot.joint_count();
+  py::array_t<double> out({n, 6, n});
+  auto view = out.mutable_unchecked<3>();
+  for (int k = 0; k < n; ++k) {
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c < n; ++c) view(k, r, c) = derivatives[static_cast<std::size_t>(k)](r, c);
+    }
+  }
+  return std::move(out);
+}
+py::object spatial_mass_matrix(const Robot& robot, py::handle q) {
+  return matrix_array(robot.mass_matrix(angles(robot, q)));
+}
+py::object spatial_gravity_torque(const Robot& robot, py::handle q) {
+  return vector_array(robot.gravity_torque(angles(robot, q)));
+}
+py::object spatial_potential_energy(const Robot& robot, py::handle q) {
+  return py::float_(robot.potential_energy(angles(robot, q)));
+}
+py::object spatial_jacobian_dot(const Robot& robot, py::handle q, py::handle dq) {
+  return matrix_array(robot.jacobian_dot(angles(robot, q), rates(robot, dq)));
+}
+py::object spatial_coriolis_matrix(const Robot& robot, py::handle q, py::handle dq) {
+  return matrix_array(robot.coriolis_matrix(angles(robot, q), rates(robot, dq)));
+}
+py::object spatial_coriolis_torque(const Robot& robot, py::handle q, py::handle dq) {
+  return vector_array(robot.coriolis_torque(angles(robot, q), rates(robot, dq)));
+}
+py::object spatial_kinetic_energy(const Robot& robot, py::handle q, py::handle dq) {
+  return py::float_(robot.kinetic_energy(angles(robot, q), rates(robot, dq)));
+}
+py::object spatial_forward_dynamics(const Robot& robot, py::handle q, py::handle dq,
+                                    py::handle tau) {
+  const Vector torque = vector_argument<Vector>(tau, "tau", Finite::required, robot.joint_count());
+  return vector_array(robot.forward_dynamics(angles(robot, q), rates(robot, dq), torque));
 }
 
 }  // namespace
 
 void bind_spatial_robot(py::module_& module) {
-  py::class_<Robot>(module, "SpatialRobot",
-                    "Spatial serial arm of revolute joints from a URDF-like table (compiled; 1 to "
-                    "MAX_JOINTS joints). Use nsforce.SpatialRobot.")
+  py::class_<Robot> spatial(module, "SpatialRobot",
+                            "Spatial serial arm of revolute joints from a URDF-like table "
+                            "(compiled; 1 to MAX_JOINTS joints). Use nsforce.SpatialRobot.");
+  spatial
       .def(py::init(&make_robot), py::arg("origin_xyz"), py::arg("origin_rpy"), py::arg("axis"),
            py::arg("mass"), py::arg("com"), py::arg("inertia"), py::arg("tcp_xyz"),
            py::arg("tcp_rpy"), py::arg("gravity"), py::arg("lower_limits") = py::none(),
@@ -129,135 +238,27 @@ void bind_spatial_robot(py::module_& module) {
           },
           py::arg("gravity"))
       .def_property_readonly("dof", &Robot::joint_count)
-      .def_property_readonly("gravity", &Robot::gravity)
-      .def_property_readonly("lower_limits", &Robot::lower_limits)
-      .def_property_readonly("upper_limits", &Robot::upper_limits)
-      .def_property_readonly("torque_limits", &Robot::torque_limits)
-      .def_property_readonly("origin_xyz",
-                             [](const Robot& robot) {
-                               return joint_rows(robot,
-                                                 [](const SpatialJoint& j) -> const Vector3& {
-                                                   return j.origin_xyz;
-                                                 });
-                             })
-      .def_property_readonly("origin_rpy",
-                             [](const Robot& robot) {
-                               return joint_rows(robot,
-                                                 [](const SpatialJoint& j) -> const Vector3& {
-                                                   return j.origin_rpy;
-                                                 });
-                             })
-      .def_property_readonly("axis",
-                             [](const Robot& robot) {
-                               return joint_rows(robot,
-                                                 [](const SpatialJoint& j) -> const Vector3& {
-                                                   return j.axis;
-                                                 });
-                             })
-      .def_property_readonly(
-          "com",
-          [](const Robot& robot) {
-            return joint_rows(robot, [](const SpatialJoint& j) -> const Vector3& { return j.com; });
-          })
-      .def_property_readonly("mass",
-                             [](const Robot& robot) {
-                               const int n = robot.joint_count();
-                               py::array_t<double> out(n);
-                               auto view = out.mutable_unchecked<1>();
-                               for (int i = 0; i < n; ++i) {
-                                 view(i) = robot.joints()[static_cast<std::size_t>(i)].mass;
-                               }
-                               return out;
-                             })
-      .def_property_readonly("inertia",
-                             [](const Robot& robot) {
-                               const int n = robot.joint_count();
-                               py::array_t<double> out({n, 3, 3});
-                               auto view = out.mutable_unchecked<3>();
-                               for (int i = 0; i < n; ++i) {
-                                 const auto& in =
-                                     robot.joints()[static_cast<std::size_t>(i)].inertia;
-                                 for (int r = 0; r < 3; ++r) {
-                                   for (int c = 0; c < 3; ++c) view(i, r, c) = in(r, c);
-                                 }
-                               }
-                               return out;
-                             })
-      .def_property_readonly("tcp_xyz", [](const Robot& robot) { return robot.tcp().xyz; })
-      .def_property_readonly("tcp_rpy", [](const Robot& robot) { return robot.tcp().rpy; })
-      .def(
-          "tcp_pose",
-          [](const Robot& robot, py::handle q) {
-            Robot::Data data(robot.joint_count());
-            robot.forward_kinematics(angles(robot, q), data);
-            return py::make_tuple(Vector3(data.tcp_position), Eigen::Matrix3d(data.tcp_rotation));
-          },
-          py::arg("q"))
-      .def(
-          "jacobian",
-          [](const Robot& robot, py::handle q) { return robot.jacobian(angles(robot, q)); },
-          py::arg("q"))
-      .def(
-          "jacobian_dot",
-          [](const Robot& robot, py::handle q, py::handle dq) {
-            return robot.jacobian_dot(angles(robot, q), rates(robot, dq));
-          },
-          py::arg("q"), py::arg("dq"))
-      .def(
-          "jacobian_derivatives",
-          [](const Robot& robot, py::handle q) {
-            const auto derivatives = robot.jacobian_derivatives(angles(robot, q));
-            const int n = robot.joint_count();
-            py::array_t<double> out({n, 6, n});
-            auto view = out.mutable_unchecked<3>();
-            for (int k = 0; k < n; ++k) {
-              for (int r = 0; r < 6; ++r) {
-                for (int c = 0; c < n; ++c) {
-                  view(k, r, c) = derivatives[static_cast<std::size_t>(k)](r, c);
-                }
-              }
-            }
-            return out;
-          },
-          py::arg("q"))
-      .def(
-          "mass_matrix",
-          [](const Robot& robot, py::handle q) { return robot.mass_matrix(angles(robot, q)); },
-          py::arg("q"))
-      .def(
-          "coriolis_matrix",
-          [](const Robot& robot, py::handle q, py::handle dq) {
-            return robot.coriolis_matrix(angles(robot, q), rates(robot, dq));
-          },
-          py::arg("q"), py::arg("dq"))
-      .def(
-          "coriolis_torque",
-          [](const Robot& robot, py::handle q, py::handle dq) {
-            return robot.coriolis_torque(angles(robot, q), rates(robot, dq));
-          },
-          py::arg("q"), py::arg("dq"))
-      .def(
-          "gravity_torque",
-          [](const Robot& robot, py::handle q) { return robot.gravity_torque(angles(robot, q)); },
-          py::arg("q"))
-      .def(
-          "forward_dynamics",
-          [](const Robot& robot, py::handle q, py::handle dq, py::handle tau) {
-            return robot.forward_dynamics(angles(robot, q), rates(robot, dq),
-                                          vector_argument<Vector>(tau, "tau", Finite::required,
-                                                                  robot.joint_count()));
-          },
-          py::arg("q"), py::arg("dq"), py::arg("tau"))
-      .def(
-          "kinetic_energy",
-          [](const Robot& robot, py::handle q, py::handle dq) {
-            return robot.kinetic_energy(angles(robot, q), rates(robot, dq));
-          },
-          py::arg("q"), py::arg("dq"))
-      .def(
-          "potential_energy",
-          [](const Robot& robot, py::handle q) { return robot.potential_energy(angles(robot, q)); },
-          py::arg("q"));
+      .def_property_readonly("parameters", &parameters,
+                             "The validated table (axes normalised, inertias (n, 3, 3)), the TCP "
+                             "frame, gravity and the limits, as a dict of float64 arrays.");
+  const std::pair<const char*, Method1> of_q[] = {
+      {"tcp_pose", &spatial_tcp_pose},
+      {"jacobian", &spatial_jacobian},
+      {"jacobian_derivatives", &spatial_jacobian_derivatives},
+      {"mass_matrix", &spatial_mass_matrix},
+      {"gravity_torque", &spatial_gravity_torque},
+      {"potential_energy", &spatial_potential_energy},
+  };
+  for (const auto& [name, method] : of_q) spatial.def(name, method, py::arg("q"));
+  const std::pair<const char*, Method2> of_q_dq[] = {
+      {"jacobian_dot", &spatial_jacobian_dot},
+      {"coriolis_matrix", &spatial_coriolis_matrix},
+      {"coriolis_torque", &spatial_coriolis_torque},
+      {"kinetic_energy", &spatial_kinetic_energy},
+  };
+  for (const auto& [name, method] : of_q_dq) spatial.def(name, method, py::arg("q"), py::arg("dq"));
+  spatial.def("forward_dynamics", &spatial_forward_dynamics, py::arg("q"), py::arg("dq"),
+              py::arg("tau"));
 }
 
 }  // namespace nsforce::bindings

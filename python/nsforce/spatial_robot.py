@@ -231,62 +231,62 @@ class SpatialRobot:
     @property
     def origin_xyz(self) -> FloatArray:
         """Joint origin translations (m), shape (n, 3)."""
-        return np.array(self._core.origin_xyz)
+        return np.array(self._core.parameters["origin_xyz"])
 
     @property
     def origin_rpy(self) -> FloatArray:
         """Joint origin roll, pitch, yaw (rad), shape (n, 3)."""
-        return np.array(self._core.origin_rpy)
+        return np.array(self._core.parameters["origin_rpy"])
 
     @property
     def axis(self) -> FloatArray:
         """Unit joint axes in their joint frames, shape (n, 3)."""
-        return np.array(self._core.axis)
+        return np.array(self._core.parameters["axis"])
 
     @property
     def mass(self) -> FloatArray:
         """Link masses (kg), shape (n,)."""
-        return np.array(self._core.mass)
+        return np.array(self._core.parameters["mass"])
 
     @property
     def com(self) -> FloatArray:
         """Link centres of mass in their joint frames (m), shape (n, 3)."""
-        return np.array(self._core.com)
+        return np.array(self._core.parameters["com"])
 
     @property
     def inertia(self) -> FloatArray:
         """Link inertias about their centres of mass (kg m^2), shape (n, 3, 3)."""
-        return np.array(self._core.inertia)
+        return np.array(self._core.parameters["inertia"])
 
     @property
     def tcp_xyz(self) -> FloatArray:
         """TCP translation on the last link (m), shape (3,)."""
-        return np.array(self._core.tcp_xyz)
+        return np.array(self._core.parameters["tcp_xyz"])
 
     @property
     def tcp_rpy(self) -> FloatArray:
         """TCP roll, pitch, yaw on the last link (rad), shape (3,)."""
-        return np.array(self._core.tcp_rpy)
+        return np.array(self._core.parameters["tcp_rpy"])
 
     @property
     def gravity(self) -> FloatArray:
         """Gravitational acceleration (m/s^2), shape (3,)."""
-        return np.array(self._core.gravity)
+        return np.array(self._core.parameters["gravity"])
 
     @property
     def lower_limits(self) -> FloatArray:
         """Lower joint limits (rad), shape (n,)."""
-        return np.array(self._core.lower_limits)
+        return np.array(self._core.parameters["lower_limits"])
 
     @property
     def upper_limits(self) -> FloatArray:
         """Upper joint limits (rad), shape (n,)."""
-        return np.array(self._core.upper_limits)
+        return np.array(self._core.parameters["upper_limits"])
 
     @property
     def torque_limits(self) -> FloatArray:
         """Joint torque limits (N m), shape (n,)."""
-        return np.array(self._core.torque_limits)
+        return np.array(self._core.parameters["torque_limits"])
 
     def __repr__(self) -> str:
         return f"SpatialRobot(dof={self._n}, mass={self.mass.tolist()})"
