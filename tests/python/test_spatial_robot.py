@@ -334,8 +334,17 @@ def test_from_urdf_refuses_what_it_cannot_model(tmp_path):
     with pytest.raises(ValueError, match="joint 'joint4' on the chain to 'tcp' is not revolute"):
         nf.SpatialRobot.from_urdf(path, "tcp")
     # A base below the root: the chain starts after it, its joint's frame as the world.
-    sub = nf.SpatialRobot.from_urdf(write_urdf(tmp_path / "c.urdf", table), "tcp", base="link2")
+    path = write_urdf(tmp_path / "c.urdf", table)
+    sub = nf.SpatialRobot.from_urdf(path, "tcp", base="link2")
     assert sub.dof == 4
+    model, frame = pinocchio_model(path, table["gravity"])
+    data = model.createData()
+    for q, _, _ in _states(6, seed=13):
+        pin.framesForwardKinematics(model, data, q)
+        relative = data.oMf[model.getFrameId("link2")].inverse() * data.oMf[frame]
+        position, rotation = sub.tcp_pose(q[2:])
+        assert_rel(position, relative.translation, "TCP position from link2")
+        assert_rel(rotation, relative.rotation, "TCP rotation from link2")
 
 
 @pytest.mark.parametrize(
