@@ -11,7 +11,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'Controller', 'ControllerGains', 'ControllerOptions', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Environment', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'PlanarRobot', 'Plant', 'STATUS_FLAGS', 'SafeMode', 'SampledTrajectory', 'SecondaryTask', 'SimulationLog', 'SimulationSettings', 'TaskPath', 'TaskReference', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
+__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'Controller', 'ControllerGains', 'ControllerOptions', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Environment', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'PlanarRobot', 'Plant', 'STATUS_FLAGS', 'SafeMode', 'SampledTrajectory', 'SecondaryTask', 'SimulationLog', 'SimulationSettings', 'SpatialRobot', 'TaskPath', 'TaskReference', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
 class InverseType:
     """
     Members:
@@ -867,6 +867,45 @@ class PlanarRobot:
     @property
     def masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
+class SpatialRobot:
+    """
+    Spatial serial arm of revolute joints from a URDF-like table (compiled; 1 to MAX_JOINTS joints). Use nsforce.SpatialRobot.
+    """
+    @staticmethod
+    def panda(gravity: numpy.typing.ArrayLike) -> SpatialRobot:
+        ...
+    def __init__(self, origin_xyz: numpy.typing.ArrayLike, origin_rpy: numpy.typing.ArrayLike, axis: numpy.typing.ArrayLike, mass: numpy.typing.ArrayLike, com: numpy.typing.ArrayLike, inertia: numpy.typing.ArrayLike, tcp_xyz: numpy.typing.ArrayLike, tcp_rpy: numpy.typing.ArrayLike, gravity: numpy.typing.ArrayLike, lower_limits: numpy.typing.ArrayLike = None, upper_limits: numpy.typing.ArrayLike = None, torque_limits: numpy.typing.ArrayLike = None) -> None:
+        ...
+    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def coriolis_torque(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def potential_energy(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def tcp_pose(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    @property
+    def dof(self) -> int:
+        ...
+    @property
+    def parameters(self) -> dict:
+        """
+        The validated table (axes normalised, inertias (n, 3, 3)), the TCP frame, gravity and the limits, as a dict of float64 arrays.
+        """
 class Decomposition:
     """
     Task / null-space decomposition at one state. Use nsforce.decompose.

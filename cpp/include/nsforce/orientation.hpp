@@ -6,10 +6,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "nsforce/spatial_algebra.hpp"
+
 namespace nsforce {
 
-using Vector3 = Eigen::Vector3d;
-using Matrix3 = Eigen::Matrix3d;
+using spatial::Matrix3;
+using spatial::skew;
+using spatial::Vector3;
 
 inline constexpr double kPi = 3.14159265358979323846;
 
@@ -18,13 +21,6 @@ inline double wrap_angle(double angle) noexcept {
   // std::remainder is exact: angle - 2 pi n with n the nearest integer, in [-pi, pi].
   const double wrapped = std::remainder(angle, 2.0 * kPi);
   return wrapped <= -kPi ? wrapped + 2.0 * kPi : wrapped;
-}
-
-/// The skew-symmetric matrix [v]x with [v]x w = v x w.
-inline Matrix3 skew(const Vector3& v) noexcept {
-  Matrix3 out;
-  out << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return out;
 }
 
 /// The SO(3) logarithm: the rotation vector `theta * axis` (rad) of the rotation matrix `rotation`,
@@ -46,8 +42,8 @@ inline Vector3 rotation_log(const Matrix3& rotation) noexcept {
 
 /// The rotation matrix exp([v]x) of the rotation vector `v` (rad), Rodrigues' formula.
 inline Matrix3 rotation_exp(const Vector3& v) noexcept {
-  return Eigen::AngleAxisd(v.norm(), v.norm() > 0.0 ? Vector3(v / v.norm()) : Vector3::UnitZ())
-      .toRotationMatrix();
+  const double angle = v.norm();
+  return angle > 0.0 ? spatial::axis_rotation(v / angle, angle) : Matrix3::Identity();
 }
 
 /// The spatial orientation error `e_o = log(R_d R^T)` (rad): the rotation vector, in world axes,
