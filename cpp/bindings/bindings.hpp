@@ -35,6 +35,7 @@ void bind_initial_pose(py::module_& module);
 void bind_batch(py::module_& module);
 // SpatialRobot, compiled only for kRuntimeJoints (spatial_robot.cpp).
 void bind_spatial_robot(py::module_& module);
+void bind_task_control(py::module_& module);
 
 // The bindings that depend on the joint count, compiled once for kRuntimeJoints: the model
 // (joints_model.cpp) and the controller with the closed loop (joints_control.cpp), called in

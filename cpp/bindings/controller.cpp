@@ -81,7 +81,7 @@ void bind_controller(py::module_& module) {
       .def(py::init<>())
       .def(py::init([](const Vector2& position, const Vector2& velocity,
                        const Vector2& acceleration, const Vector2& force) {
-             return TaskReference{position, velocity, acceleration, force};
+             return TaskReference{{}, position, velocity, acceleration, force};
            }),
            py::arg("position"), py::arg("velocity"), py::arg("acceleration"), py::arg("force"))
       .def_readwrite("position", &TaskReference::position)

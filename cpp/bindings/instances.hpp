@@ -1,6 +1,7 @@
-// The nsforce templates the extension calls, for the runtime joint count (kRuntimeJoints), in two
-// lists: the arm model and the controller with the closed loop. instances_model.cpp and
-// instances_control.cpp compile them (at -O3, without pybind11); every binding source sees them
+// The nsforce templates the extension calls, for the runtime joint count (kRuntimeJoints), in three
+// lists: the arm model, the controller with the closed loop, and the general controller of the
+// other tasks (planar pose, spatial position and pose). instances_model.cpp, instances_control.cpp
+// and instances_task.cpp compile them (at -O3, without pybind11); every binding source sees them
 // here as explicit instantiation declarations (extern template), so it calls them instead of
 // compiling them again, and the bindings' own glue builds at -O1 (docs/developing.md#build-time).
 #pragma once
@@ -56,5 +57,24 @@
                                                 std::vector<BatchResult<kRuntimeJoints>>&,         \
                                                 const BatchOptions&)
 
+// NSFORCE_TASK_INSTANCES(extern) declares, NSFORCE_TASK_INSTANCES() defines: the tasks of 3 and 6
+// dimensions (the planar arm's position task, M = 2, is the list above).
+#define NSFORCE_TASK_INSTANCES(KEYWORD)                                                            \
+  KEYWORD template class nsforce::Decomposition<nsforce::kRuntimeJoints, 3>;                       \
+  KEYWORD template class nsforce::Decomposition<nsforce::kRuntimeJoints, 6>;                       \
+  KEYWORD template struct nsforce::TaskModel<nsforce::kRuntimeJoints, 3>;                          \
+  KEYWORD template struct nsforce::TaskModel<nsforce::kRuntimeJoints, 6>;                          \
+  KEYWORD template struct nsforce::ControlCommand<nsforce::kRuntimeJoints, 3>;                     \
+  KEYWORD template struct nsforce::ControlCommand<nsforce::kRuntimeJoints, 6>;                     \
+  KEYWORD template class nsforce::TaskController<nsforce::kRuntimeJoints, 3>;                      \
+  KEYWORD template class nsforce::TaskController<nsforce::kRuntimeJoints, 6>;                      \
+  KEYWORD template class nsforce::RobotTaskController<nsforce::PlanarRobot,                        \
+                                                      nsforce::kRuntimeJoints, 3>;                 \
+  KEYWORD template class nsforce::RobotTaskController<nsforce::SpatialRobot,                       \
+                                                      nsforce::kRuntimeJoints, 3>;                 \
+  KEYWORD template class nsforce::RobotTaskController<nsforce::SpatialRobot,                       \
+                                                      nsforce::kRuntimeJoints, 6>
+
 NSFORCE_MODEL_INSTANCES(extern);
 NSFORCE_CONTROL_INSTANCES(extern);
+NSFORCE_TASK_INSTANCES(extern);

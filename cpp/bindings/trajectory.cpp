@@ -36,7 +36,7 @@ std::optional<Points> optional_points(const std::vector<Vector2>& points) {
 }
 
 TaskReference to_reference(const TaskSample<2>& sample) {
-  return TaskReference{sample.position, sample.velocity, sample.acceleration, sample.force};
+  return TaskReference{{}, sample.position, sample.velocity, sample.acceleration, sample.force};
 }
 
 }  // namespace

@@ -11,7 +11,9 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'Controller', 'ControllerGains', 'ControllerOptions', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Environment', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'PlanarRobot', 'Plant', 'STATUS_FLAGS', 'SafeMode', 'SampledTrajectory', 'SecondaryTask', 'SimulationLog', 'SimulationSettings', 'SpatialRobot', 'TaskPath', 'TaskReference', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
+M = typing.TypeVar("M", bound=int)
+N = typing.TypeVar("N", bound=int)
+__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'ControlCommand3', 'ControlCommand6', 'Controller', 'ControllerGains', 'ControllerGains3', 'ControllerGains6', 'ControllerOptions', 'DEFAULT_CHARACTERISTIC_LENGTH', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Decomposition3', 'Decomposition6', 'Environment', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'POSE_REGULARIZATION_ONSET', 'POSE_SINGULARITY_WARNING', 'PlanarPoseController', 'PlanarRobot', 'Plant', 'STATUS_FLAGS', 'SafeMode', 'SampledTrajectory', 'SecondaryTask', 'SecondaryTask3', 'SecondaryTask6', 'SimulationLog', 'SimulationSettings', 'SpatialPoseController', 'SpatialPositionController', 'SpatialRobot', 'TaskPath', 'TaskReference', 'TaskReference3', 'TaskReference6', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'decompose_task3', 'decompose_task6', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
 class InverseType:
     """
     Members:
@@ -1248,6 +1250,329 @@ class BatchJobs:
         """
         Runs every job on `threads` threads (0 = all hardware threads) with the GIL released; the jobs are not modified, so running again gives the same results.
         """
+class ControllerGains3:
+    """
+    Task gains (M x M) and kn (compiled). The keyword constructor does not validate: validate() or the controller does.
+    """
+    kf: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]
+    kn: float
+    kp: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]
+    kv: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, kp: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]], kv: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]], kf: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]], kn: float) -> None:
+        ...
+    def validate(self, name: str = 'gains') -> None:
+        """
+        Raises ValueError naming the gain, its value and why it is refused.
+        """
+class SecondaryTask3:
+    """
+    Secondary-task weights of an M-dimensional task (compiled).
+    """
+    force: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    k_o: float
+    w_man: float
+    w_tau: float
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, w_tau: float, w_man: float, k_o: float, force: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    def validate(self, name: str = 'secondary') -> None:
+        ...
+class TaskReference3:
+    """
+    Reference of an M-dimensional task at one instant (compiled).
+    """
+    acceleration: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    force: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    position: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    velocity: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, position: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], velocity: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], acceleration: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], force: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+class ControlCommand3:
+    """
+    Result of one step of an M-dimensional task's controller.
+    """
+    @property
+    def manipulability(self) -> float:
+        ...
+    @property
+    def null_space_acceleration(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_error(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_velocity(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def status(self) -> int:
+        ...
+    @property
+    def task_acceleration(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def task_conditioning(self) -> float:
+        ...
+    @property
+    def torque(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+class Decomposition3:
+    """
+    Task / null-space decomposition of an M-dimensional task at one state.
+    """
+    @property
+    def inverse(self) -> str:
+        ...
+    @property
+    def jbar(self) -> numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def jbar_dot(self) -> numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def mass_dot(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def mass_inverse(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def nbar(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def nbar_dot(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_inertia(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_inertia_inverse(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def task_conditioning(self) -> float:
+        ...
+    @property
+    def task_inertia(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def task_inertia_inverse(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+class ControllerGains6:
+    """
+    Task gains (M x M) and kn (compiled). The keyword constructor does not validate: validate() or the controller does.
+    """
+    kf: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]
+    kn: float
+    kp: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]
+    kv: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, kp: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]], kv: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]], kf: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]], kn: float) -> None:
+        ...
+    def validate(self, name: str = 'gains') -> None:
+        """
+        Raises ValueError naming the gain, its value and why it is refused.
+        """
+class SecondaryTask6:
+    """
+    Secondary-task weights of an M-dimensional task (compiled).
+    """
+    force: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    k_o: float
+    w_man: float
+    w_tau: float
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, w_tau: float, w_man: float, k_o: float, force: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    def validate(self, name: str = 'secondary') -> None:
+        ...
+class TaskReference6:
+    """
+    Reference of an M-dimensional task at one instant (compiled).
+    """
+    acceleration: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    force: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    orientation: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]
+    position: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    velocity: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, position: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], velocity: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], acceleration: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], force: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], orientation: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+class ControlCommand6:
+    """
+    Result of one step of an M-dimensional task's controller.
+    """
+    @property
+    def manipulability(self) -> float:
+        ...
+    @property
+    def null_space_acceleration(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_error(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_velocity(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def status(self) -> int:
+        ...
+    @property
+    def task_acceleration(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def task_conditioning(self) -> float:
+        ...
+    @property
+    def torque(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+class Decomposition6:
+    """
+    Task / null-space decomposition of an M-dimensional task at one state.
+    """
+    @property
+    def inverse(self) -> str:
+        ...
+    @property
+    def jbar(self) -> numpy.ndarray[tuple[M, typing.Literal[6]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def jbar_dot(self) -> numpy.ndarray[tuple[M, typing.Literal[6]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def mass_dot(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def mass_inverse(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def nbar(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def nbar_dot(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_inertia(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_inertia_inverse(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def task_conditioning(self) -> float:
+        ...
+    @property
+    def task_inertia(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def task_inertia_inverse(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]:
+        ...
+class PlanarPoseController:
+    """
+    The paper's controller for this task (compiled).
+    """
+    def __init__(self, robot: PlanarRobot, gains: ControllerGains3, secondary: SecondaryTask3, options: ControllerOptions, characteristic_length: float) -> None:
+        """
+        Validates the gains ('gains'), the secondary task ('secondary'), the options (bare field names) and characteristic_length.
+        """
+    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike) -> ControlCommand3:
+        """
+        Does nothing, with step's signature and return type: the binding's own cost.
+        """
+    def reset(self, applied_torque: typing.Any) -> None:
+        ...
+    def set_gains(self, gains: ControllerGains3) -> int:
+        ...
+    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike) -> ControlCommand3:
+        ...
+    @property
+    def characteristic_length(self) -> float:
+        ...
+    @property
+    def gains(self) -> ControllerGains3:
+        ...
+    @property
+    def options(self) -> ControllerOptions:
+        ...
+    @property
+    def secondary(self) -> SecondaryTask3:
+        ...
+class SpatialPositionController:
+    """
+    The paper's controller for this task (compiled).
+    """
+    def __init__(self, robot: SpatialRobot, gains: ControllerGains3, secondary: SecondaryTask3, options: ControllerOptions, characteristic_length: float) -> None:
+        """
+        Validates the gains ('gains'), the secondary task ('secondary'), the options (bare field names) and characteristic_length.
+        """
+    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike) -> ControlCommand3:
+        """
+        Does nothing, with step's signature and return type: the binding's own cost.
+        """
+    def reset(self, applied_torque: typing.Any) -> None:
+        ...
+    def set_gains(self, gains: ControllerGains3) -> int:
+        ...
+    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike) -> ControlCommand3:
+        ...
+    @property
+    def characteristic_length(self) -> float:
+        ...
+    @property
+    def gains(self) -> ControllerGains3:
+        ...
+    @property
+    def options(self) -> ControllerOptions:
+        ...
+    @property
+    def secondary(self) -> SecondaryTask3:
+        ...
+class SpatialPoseController:
+    """
+    The paper's controller for this task (compiled).
+    """
+    def __init__(self, robot: SpatialRobot, gains: ControllerGains6, secondary: SecondaryTask6, options: ControllerOptions, characteristic_length: float) -> None:
+        """
+        Validates the gains ('gains'), the secondary task ('secondary'), the options (bare field names) and characteristic_length.
+        """
+    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference6, measured_force: numpy.typing.ArrayLike) -> ControlCommand6:
+        """
+        Does nothing, with step's signature and return type: the binding's own cost.
+        """
+    def reset(self, applied_torque: typing.Any) -> None:
+        ...
+    def set_gains(self, gains: ControllerGains6) -> int:
+        ...
+    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference6, measured_force: numpy.typing.ArrayLike) -> ControlCommand6:
+        ...
+    @property
+    def characteristic_length(self) -> float:
+        ...
+    @property
+    def gains(self) -> ControllerGains6:
+        ...
+    @property
+    def options(self) -> ControllerOptions:
+        ...
+    @property
+    def secondary(self) -> SecondaryTask6:
+        ...
 def as_array(name: str, value: typing.Any, shape: typing.Any, finite: bool = True) -> typing.Any:
     """
     `value` as a C-contiguous float64 array of `shape`. Raises TypeError for values that are not real numeric arrays (str, None, objects, complex, booleans) and ValueError for a ragged or other shape or, with `finite`, a non-finite entry; each message names `name`.
@@ -1268,10 +1593,17 @@ def find_initial_pose(robot: PlanarRobot, secondary: SecondaryTask, target: typi
     """
     initial_pose(...).q; raises InitialPoseError when it fails.
     """
+@typing.overload
 def gains_problem(gains: ControllerGains) -> typing.Any:
     """
     The check of Controller.set_gains (no value in the message), or None for valid gains.
     """
+@typing.overload
+def gains_problem(gains: ControllerGains3) -> typing.Any:
+    ...
+@typing.overload
+def gains_problem(gains: ControllerGains6) -> typing.Any:
+    ...
 def initial_pose(robot: PlanarRobot, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: numpy.typing.ArrayLike, settings: InitialPoseSettings) -> InitialPose:
     """
     The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
@@ -1296,3 +1628,20 @@ METRIC_NAMES: tuple = ('tangential_error_rms_mm', 'tangential_error_max_mm', 'fo
 MIN_JOINTS: int = 3
 STATUS_FLAGS: tuple = (('ok', 0), ('invalid_input', 1), ('near_singular', 2), ('saturated', 4), ('factorization_failed', 8))
 __version__: str = '0.1.0'
+@typing.overload
+def decompose_task3(robot: PlanarRobot, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool, characteristic_length: float) -> tuple:
+    """
+    Returns (decomposition, status bits).
+    """
+@typing.overload
+def decompose_task3(robot: SpatialRobot, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool, characteristic_length: float) -> tuple:
+    """
+    Returns (decomposition, status bits).
+    """
+def decompose_task6(robot: SpatialRobot, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool, characteristic_length: float) -> tuple:
+    """
+    Returns (decomposition, status bits).
+    """
+DEFAULT_CHARACTERISTIC_LENGTH: float = 0.1
+POSE_REGULARIZATION_ONSET: float = 0.003
+POSE_SINGULARITY_WARNING: float = 0.005

@@ -1,19 +1,25 @@
-"""The paper's controller from Python: gains, secondary task, references and ``Controller``."""
+"""The paper's controller from Python (``Controller``), its options and its command.
+
+The gains and the secondary task (``nsforce.gains``) and the reference (``nsforce.reference``) are
+re-exported here.
+"""
 
 from __future__ import annotations
 
-import numbers
-from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from nsforce import _core
-from nsforce._validation import FloatArray, as_array, as_float, as_int, validated
+from nsforce._validation import FloatArray, as_array, as_float, as_int
 from nsforce.decomposition import INVERSES, check_inverse
+from nsforce.gains import ControllerGains, SecondaryTask, is_scalar
+from nsforce.reference import TaskReference, check_rotation
 from nsforce.robot import PlanarRobot
+from nsforce.spatial_robot import SpatialRobot
 from nsforce.status import Status
+from nsforce.tasks import TASK_DIMS, TASKS, TaskName, task_dimension
 
 NullSpaceLawName = Literal["velocity", "posture", "none"]
 NULL_SPACE_LAWS: tuple[str, ...] = tuple(_core.NullSpaceLaw.__members__)  # the C++ enum's names
@@ -29,187 +35,8 @@ INPUT_LIMIT_FIELDS: tuple[str, ...] = (
 )
 
 # The defaults, read once from the extension (one place per value: the C++ structs).
-_GAINS = _core.ControllerGains()
-_SECONDARY = _core.SecondaryTask()
-_REFERENCE = _core.TaskReference()
 _OPTIONS = _core.ControllerOptions(4)  # the defaults do not depend on the number of joints
 _LIMITS = _core.InputLimits()
-
-
-def _is_scalar(value: Any) -> bool:
-    return isinstance(value, (numbers.Number, np.generic)) or (
-        isinstance(value, np.ndarray) and value.ndim == 0
-    )
-
-
-def _gain_matrix(name: str, value: ArrayLike) -> FloatArray:
-    """A 2x2 gain from a 2x2 array, a diagonal of length 2, or a scalar (isotropic)."""
-    try:
-        shape = np.shape(value)
-    except ValueError:  # ragged: as_array names it
-        shape = None
-    if shape == ():
-        return np.diag([as_float(name, value)] * 2)  # (zeros off the diagonal, never -0.0)
-    if shape == (2,):
-        return np.diag(as_array(name, value, (2,), finite=False))
-    return as_array(name, value, (2, 2), finite=False)
-
-
-@dataclass(frozen=True)
-class ControllerGains:
-    """Task-space gains of eq. (16) and the null-space damping of eq. (17).
-
-    The values are checked by the C++ ``ControllerGains::validate`` (``ValueError`` naming
-    ``gains.<field>``, with the matrix and why it is refused). Defaults: the C++ struct's
-    (``docs/method.md#defaults``).
-
-    Parameters
-    ----------
-    kp : array_like, (2, 2) or (2,) or scalar
-        Position gain ``Kp`` (1/s^2), symmetric positive semi-definite. Default: position control
-        along the wall only.
-    kv : array_like
-        Velocity gain ``Kv`` (1/s), symmetric positive definite.
-    kf : array_like
-        Force gain ``Kf`` (m / (N s^2)), symmetric positive semi-definite. Default: force control
-        normal to the wall.
-    kn : float
-        Null-space damping ``kn >= 0`` (1/s). Low values make the arm yield to obstacles.
-    """
-
-    kp: Any = field(default_factory=lambda: np.array(_GAINS.kp))
-    kv: Any = field(default_factory=lambda: np.array(_GAINS.kv))
-    kf: Any = field(default_factory=lambda: np.array(_GAINS.kf))
-    kn: float = _GAINS.kn
-    _core: Any = field(init=False, repr=False, compare=False)
-
-    def __post_init__(self) -> None:
-        values: dict[str, Any] = {
-            name: _gain_matrix(f"gains.{name}", getattr(self, name)) for name in ("kp", "kv", "kf")
-        }
-        values["kn"] = as_float("gains.kn", self.kn)
-        core = validated(_core.ControllerGains, "gains", values)
-        for name in ("kp", "kv", "kf"):
-            values[name].setflags(write=False)
-            object.__setattr__(self, name, values[name])
-        object.__setattr__(self, "kn", values["kn"])
-        object.__setattr__(self, "_core", core)
-
-    def _to_core(self) -> Any:
-        """The validated C++ gains (built once)."""
-        return self._core
-
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, ControllerGains):
-            return NotImplemented
-        return (
-            all(np.array_equal(getattr(self, n), getattr(other, n)) for n in ("kp", "kv", "kf"))
-            and self.kn == other.kn
-        )
-
-    __hash__ = None  # type: ignore[assignment]
-
-
-@dataclass(frozen=True)
-class SecondaryTask:
-    """Secondary task of paper section VI: ``psi = -w_tau grad p + w_man grad w``.
-
-    The values are checked by the C++ ``SecondaryTask::validate`` (``ValueError`` naming
-    ``secondary.<field>``).
-
-    Parameters
-    ----------
-    w_tau : float
-        Weight of the joint-torque cost ``p = |J^T F_d|^2``.
-    w_man : float
-        Weight of the manipulability ``w = sqrt(det(J J^T))``.
-    k_o : float
-        Optimisation step of ``phid = k_o Nbar H^-1 psi`` (eq. 27).
-    force : array_like, shape (2,)
-        The TCP force of the torque cost (N); the scenario sets it to ``F_d``.
-    """
-
-    w_tau: float = _SECONDARY.w_tau
-    w_man: float = _SECONDARY.w_man
-    k_o: float = _SECONDARY.k_o
-    force: Any = tuple(_SECONDARY.force)
-    _core: Any = field(init=False, repr=False, compare=False)
-
-    def __post_init__(self) -> None:
-        values: dict[str, Any] = {}
-        for name in ("w_tau", "w_man", "k_o"):
-            values[name] = as_float(f"secondary.{name}", getattr(self, name))
-            object.__setattr__(self, name, values[name])
-        force = as_array("secondary.force", self.force, (2,), finite=False)
-        force.setflags(write=False)
-        object.__setattr__(self, "force", force)
-        values["force"] = force
-        object.__setattr__(self, "_core", validated(_core.SecondaryTask, "secondary", values))
-
-    def _to_core(self) -> Any:
-        """The validated C++ secondary task (built once)."""
-        return self._core
-
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, SecondaryTask):
-            return NotImplemented
-        return (self.w_tau, self.w_man, self.k_o) == (
-            other.w_tau,
-            other.w_man,
-            other.k_o,
-        ) and np.array_equal(self.force, other.force)
-
-    __hash__ = None  # type: ignore[assignment]
-
-
-class TaskReference:
-    """Desired TCP position (m), velocity (m/s), acceleration (m/s^2) and force ``F_d`` (N).
-
-    Non-finite values are accepted here on purpose: the controller flags them as
-    ``Status.INVALID_INPUT`` and returns its safe torque.
-    """
-
-    __slots__ = ("_core",)
-
-    def __init__(
-        self,
-        position: ArrayLike,
-        velocity: ArrayLike = tuple(_REFERENCE.velocity),
-        acceleration: ArrayLike = tuple(_REFERENCE.acceleration),
-        force: ArrayLike = tuple(_REFERENCE.force),
-    ) -> None:
-        self._core = _core.TaskReference(
-            as_array("position", position, (2,), finite=False),
-            as_array("velocity", velocity, (2,), finite=False),
-            as_array("acceleration", acceleration, (2,), finite=False),
-            as_array("force", force, (2,), finite=False),
-        )
-
-    @property
-    def position(self) -> FloatArray:
-        """Desired TCP position (m), shape (2,)."""
-        return np.array(self._core.position)
-
-    @property
-    def velocity(self) -> FloatArray:
-        """Desired TCP velocity (m/s), shape (2,)."""
-        return np.array(self._core.velocity)
-
-    @property
-    def acceleration(self) -> FloatArray:
-        """Desired TCP acceleration (m/s^2), shape (2,)."""
-        return np.array(self._core.acceleration)
-
-    @property
-    def force(self) -> FloatArray:
-        """Desired TCP force on the environment (N), shape (2,)."""
-        return np.array(self._core.force)
-
-    def __repr__(self) -> str:
-        return (
-            f"TaskReference(position={self.position.tolist()}, velocity={self.velocity.tolist()}, "
-            f"acceleration={self.acceleration.tolist()}, force={self.force.tolist()})"
-        )
 
 
 class ControlCommand:
@@ -221,7 +48,7 @@ class ControlCommand:
         Joint torque (N m).
     status : Status
         What happened (``Status.OK`` when nothing is to report).
-    task_acceleration : ndarray, shape (2,)
+    task_acceleration : ndarray, shape (m,)
         ``xdd_c`` of eq. (16) (m/s^2).
     null_space_velocity, null_space_acceleration, null_space_error : ndarray, shape (n,)
         ``phid``, ``phidd`` and ``en_dot = Nbar (phid - dq)``.
@@ -248,7 +75,7 @@ class ControlCommand:
 
     @property
     def task_acceleration(self) -> FloatArray:
-        """``xdd_c`` of eq. (16) (m/s^2), shape (2,)."""
+        """``xdd_c`` of eq. (16) (m/s^2; rad/s^2), shape (m,)."""
         return self._core.task_acceleration
 
     @property
@@ -282,7 +109,7 @@ class ControlCommand:
 
 def _limit_vector(name: str, value: ArrayLike, n: int) -> FloatArray:
     """A per-joint limit from a number (every joint) or an (n,) array; ``inf`` is off."""
-    if _is_scalar(value):
+    if is_scalar(value):
         if isinstance(value, bool) or np.asarray(value).dtype.kind not in "iuf":
             raise TypeError(
                 f"{name} must be a positive number or an array of shape ({n},), got {value!r}"
@@ -346,6 +173,13 @@ def controller_options(
     return options
 
 
+_TASK_CONTROLLERS = {
+    (False, 3): _core.PlanarPoseController,
+    (True, 3): _core.SpatialPositionController,
+    (True, 6): _core.SpatialPoseController,
+}
+
+
 class Controller:
     """The paper's force / impedance controller (eq. 11, 16, 17; ``docs/method.md#equations``).
 
@@ -355,10 +189,12 @@ class Controller:
 
     Parameters
     ----------
-    robot : PlanarRobot
+    robot : PlanarRobot or SpatialRobot
         The controller's model of the robot.
-    gains : ControllerGains
-    secondary : SecondaryTask
+    gains : ControllerGains, optional
+        m x m gains of the task (default: the task's C++ defaults).
+    secondary : SecondaryTask, optional
+        Its force has m entries (default: the task's C++ defaults).
     inverse : {"dynamically_consistent", "moore_penrose"}
         The projection of the null-space part (the Moore-Penrose variant keeps the dynamically
         consistent ``phid`` and ``phidd``).
@@ -392,11 +228,25 @@ class Controller:
     torque_limit, torque_rate_limit : float or array_like (n,), optional
         Per-joint ``|tau_i|`` (N m) and ``|tau_i - tau_prev_i| / control_period`` (N m/s) limits;
         ``None`` (default) is off. ``Status.SATURATED`` when active.
+    task : {"position", "pose"}, optional
+        The task (``docs/spatial.md#tasks``): ``None`` is ``"position"`` for a planar arm (x, y; m
+        = 2) and ``"pose"`` for a spatial one (position and orientation; m = 6). The planar pose
+        task is (x, y, phi) (m = 3), the spatial position task the TCP origin (m = 3).
+    characteristic_length : float, optional
+        The unit (m) of a pose task's angular rows in the conditioning, the regularisation and the
+        manipulability (default 0.1 m; ``docs/spatial.md#mixed-units``). Not used by position
+        tasks.
+
+    Notes
+    -----
+    ``singularity_warning`` and ``regularization_onset`` default to the task's thresholds: those
+    of ``docs/method.md#defaults`` (0.05, 0.03), and for the pose tasks (planar and spatial) 0.005
+    and 0.003, measured on the Panda and the paper's arm (``docs/spatial.md#mixed-units``).
     """
 
     def __init__(
         self,
-        robot: PlanarRobot,
+        robot: PlanarRobot | SpatialRobot,
         gains: ControllerGains | None = None,
         secondary: SecondaryTask | None = None,
         inverse: str = _OPTIONS.inverse.name,
@@ -406,23 +256,46 @@ class Controller:
         posture: ArrayLike | None = None,
         posture_stiffness: float = _OPTIONS.posture_stiffness,
         posture_damping: float = _OPTIONS.posture_damping,
-        singularity_warning: float = _OPTIONS.singularity_warning,
-        regularization_onset: float = _OPTIONS.regularization_onset,
+        singularity_warning: float | None = None,
+        regularization_onset: float | None = None,
         safe_mode: SafeModeName = _OPTIONS.safe_mode.name,  # type: ignore[assignment]
         safe_damping: float = _OPTIONS.safe_damping,
         hold_cycles: int = _OPTIONS.hold_cycles,
         input_limits: dict[str, float] | None = None,
         torque_limit: ArrayLike | None = None,
         torque_rate_limit: ArrayLike | None = None,
+        task: TaskName | None = None,
+        characteristic_length: float | None = None,
     ) -> None:
-        if not isinstance(robot, PlanarRobot):
-            raise TypeError(f"robot must be a nsforce.PlanarRobot, got {type(robot).__name__}")
-        gains = ControllerGains() if gains is None else gains
-        secondary = SecondaryTask() if secondary is None else secondary
+        task_name, m = task_dimension(robot, task)
+        gains = ControllerGains(dim=m) if gains is None else gains
+        secondary = SecondaryTask(dim=m) if secondary is None else secondary
         if not isinstance(gains, ControllerGains):
             raise TypeError(f"gains must be a ControllerGains, got {type(gains).__name__}")
         if not isinstance(secondary, SecondaryTask):
             raise TypeError(f"secondary must be a SecondaryTask, got {type(secondary).__name__}")
+        for name, value in (("gains", gains), ("secondary", secondary)):
+            if value.dim != m:
+                raise ValueError(
+                    f"{name} are for a task of {value.dim} dimensions, the {task_name} task has "
+                    f"{m}: build them with dim={m}"
+                )
+        pose_thresholds = task_name == "pose"
+        if singularity_warning is None:
+            singularity_warning = (
+                _core.POSE_SINGULARITY_WARNING if pose_thresholds else _OPTIONS.singularity_warning
+            )
+        if regularization_onset is None:
+            regularization_onset = (
+                _core.POSE_REGULARIZATION_ONSET
+                if pose_thresholds
+                else _OPTIONS.regularization_onset
+            )
+        length = (
+            _core.DEFAULT_CHARACTERISTIC_LENGTH
+            if characteristic_length is None
+            else as_float("characteristic_length", characteristic_length)
+        )
         n = robot.dof
         options = controller_options(
             n,
@@ -448,8 +321,15 @@ class Controller:
         self.null_space_law = null_space_law
         self.control_period = float(options.control_period)
         self.safe_mode = safe_mode
+        self.task = task_name
+        self.task_dim = m
+        self.characteristic_length = length
         self._n = n
-        self._core = _core.Controller(robot._core, gains._core, secondary._core, options)
+        if m == 2:
+            self._core = _core.Controller(robot._core, gains._core, secondary._core, options)
+        else:
+            controller_type = _TASK_CONTROLLERS[(isinstance(robot, SpatialRobot), m)]
+            self._core = controller_type(robot._core, gains._core, secondary._core, options, length)
 
     def step(
         self,
@@ -465,8 +345,9 @@ class Controller:
         q, dq : array_like, shape (n,)
             Joint angles (rad) and velocities (rad/s).
         reference : TaskReference
-        measured_force : array_like, shape (2,)
-            ``F_E``, the force the TCP exerts on the environment (N).
+            Of the controller's task (``reference.dim == task_dim``).
+        measured_force : array_like, shape (m,)
+            ``F_E``, the force (wrench) the TCP exerts on the environment (N; N m).
 
         Returns
         -------
@@ -480,12 +361,22 @@ class Controller:
             raise TypeError(
                 f"reference must be a nsforce.TaskReference, got {type(reference).__name__}"
             )
+        if reference._dim != self.task_dim:
+            raise ValueError(
+                f"reference is for a task of {reference._dim} dimensions, the controller's "
+                f"{self.task} task has {self.task_dim}"
+            )
         return ControlCommand(self._core.step(q, dq, reference._core, measured_force))
 
     def set_gains(self, gains: ControllerGains) -> Status:
         """Replace the gains; invalid gains are refused (old ones kept) with INVALID_INPUT."""
         if not isinstance(gains, ControllerGains):
             raise TypeError(f"gains must be a ControllerGains, got {type(gains).__name__}")
+        if gains.dim != self.task_dim:
+            raise ValueError(
+                f"gains are for a task of {gains.dim} dimensions, the controller's has "
+                f"{self.task_dim}"
+            )
         status = Status(self._core.set_gains(gains._to_core()))
         if status == Status.OK:
             self.gains = gains
@@ -504,12 +395,21 @@ class Controller:
         )
         self._core.reset(torque)
 
+    def _planar_position_only(self, name: str) -> None:
+        if self.task_dim != 2:
+            raise ValueError(
+                f"{name} is available for the planar position task; for the {self.task} task read "
+                "ControlCommand.null_space_velocity / null_space_acceleration of a step"
+            )
+
     def desired_null_space_velocity(self, q: ArrayLike) -> FloatArray:
-        """``phid(q) = k_o Nbar H^-1 psi(q)`` (rad/s), shape (n,)."""
+        """``phid(q) = k_o Nbar H^-1 psi(q)`` (rad/s), shape (n,) (planar position task)."""
+        self._planar_position_only("desired_null_space_velocity")
         return self._core.desired_null_space_velocity(as_array("q", q, (self._n,)))
 
     def desired_null_space_acceleration(self, q: ArrayLike, dq: ArrayLike) -> FloatArray:
-        """``phidd = (d phid / dq) dq`` (rad/s^2), shape (n,), exact."""
+        """``phidd = (d phid / dq) dq`` (rad/s^2), shape (n,), exact (planar position task)."""
+        self._planar_position_only("desired_null_space_acceleration")
         return self._core.desired_null_space_acceleration(
             as_array("q", q, (self._n,)), as_array("dq", dq, (self._n,))
         )
@@ -535,13 +435,17 @@ __all__ = [
     "INVERSES",
     "NULL_SPACE_LAWS",
     "SAFE_MODES",
+    "TASKS",
+    "TASK_DIMS",
     "ControlCommand",
     "Controller",
     "ControllerGains",
     "SecondaryTask",
     "TaskReference",
+    "check_rotation",
     "controller_options",
     "manipulability",
     "manipulability_gradient",
+    "task_dimension",
     "torque_cost_gradient",
 ]

@@ -8,9 +8,11 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nsforce import _core
-from nsforce._validation import FloatArray
+from nsforce._validation import FloatArray, as_float
 from nsforce.robot import PlanarRobot
+from nsforce.spatial_robot import SpatialRobot
 from nsforce.status import Status
+from nsforce.tasks import TaskName, task_dimension
 
 InverseName = Literal["dynamically_consistent", "moore_penrose"]
 INVERSES: tuple[str, ...] = tuple(_core.InverseType.__members__)  # the names of the C++ enum
@@ -19,9 +21,10 @@ INVERSES: tuple[str, ...] = tuple(_core.InverseType.__members__)  # the names of
 class Decomposition:
     """Task / null-space decomposition at one state; returned by :func:`decompose`.
 
-    Attributes (numpy arrays, n joints): ``jbar`` (n, 2), ``nbar`` (n, n), ``task_inertia`` (2, 2),
-    ``null_space_inertia`` (n, n), ``null_space_inertia_inverse`` (n, n), ``jbar_dot`` (n, 2),
-    ``nbar_dot`` (n, n), ``mass_inverse`` (n, n), ``task_conditioning`` (float) and ``inverse``.
+    Attributes (numpy arrays, n joints, m task rows): ``jbar`` (n, m), ``nbar`` (n, n),
+    ``task_inertia`` (m, m), ``null_space_inertia`` (n, n), ``null_space_inertia_inverse`` (n, n),
+    ``jbar_dot`` (n, m), ``nbar_dot`` (n, n), ``mass_inverse`` (n, n), ``task_conditioning``
+    (float) and ``inverse``.
     """
 
     __slots__ = ("_core", "_values")
@@ -40,7 +43,7 @@ class Decomposition:
 
     @property
     def jbar(self) -> FloatArray:
-        """Generalized inverse of J (n, 2): ``Jbar = H^-1 J^T M`` or ``J+``."""
+        """Generalized inverse of J (n, m): ``Jbar = H^-1 J^T M`` or ``J+``."""
         return self._matrix("jbar")
 
     @property
@@ -65,7 +68,7 @@ class Decomposition:
 
     @property
     def jbar_dot(self) -> FloatArray:
-        """``d(Jbar)/dt`` (n, 2), exact."""
+        """``d(Jbar)/dt`` (n, m), exact."""
         return self._matrix("jbar_dot")
 
     @property
@@ -103,10 +106,12 @@ def check_inverse(inverse: str) -> str:
 
 
 def decompose(
-    robot: PlanarRobot,
+    robot: PlanarRobot | SpatialRobot,
     q: ArrayLike,
     dq: ArrayLike,
     inverse: InverseName = "dynamically_consistent",
+    task: TaskName | None = None,
+    characteristic_length: float | None = None,
 ) -> Decomposition:
     """Decompose the motion at ``(q, dq)`` into task and null space (paper eq. 7, 8, 10).
 
@@ -115,11 +120,18 @@ def decompose(
 
     Parameters
     ----------
-    robot : PlanarRobot
+    robot : PlanarRobot or SpatialRobot
     q, dq : array_like, shape (n,)
         Joint angles (rad) and velocities (rad/s).
     inverse : {"dynamically_consistent", "moore_penrose"}
         ``Jbar = H^-1 J^T M`` or ``J+ = J^T (J J^T)^-1``.
+    task : {"position", "pose"}, optional
+        As :class:`nsforce.Controller`'s: ``None`` is the planar position task (m = 2) or the
+        spatial pose task (m = 6). The blocks are m-sized: ``jbar`` (n, m), ``task_inertia`` (m,
+        m).
+    characteristic_length : float, optional
+        A pose task's unit of the angular rows (m) in ``task_conditioning``
+        (``docs/spatial.md#mixed-units``); default 0.1 m.
 
     Raises
     ------
@@ -128,10 +140,26 @@ def decompose(
         invertible), where the decomposition does not exist, or a ``q`` or ``dq`` so large that
         the kinematics or the velocity terms overflow (the message says which).
     """
-    if not isinstance(robot, PlanarRobot):
-        raise TypeError(f"robot must be a nsforce.PlanarRobot, got {type(robot).__name__}")
+    _, m = task_dimension(robot, task)
     check_inverse(inverse)
     consistent = inverse == "dynamically_consistent"
+    if m != 2:
+        length = (
+            _core.DEFAULT_CHARACTERISTIC_LENGTH
+            if characteristic_length is None
+            else as_float("characteristic_length", characteristic_length)
+        )
+        if not (np.isfinite(length) and length > 0.0):
+            raise ValueError(f"characteristic_length must be positive and finite, got {length}")
+        decompose_task = _core.decompose_task3 if m == 3 else _core.decompose_task6
+        core, status = decompose_task(robot._core, q, dq, consistent, length)
+        if status & Status.FACTORIZATION_FAILED.value:
+            raise ValueError(
+                f"decompose: the decomposition does not exist at q="
+                f"{np.asarray(q, dtype=float).tolist()} (J H^-1 J^T is not invertible there, or "
+                "the model's terms are not finite)"
+            )
+        return Decomposition(core)
     core, status = _core.decompose(robot._core, q, dq, consistent)
     if status & Status.FACTORIZATION_FAILED.value:
         q_list = np.asarray(q, dtype=float).tolist()

@@ -9,6 +9,8 @@ helpers are handed out as fixtures instead:
 - ``pin_model(params)``: a Pinocchio model built from the PARAMETERS (never from nsforce output).
 - ``assert_rel(a, b, tol)``: norm-wise relative agreement.
 - ``reference``: the test's own forward kinematics and energies, computed from the parameters.
+- ``random_spatial_table(rng, n)``: the keyword parameters of a random ``n``-joint
+  ``nsforce.SpatialRobot`` (random origins, axes, masses, centres of mass, inertias and gravity).
 - ``robot_params_strategy(n)``: a Hypothesis strategy of :class:`RobotParams` in the same ranges as
   ``draw_params`` (for ``@given`` tests, drawn with ``data.draw``).
 
@@ -187,6 +189,39 @@ def _potential_energy(params: RobotParams, q) -> float:
     return float(-np.sum(params.masses * (_com_positions(params, q) @ params.gravity)))
 
 
+def _random_rotation(rng: np.random.Generator) -> np.ndarray:
+    quaternion = rng.normal(size=4)
+    w, x, y, z = quaternion / np.linalg.norm(quaternion)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])  # fmt: skip
+
+
+def _random_spatial_table(rng: np.random.Generator, n: int) -> dict:
+    """Keywords of nsforce.SpatialRobot for a random n-joint chain, with gravity."""
+    inertias = []
+    for _ in range(n):
+        a, b = rng.uniform(0.005, 0.1, 2)
+        c = rng.uniform(abs(a - b) + 1e-3, a + b - 1e-3)
+        rotation = _random_rotation(rng)
+        inertia = rotation @ np.diag([a, b, c]) @ rotation.T
+        inertias.append(0.5 * (inertia + inertia.T))
+    axes = rng.uniform(-1.0, 1.0, (n, 3))
+    return {
+        "origin_xyz": rng.uniform(-0.3, 0.3, (n, 3)),
+        "origin_rpy": rng.uniform(-np.pi, np.pi, (n, 3)),
+        "axis": axes / np.linalg.norm(axes, axis=1, keepdims=True),
+        "mass": rng.uniform(0.3, 4.0, n),
+        "com": rng.uniform(-0.15, 0.15, (n, 3)),
+        "inertia": np.array(inertias),
+        "tcp_xyz": rng.uniform(-0.2, 0.2, 3),
+        "tcp_rpy": rng.uniform(-np.pi, np.pi, 3),
+        "gravity": rng.uniform(-10.0, 10.0, 3),
+    }
+
+
 @pytest.fixture
 def rng(request: pytest.FixtureRequest) -> np.random.Generator:
     seed = zlib.crc32(f"{request.node.path.name}::{request.node.name}".encode())
@@ -226,3 +261,8 @@ def reference():
         kinetic_energy=_kinetic_energy,
         potential_energy=_potential_energy,
     )
+
+
+@pytest.fixture(scope="session")
+def random_spatial_table():
+    return _random_spatial_table

@@ -759,7 +759,10 @@ def test_controller_options_of_the_wrong_type_are_named(robot, options, message)
 
 
 def test_controller_needs_a_robot():
-    with pytest.raises(TypeError, match=r"^robot must be a nsforce\.PlanarRobot, got str$"):
+    with pytest.raises(
+        TypeError,
+        match=r"^robot must be a nsforce\.PlanarRobot or nsforce\.SpatialRobot, got str$",
+    ):
         nf.Controller("paper")
 
 

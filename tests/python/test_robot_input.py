@@ -245,7 +245,9 @@ def test_decompose_unknown_inverse(robot, inverse):
 
 
 def test_decompose_needs_a_robot(robot):
-    with pytest.raises(TypeError, match=r"robot must be a nsforce\.PlanarRobot, got list"):
+    with pytest.raises(
+        TypeError, match=r"robot must be a nsforce\.PlanarRobot or nsforce\.SpatialRobot, got list"
+    ):
         nf.decompose([1, 2, 3], Q, DQ)
 
 

@@ -72,38 +72,6 @@ def panda_table() -> dict:
     }
 
 
-def _random_rotation(rng: np.random.Generator) -> np.ndarray:
-    quaternion = rng.normal(size=4)
-    w, x, y, z = quaternion / np.linalg.norm(quaternion)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])  # fmt: skip
-
-
-def random_table(rng: np.random.Generator, n: int) -> dict:
-    inertias = []
-    for _ in range(n):
-        a, b = rng.uniform(0.005, 0.1, 2)
-        c = rng.uniform(abs(a - b) + 1e-3, a + b - 1e-3)
-        rotation = _random_rotation(rng)
-        inertia = rotation @ np.diag([a, b, c]) @ rotation.T
-        inertias.append(0.5 * (inertia + inertia.T))
-    axes = rng.uniform(-1.0, 1.0, (n, 3))
-    return {
-        "origin_xyz": rng.uniform(-0.3, 0.3, (n, 3)),
-        "origin_rpy": rng.uniform(-np.pi, np.pi, (n, 3)),
-        "axis": axes / np.linalg.norm(axes, axis=1, keepdims=True),
-        "mass": rng.uniform(0.3, 4.0, n),
-        "com": rng.uniform(-0.15, 0.15, (n, 3)),
-        "inertia": np.array(inertias),
-        "tcp_xyz": rng.uniform(-0.2, 0.2, 3),
-        "tcp_rpy": rng.uniform(-np.pi, np.pi, 3),
-        "gravity": rng.uniform(-10.0, 10.0, 3),
-    }
-
-
 def _text(values) -> str:
     return " ".join(repr(float(v)) for v in values)
 
@@ -168,17 +136,17 @@ def assert_rel(actual, expected, what: str, tol: float = TOL) -> None:
 
 
 CASES = {
-    "panda": lambda: panda_table(),
-    "random6a": lambda: random_table(np.random.default_rng(61), 6),
-    "random6b": lambda: random_table(np.random.default_rng(62), 6),
-    "random7a": lambda: random_table(np.random.default_rng(71), 7),
-    "random7b": lambda: random_table(np.random.default_rng(72), 7),
+    "panda": lambda random_table: panda_table(),
+    "random6a": lambda random_table: random_table(np.random.default_rng(61), 6),
+    "random6b": lambda random_table: random_table(np.random.default_rng(62), 6),
+    "random7a": lambda random_table: random_table(np.random.default_rng(71), 7),
+    "random7b": lambda random_table: random_table(np.random.default_rng(72), 7),
 }
 
 
 @pytest.fixture(params=sorted(CASES))
-def case(request, tmp_path):
-    table = CASES[request.param]()
+def case(request, tmp_path, random_spatial_table):
+    table = CASES[request.param](random_spatial_table)
     path = write_urdf(tmp_path / f"{request.param}.urdf", table)
     model, frame = pinocchio_model(path, table["gravity"])
     return request.param, table, path, model, frame
@@ -302,8 +270,8 @@ def _add_branch(robot_element):
     ET.SubElement(joint, "limit", lower="-1", upper="1", effort="1", velocity="1")
 
 
-def test_from_urdf_lumps_fixed_links_and_ignores_branches(tmp_path):
-    table = random_table(np.random.default_rng(9), 6)
+def test_from_urdf_lumps_fixed_links_and_ignores_branches(tmp_path, random_spatial_table):
+    table = random_spatial_table(np.random.default_rng(9), 6)
     plain = nf.SpatialRobot.from_urdf(write_urdf(tmp_path / "a.urdf", table), "tcp")
     lumped_path = write_urdf(tmp_path / "b.urdf", table, _add_fixed_mass)
     lumped = nf.SpatialRobot.from_urdf(lumped_path, "tcp", gravity=table["gravity"])
@@ -319,8 +287,8 @@ def test_from_urdf_lumps_fixed_links_and_ignores_branches(tmp_path):
         np.testing.assert_array_equal(branched.jacobian(q), plain.jacobian(q))
 
 
-def test_from_urdf_refuses_what_it_cannot_model(tmp_path):
-    table = random_table(np.random.default_rng(10), 6)
+def test_from_urdf_refuses_what_it_cannot_model(tmp_path, random_spatial_table):
+    table = random_spatial_table(np.random.default_rng(10), 6)
     path = write_urdf(tmp_path / "a.urdf", table)
     with pytest.raises(ValueError, match="tip 'nowhere' is not a link or frame"):
         nf.SpatialRobot.from_urdf(path, "nowhere")
@@ -365,8 +333,8 @@ def test_from_urdf_refuses_what_it_cannot_model(tmp_path):
          r"gravity\[1\] must be finite"),
     ],
 )  # fmt: skip
-def test_validation_names_the_field(field, change, message):
-    table = random_table(np.random.default_rng(12), 6)
+def test_validation_names_the_field(field, change, message, random_spatial_table):
+    table = random_spatial_table(np.random.default_rng(12), 6)
     change(table)
     with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("]", r"\]")
                        if field != "gravity" else message):  # fmt: skip

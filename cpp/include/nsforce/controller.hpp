@@ -12,14 +12,16 @@
 #include "nsforce/decomposition.hpp"
 #include "nsforce/null_space_reference.hpp"
 #include "nsforce/objectives.hpp"
+#include "nsforce/output_stage.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/task_reference.hpp"
 #include "nsforce/types.hpp"
 
 namespace nsforce {
 
-/// What one controller step produced: the joint torque and diagnostics (all at the step's state).
-template <int N>
+/// What one controller step produced: the joint torque and diagnostics (all at the step's state),
+/// for N joints and an M-dimensional task.
+template <int N, int M = kTaskDim>
 struct ControlCommand {
   ControlCommand() : ControlCommand(default_joints<N>) {}
   /// Zeros for an arm of `joints` joints (N, or its count for kRuntimeJoints).
@@ -29,14 +31,14 @@ struct ControlCommand {
         null_space_acceleration(VectorN<N>::Zero(joints)),
         null_space_error(VectorN<N>::Zero(joints)) {}
 
-  VectorN<N> torque;                            ///< tau (N m)
-  Status status = Status::ok;                   ///< what happened in this step
-  Vector2 task_acceleration = Vector2::Zero();  ///< xdd_c (m/s^2), eq. (16)
-  VectorN<N> null_space_velocity;               ///< phid (rad/s), eq. (27)
-  VectorN<N> null_space_acceleration;           ///< phidd (rad/s^2)
-  VectorN<N> null_space_error;                  ///< en_dot = Nbar (phid - dq) (rad/s)
-  double task_conditioning = 0.0;               ///< sigma_min/sigma_max of J H^-1 J^T
-  double manipulability = 0.0;                  ///< w at the step's state (m^2)
+  VectorN<N> torque;                                  ///< tau (N m)
+  Status status = Status::ok;                         ///< what happened in this step
+  VectorM<M> task_acceleration = VectorM<M>::Zero();  ///< xdd_c (m/s^2; rad/s^2), eq. (16)
+  VectorN<N> null_space_velocity;                     ///< phid (rad/s), eq. (27)
+  VectorN<N> null_space_acceleration;                 ///< phidd (rad/s^2)
+  VectorN<N> null_space_error;                        ///< en_dot = Nbar (phid - dq) (rad/s)
+  double task_conditioning = 0.0;                     ///< sigma_min/sigma_max of J H^-1 J^T
+  double manipulability = 0.0;                        ///< w at the step's state (m^2)
 };
 
 /// The paper's controller (eq. 11 with 16 and 17, corrected in docs/method.md#equations):
@@ -66,9 +68,7 @@ class Controller {
         options_(options),
         data_(robot.joint_count()),
         command_(robot.joint_count()),
-        previous_output_(Vector::Zero(robot.joint_count())),
-        last_valid_velocity_(Vector::Zero(robot.joint_count())),
-        last_valid_torque_(Vector::Zero(robot.joint_count())) {
+        output_(robot.joint_count()) {
     gains.validate("gains");
     secondary.validate("secondary");
     options.validate("", robot.joint_count());
@@ -97,13 +97,7 @@ class Controller {
   void reset() noexcept { reset(Vector::Zero(joint_count())); }
   void reset(const Vector& applied_torque) noexcept {
     command_ = ControlCommand<N>(joint_count());
-    const bool usable = applied_torque.size() == joint_count() && applied_torque.allFinite();
-    previous_output_ = usable ? applied_torque : Vector::Zero(joint_count());
-    last_valid_velocity_.setZero();
-    last_valid_torque_.setZero();
-    has_valid_velocity_ = false;
-    has_valid_torque_ = false;
-    invalid_cycles_ = 0;
+    output_.reset(applied_torque);
   }
 
   /// One control step at the measured state (q, dq) with the measured TCP force F_E (the force the
@@ -125,15 +119,12 @@ class Controller {
       out.status = Status::invalid_input;
       return finish_with_safe_torque(out);
     }
-    last_valid_velocity_ = dq;
-    has_valid_velocity_ = true;
+    output_.accept_velocity(dq);
     const Status law_status = control_law(q, dq, reference, measured_force, out);
     out.status |= law_status;
     if (has(law_status, Status::factorization_failed)) return finish_with_safe_torque(out);
-    invalid_cycles_ = 0;
-    last_valid_torque_ = out.torque;
-    has_valid_torque_ = true;
-    limit_output(out);
+    output_.accept_torque(out.torque);
+    out.status |= output_.limit(options_, out.torque);
     return out;
   }
 
@@ -158,58 +149,18 @@ class Controller {
     // A kRuntimeJoints vector of another length is invalid input (a fixed N cannot have one).
     if (q.size() != joint_count() || dq.size() != joint_count()) return false;
     const InputLimits& l = options_.input_limits;
-    // `|v| <= limit` is false for NaN, so each check rejects non-finite values too.
-    auto within = [](const auto& values, double limit) {
-      return (values.array().abs() <= limit).all();
-    };
-    return within(q, l.joint_angle) && within(dq, l.joint_velocity) &&
-           within(reference.position, l.position) && within(reference.velocity, l.velocity) &&
-           within(reference.acceleration, l.acceleration) && within(reference.force, l.force) &&
-           within(measured_force, l.force);
+    using detail::all_within;
+    return all_within(q, l.joint_angle) && all_within(dq, l.joint_velocity) &&
+           all_within(reference.position, l.position) &&
+           all_within(reference.velocity, l.velocity) &&
+           all_within(reference.acceleration, l.acceleration) &&
+           all_within(reference.force, l.force) && all_within(measured_force, l.force);
   }
 
   /// The safe torque of the configured mode, then the output limits.
   const ControlCommand<N>& finish_with_safe_torque(ControlCommand<N>& out) noexcept {
-    if (invalid_cycles_ < std::numeric_limits<int>::max()) ++invalid_cycles_;
-    Vector& tau = out.torque;
-    const Vector damping = -options_.safe_damping * last_valid_velocity_;
-    switch (options_.safe_mode) {
-      case SafeMode::zero:
-        tau.setZero();
-        break;
-      case SafeMode::damping:
-        tau = has_valid_velocity_ ? damping : Vector::Zero(joint_count());
-        break;
-      case SafeMode::hold:
-        if (has_valid_torque_ && invalid_cycles_ <= options_.hold_cycles) {
-          tau = last_valid_torque_;
-        } else {
-          tau = has_valid_velocity_ ? damping : Vector::Zero(joint_count());
-        }
-        break;
-    }
-    limit_output(out);
+    out.status |= output_.safe_torque(options_, out.torque);
     return out;
-  }
-
-  /// |tau_i - tau_prev_i| <= rate_i dt, then |tau_i| <= tau_max_i. The magnitude is clamped last,
-  /// so it always holds; the rate limit holds too whenever tau_prev obeys the magnitude limit,
-  /// i.e. always except after reset(applied_torque) beyond it, where the first command jumps to
-  /// the limit (the actuators' protection wins over bumplessness).
-  void limit_output(ControlCommand<N>& out) noexcept {
-    Vector& tau = out.torque;
-    bool saturated = false;
-    for (int i = 0; i < joint_count(); ++i) {
-      const double step_limit = options_.torque_rate_limit(i) * options_.control_period;
-      const double rate_limited = std::min(std::max(tau(i), previous_output_(i) - step_limit),
-                                           previous_output_(i) + step_limit);
-      const double limited =
-          std::min(std::max(rate_limited, -options_.torque_limit(i)), options_.torque_limit(i));
-      if (limited != tau(i)) saturated = true;
-      tau(i) = limited;
-    }
-    if (saturated) out.status |= Status::saturated;
-    previous_output_ = tau;
   }
 
   /// The control law of eq. (11); fills out.torque and the diagnostics. Returns the status bits of
@@ -317,12 +268,7 @@ class Controller {
   Decomposition<N> projection_{};
   SecondaryTaskTerms<N> terms_{};
   ControlCommand<N> command_;
-  Vector previous_output_;
-  Vector last_valid_velocity_;
-  Vector last_valid_torque_;
-  bool has_valid_velocity_ = false;
-  bool has_valid_torque_ = false;
-  int invalid_cycles_ = 0;
+  OutputStage<N> output_;
 };
 
 }  // namespace nsforce

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -14,14 +15,47 @@
 
 namespace nsforce {
 
-/// Task-space gains of eq. (16) and the null-space damping kn of eq. (17). The task gains are
-/// 2 x 2 (task-space, m x m), not n x n as the paper prints them
+namespace detail {
+/// The default gains of an M-dimensional task (Kp, Kv, Kf; 1/s^2, 1/s, m/(N s^2)). The planar
+/// position task (M = 2) has the paper experiment's: position control along x, force control along
+/// y. Any other task: position control on every row (Kp = 2500 I, Kv = 100 I, critically damped),
+/// no force control (Kf = 0).
+template <int M>
+MatrixMM<M> default_kp() {
+  if constexpr (M == kTaskDim) {
+    return (Matrix2() << 2500.0, 0.0, 0.0, 0.0).finished();
+  } else {
+    return 2500.0 * MatrixMM<M>::Identity();
+  }
+}
+template <int M>
+MatrixMM<M> default_kv() {
+  if constexpr (M == kTaskDim) {
+    return (Matrix2() << 100.0, 0.0, 0.0, 120.0).finished();
+  } else {
+    return 100.0 * MatrixMM<M>::Identity();
+  }
+}
+template <int M>
+MatrixMM<M> default_kf() {
+  if constexpr (M == kTaskDim) {
+    return (Matrix2() << 0.0, 0.0, 0.0, 1.0).finished();
+  } else {
+    return MatrixMM<M>::Zero();
+  }
+}
+}  // namespace detail
+
+/// Task-space gains of eq. (16) and the null-space damping kn of eq. (17) for an M-dimensional
+/// task. The task gains are M x M (task-space), not n x n as the paper prints them
 /// (docs/method.md#corrections-to-the-paper, item 2). `Kp`, `Kf` symmetric positive semi-definite,
-/// `Kv` symmetric positive definite, `kn >= 0`. Units: Kp 1/s^2, Kv 1/s, Kf m/(N s^2), kn 1/s.
-struct ControllerGains {
-  Matrix2 kp = (Matrix2() << 2500.0, 0.0, 0.0, 0.0).finished();
-  Matrix2 kv = (Matrix2() << 100.0, 0.0, 0.0, 120.0).finished();
-  Matrix2 kf = (Matrix2() << 0.0, 0.0, 0.0, 1.0).finished();
+/// `Kv` symmetric positive definite, `kn >= 0`. Units: Kp 1/s^2, Kv 1/s, Kf m/(N s^2) (rad/(N m
+/// s^2) on the rows of a moment), kn 1/s.
+template <int M>
+struct ControllerGainsOf {
+  MatrixMM<M> kp = detail::default_kp<M>();
+  MatrixMM<M> kv = detail::default_kv<M>();
+  MatrixMM<M> kf = detail::default_kf<M>();
   double kn = 5.0;
 
   /// Throws std::invalid_argument naming the gain and showing its value and why it is refused:
@@ -30,53 +64,82 @@ struct ControllerGains {
   inline void validate(const std::string& name = "gains") const;
 };
 
+/// The planar position task's gains (2 x 2).
+using ControllerGains = ControllerGainsOf<kTaskDim>;
+
 namespace detail {
 
-inline bool symmetric_2x2(const Matrix2& m) noexcept {
-  return std::abs(m(0, 1) - m(1, 0)) <= 1e-12 * (1.0 + m.cwiseAbs().maxCoeff());
+template <int M>
+bool symmetric_gain(const MatrixMM<M>& m) noexcept {
+  const double tolerance = 1e-12 * (1.0 + m.cwiseAbs().maxCoeff());
+  for (int i = 0; i < M; ++i) {
+    for (int j = 0; j < i; ++j) {
+      if (!(std::abs(m(i, j) - m(j, i)) <= tolerance)) return false;
+    }
+  }
+  return true;
+}
+/// The ascending eigenvalues of m / max|m_ij| (a symmetric m; a fixed-size solver: no allocation).
+template <int M>
+VectorM<M> unit_eigenvalues(const MatrixMM<M>& m, double scale) noexcept {
+  const MatrixMM<M> unit = m / scale;
+  Eigen::SelfAdjointEigenSolver<MatrixMM<M>> eigen(unit, Eigen::EigenvaluesOnly);
+  return eigen.eigenvalues();
 }
 // Both tests work on m / max|m_ij|, so they are scale-free: neither the determinant's round-off
 // (about 1e-16 max^2 for a rank-one gain k v v^T along a tilted direction) nor its underflow or
-// overflow (1e-300 I, 1e300 I) decides.
-inline bool positive_semidefinite_2x2(const Matrix2& m) noexcept {
+// overflow (1e-300 I, 1e300 I) decides. The 2 x 2 case uses the closed forms.
+template <int M>
+bool positive_semidefinite_gain(const MatrixMM<M>& m) noexcept {
   const double scale = m.cwiseAbs().maxCoeff();
   if (scale == 0.0) return true;
-  const Matrix2 unit = m / scale;
   const double tolerance = 1e-12 * (1.0 + scale) / scale;
   // The diagonal is given, not computed: a negative entry is the user's, refused exactly.
-  return unit(0, 0) >= 0.0 && unit(1, 1) >= 0.0 &&
-         unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) >= -tolerance;
+  if ((m.diagonal().array() < 0.0).any()) return false;
+  if constexpr (M == 2) {
+    const MatrixMM<M> unit = m / scale;
+    return unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) >= -tolerance;
+  } else {
+    return unit_eigenvalues<M>(m, scale)(0) >= -tolerance;
+  }
 }
-inline bool positive_definite_2x2(const Matrix2& m) noexcept {
+template <int M>
+bool positive_definite_gain(const MatrixMM<M>& m) noexcept {
   const double scale = m.cwiseAbs().maxCoeff();
   if (!(scale > 0.0)) return false;
-  const Matrix2 unit = m / scale;
-  return unit(0, 0) > 0.0 && unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) > 0.0;
+  const MatrixMM<M> unit = m / scale;
+  if constexpr (M == 2) {
+    return unit(0, 0) > 0.0 && unit(0, 0) * unit(1, 1) - unit(0, 1) * unit(1, 0) > 0.0;
+  } else {
+    return (unit.diagonal().array() > 0.0).all() && unit_eigenvalues<M>(m, scale)(0) > 0.0;
+  }
 }
 
 /// Why gains are refused: `message` is the whole message under the default name (a static
 /// string: no allocation; nullptr when the gains are valid), `field` and `what` its parts, and
 /// `matrix` the refused gain matrix (nullptr when it is kn).
+template <int M>
 struct GainsProblem {
   const char* message = nullptr;
   const char* field = nullptr;
   const char* what = nullptr;
-  const Matrix2* matrix = nullptr;
+  const MatrixMM<M>* matrix = nullptr;
 };
 
-inline GainsProblem find_gains_problem(const ControllerGains& gains) noexcept {
+template <int M>
+GainsProblem<M> find_gains_problem(const ControllerGainsOf<M>& gains) noexcept {
   if (!gains.kp.allFinite()) return {"gains.kp must be finite", "kp", "finite", &gains.kp};
   if (!gains.kv.allFinite()) return {"gains.kv must be finite", "kv", "finite", &gains.kv};
   if (!gains.kf.allFinite()) return {"gains.kf must be finite", "kf", "finite", &gains.kf};
-  if (!symmetric_2x2(gains.kp) || !positive_semidefinite_2x2(gains.kp)) {
+  if (!symmetric_gain<M>(gains.kp) || !positive_semidefinite_gain<M>(gains.kp)) {
     return {"gains.kp must be symmetric positive semi-definite", "kp",
             "symmetric positive semi-definite", &gains.kp};
   }
-  if (!symmetric_2x2(gains.kv) || !positive_definite_2x2(gains.kv)) {
+  if (!symmetric_gain<M>(gains.kv) || !positive_definite_gain<M>(gains.kv)) {
     return {"gains.kv must be symmetric positive definite", "kv", "symmetric positive definite",
             &gains.kv};
   }
-  if (!symmetric_2x2(gains.kf) || !positive_semidefinite_2x2(gains.kf)) {
+  if (!symmetric_gain<M>(gains.kf) || !positive_semidefinite_gain<M>(gains.kf)) {
     return {"gains.kf must be symmetric positive semi-definite", "kf",
             "symmetric positive semi-definite", &gains.kf};
   }
@@ -87,36 +150,55 @@ inline GainsProblem find_gains_problem(const ControllerGains& gains) noexcept {
 }
 
 /// Why gains are refused, or nullptr when they are valid (no allocation: static strings).
-inline const char* gains_problem(const ControllerGains& gains) noexcept {
-  return find_gains_problem(gains).message;
+template <int M>
+const char* gains_problem(const ControllerGainsOf<M>& gains) noexcept {
+  return find_gains_problem<M>(gains).message;
 }
 
 /// The whole message of a refused gain under `name`: the problem, the refused value
 /// (`[[a, b], [c, d]]` for a matrix, `x` for kn) and, for a finite matrix, why:
-/// `(not symmetric: b != c)` or `(eigenvalues l1, l2)` (ascending). Construction only (allocates).
-inline std::string gains_message(const ControllerGains& gains, const GainsProblem& problem,
-                                 const std::string& name = "gains") {
+/// `(not symmetric: b != c)` (the first asymmetric pair) or `(eigenvalues l1, l2, ...)`
+/// (ascending). Construction only (allocates).
+template <int M>
+std::string gains_message(const ControllerGainsOf<M>& gains, const GainsProblem<M>& problem,
+                          const std::string& name = "gains") {
   std::string text = field_name(name, problem.field) + " must be " + problem.what + ", got ";
   if (problem.matrix == nullptr) return text + format_number(gains.kn);
-  const Matrix2& m = *problem.matrix;
+  const MatrixMM<M>& m = *problem.matrix;
   text += format_matrix(m);
   if (!m.allFinite()) return text;
-  if (!symmetric_2x2(m)) {
-    return text + " (not symmetric: " + format_number(m(0, 1)) + " != " + format_number(m(1, 0)) +
-           ")";
+  if (!symmetric_gain<M>(m)) {
+    for (int i = 0; i < M; ++i) {
+      for (int j = i + 1; j < M; ++j) {
+        if (!(std::abs(m(i, j) - m(j, i)) <= 1e-12 * (1.0 + m.cwiseAbs().maxCoeff()))) {
+          return text + " (not symmetric: " + format_number(m(i, j)) +
+                 " != " + format_number(m(j, i)) + ")";
+        }
+      }
+    }
   }
-  // Eigenvalues of the symmetric matrix from its lower triangle, mean -/+ radius.
-  const double mean = 0.5 * (m(0, 0) + m(1, 1));
-  const double radius = std::hypot(0.5 * (m(0, 0) - m(1, 1)), m(1, 0));
-  return text + " (eigenvalues " + format_number(mean - radius) + ", " +
-         format_number(mean + radius) + ")";
+  VectorM<M> values;
+  if constexpr (M == 2) {
+    // Eigenvalues of the symmetric matrix from its lower triangle, mean -/+ radius.
+    const double mean = 0.5 * (m(0, 0) + m(1, 1));
+    const double radius = std::hypot(0.5 * (m(0, 0) - m(1, 1)), m(1, 0));
+    values << mean - radius, mean + radius;
+  } else {
+    Eigen::SelfAdjointEigenSolver<MatrixMM<M>> eigen(m, Eigen::EigenvaluesOnly);
+    values = eigen.eigenvalues();
+  }
+  text += " (eigenvalues ";
+  for (int i = 0; i < M; ++i) text += (i > 0 ? ", " : "") + format_number(values(i));
+  return text + ")";
 }
 
 }  // namespace detail
 
-inline void ControllerGains::validate(const std::string& name) const {
-  if (const detail::GainsProblem problem = detail::find_gains_problem(*this); problem.message) {
-    throw std::invalid_argument(detail::gains_message(*this, problem, name));
+template <int M>
+inline void ControllerGainsOf<M>::validate(const std::string& name) const {
+  if (const detail::GainsProblem<M> problem = detail::find_gains_problem<M>(*this);
+      problem.message) {
+    throw std::invalid_argument(detail::gains_message<M>(*this, problem, name));
   }
 }
 

@@ -14,19 +14,18 @@ namespace nsforce {
 /// `acceleration` with its exact rate along dq,
 /// `phidd = k_o fade [ Nbar_dot y - H_n^+ (Hdot y) + H_n^+ psi_dot ]`, `y = H^-1 psi`.
 ///
-/// `data` and `consistent` are a workspace filled at the state (PlanarRobot::compute() and the
-/// dynamically consistent Decomposition::compute()); `terms` receives psi and its rate;
+/// `data` and `consistent` are a workspace filled at the state (PlanarRobot::compute() or a
+/// TaskModel, and the dynamically consistent Decomposition::compute()); psi comes from the
+/// secondary_task_terms() of that workspace's kind; `terms` receives psi and its rate;
 /// `gram_onset` is the regularisation onset of `J J^T` in the manipulability gradient (0: exact).
 /// Both outputs are zero when the secondary task is inactive or psi does not exist (w = 0); without
 /// `with_rate`, `acceleration` is left as it was. noexcept, no allocation.
-template <int N>
-void null_space_reference(const RobotData<N>& data, const Decomposition<N>& consistent,
-                          const SecondaryTask& secondary, double fade, bool with_rate,
+template <int N, int M, typename Data>
+void null_space_reference(const Data& data, const Decomposition<N, M>& consistent,
+                          const SecondaryTaskOf<M>& secondary, double fade, bool with_rate,
                           double gram_onset, SecondaryTaskTerms<N>& terms, VectorN<N>& velocity,
                           VectorN<N>& acceleration) noexcept {
-  const bool active = secondary.step != 0.0 &&
-                      (secondary.torque_weight != 0.0 || secondary.manipulability_weight != 0.0);
-  if (!active ||
+  if (!secondary.active() ||
       !secondary_task_terms(data, secondary.force, secondary, with_rate, terms, gram_onset)) {
     velocity.setZero(data.joints());
     acceleration.setZero(data.joints());

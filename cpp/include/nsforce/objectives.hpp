@@ -16,15 +16,19 @@
 
 namespace nsforce {
 
-/// Weights of the secondary task: `psi = -w_tau grad p + w_man grad w` and the optimisation step
-/// `k_o` of `phid = k_o Nbar H^-1 psi` (paper eq. 27, docs/method.md#equations).
-struct SecondaryTask {
+/// Weights of the secondary task of an M-dimensional task: `psi = -w_tau grad p + w_man grad w`
+/// and the optimisation step `k_o` of `phid = k_o Nbar H^-1 psi` (paper eq. 27,
+/// docs/method.md#equations).
+template <int M>
+struct SecondaryTaskOf {
   double torque_weight = 1.0;           ///< w_tau (1/(N m)^2 scale, dimensionless weight)
   double manipulability_weight = 1000;  ///< w_man
   double step = 0.002;                  ///< k_o
-  /// The TCP force F of the torque cost p = |J^T F|^2 (N): the desired force F_d, so that phid is a
-  /// function of q alone ("brought to the optimal pose before contact").
-  Vector2 force = Vector2(0.0, 10.0);
+  /// The TCP force F of the torque cost p = |J^T F|^2 (N; N m on a moment's rows): the desired
+  /// force F_d, so that phid is a function of q alone ("brought to the optimal pose before
+  /// contact"). The planar position task's default is the paper's 10 N along y; other tasks' is
+  /// zero.
+  VectorM<M> force = default_force();
 
   /// Throws std::invalid_argument naming the field (`<name>.w_man`, `<name>.force[1]`) and the
   /// value unless the weights and the step are finite and >= 0 and the force is finite.
@@ -39,7 +43,22 @@ struct SecondaryTask {
                     "finite and non-negative", step);
     detail::require_each(force, detail::is_finite, detail::field_name(name, "force"), "finite");
   }
+
+  /// True when the secondary task changes anything (a step and a weight are non-zero).
+  bool active() const noexcept {
+    return step != 0.0 && (torque_weight != 0.0 || manipulability_weight != 0.0);
+  }
+
+ private:
+  static VectorM<M> default_force() {
+    VectorM<M> value = VectorM<M>::Zero();
+    if constexpr (M == kTaskDim) value(1) = 10.0;
+    return value;
+  }
 };
+
+/// The planar position task's secondary task.
+using SecondaryTask = SecondaryTaskOf<kTaskDim>;
 
 /// The gradient vector psi of the secondary cost and its rate along dq, at one state.
 template <int N>

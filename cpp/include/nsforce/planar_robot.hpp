@@ -83,6 +83,7 @@ class PlanarRobot {
   using Vector = VectorN<N>;
   using Matrix = MatrixNN<N>;
   using Jacobian = Matrix2N<N>;
+  using Data = RobotData<N>;
   /// Rows of joint_positions(): the base and every joint's end (N + 1, at run time for
   /// kRuntimeJoints). A named constant: GCC 12 does not emit joint_positions() in an explicit
   /// instantiation when this conditional is written inside the template argument list.

@@ -404,7 +404,7 @@ class Trajectory {
     const TaskSample<2> sample = reference_.index() == 1
                                      ? std::get_if<Waypoints<2>>(&reference_)->reference(t)
                                      : std::get_if<SampledTrajectory<2>>(&reference_)->reference(t);
-    return TaskReference{sample.position, sample.velocity, sample.acceleration, sample.force};
+    return TaskReference{{}, sample.position, sample.velocity, sample.acceleration, sample.force};
   }
 
  private:

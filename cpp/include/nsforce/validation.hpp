@@ -61,10 +61,18 @@ inline std::string format_python_float(double value) {
   return out + digits.substr(0, whole) + "." + digits.substr(whole);
 }
 
-/// A 2 x 2 matrix as `[[a, b], [c, d]]` (shortest round-trip entries).
-inline std::string format_matrix(const Eigen::Matrix2d& m) {
-  return "[[" + format_number(m(0, 0)) + ", " + format_number(m(0, 1)) + "], [" +
-         format_number(m(1, 0)) + ", " + format_number(m(1, 1)) + "]]";
+/// A matrix as `[[a, b], [c, d]]`, row by row (shortest round-trip entries).
+template <typename Derived>
+std::string format_matrix(const Eigen::MatrixBase<Derived>& m) {
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    text += i > 0 ? ", [" : "[";
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      text += (j > 0 ? ", " : "") + format_number(m(i, j));
+    }
+    text += "]";
+  }
+  return text + "]";
 }
 
 /// `name.field`, or `field` alone when `name` is empty.
