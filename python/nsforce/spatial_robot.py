@@ -9,13 +9,17 @@ TCP origin's linear and angular velocity along the world axes (Pinocchio's LOCAL
 from __future__ import annotations
 
 from os import PathLike
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from nsforce import _core
+from nsforce._mujoco_model import mujoco_table
 from nsforce._validation import FloatArray, as_array, vector_length
+
+if TYPE_CHECKING:
+    import mujoco
 
 _REVOLUTE_AXES = {
     "JointModelRX": (1.0, 0.0, 0.0),
@@ -214,6 +218,58 @@ class SpatialRobot:
             upper_limits=np.array(rows["upper"]),
             torque_limits=np.array(rows["torque"]),
         )
+
+    @classmethod
+    def from_mujoco(cls, model: mujoco.MjModel, site: str) -> SpatialRobot:
+        """The chain from the world to the body carrying ``site`` of a compiled MuJoCo model.
+
+        Read from the ``mujoco.MjModel`` arrays (``pip install mujoco``; see
+        ``docs/spatial.md#from-mujoco``): each body on the chain with one hinge joint gives one
+        joint, its frame at the joint's anchor with the body's axes, so that ``q`` is MuJoCo's
+        ``qpos`` of those joints (a joint's ``ref`` included). Bodies without a joint are welded:
+        their mass, centre of mass and inertia are lumped into the link they hang from (the site's
+        body too). The site's frame is the TCP. Bodies hanging from the chain through a joint of
+        their own (a hand's fingers) are left out, with a ``UserWarning`` naming them; bodies not
+        attached to the chain (the scene) are not part of the robot. Joint limits are
+        ``jnt_range`` where ``jnt_limited``; torque limits are the joint's ``actuatorfrcrange``
+        and the force range (times the gear) of force-limited actuators driving the joint;
+        gravity is ``model.opt.gravity`` (zero if the model disables gravity).
+
+        The model has no joint armature, damping, friction loss or stiffness: a chain joint with a
+        non-zero value of one of them is refused rather than dropped.
+
+        Parameters
+        ----------
+        model : mujoco.MjModel
+            The compiled model (``mujoco.MjModel.from_xml_path`` or ``from_xml_string``).
+        site : str
+            Name of the site that is the TCP frame.
+
+        Returns
+        -------
+        SpatialRobot
+            The chain's model, one joint per hinge, in the chain's order.
+
+        Raises
+        ------
+        ImportError
+            MuJoCo's Python bindings are not installed.
+        TypeError
+            ``model`` is not a ``mujoco.MjModel``.
+        ValueError
+            ``site`` is not in the model (the message lists its sites); a joint on the chain is
+            not a hinge (slide, ball, or a free joint at the root); a body on the chain has more
+            than one joint; a chain joint has non-zero armature, damping, frictionloss or
+            stiffness; a moving link has no mass; a body's inertia is not positive definite or
+            breaks the triangle inequality of its principal moments (1e-9 relative); no hinge lies
+            between the world and ``site``. The message names the MuJoCo joint or body.
+        """
+        table, link_bodies = mujoco_table(model, site)
+        try:
+            return cls(**table)
+        except ValueError as error:
+            names = ", ".join(f"joints[{i}] is body {name!r}" for i, name in enumerate(link_bodies))
+            raise ValueError(f"{error} (MuJoCo model, site {site!r}: {names})") from error
 
     @classmethod
     def _from_core(cls, core: Any) -> SpatialRobot:
