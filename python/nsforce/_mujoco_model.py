@@ -106,6 +106,12 @@ def mujoco_table(model: Any, site: str) -> tuple[dict[str, Any], list[str]]:
     while path[-1] != 0:
         path.append(int(model.body_parentid[path[-1]]))
     path = path[-2::-1]  # world's child .. the site's body
+    for body in path:
+        if model.body_mocapid[body] >= 0:
+            raise ValueError(
+                f"MuJoCo body {bodies[body]!r} on the chain to site {site!r} is a mocap body: "
+                "SpatialRobot's chain is fixed to the world"
+            )
     hinges = {body: _chain_joint(mujoco, model, body, bodies, joints, site) for body in path}
     moving = [body for body in path if hinges[body] is not None]
     if not moving:
@@ -224,9 +230,15 @@ def _body_inertia(
 ) -> tuple[float, FloatArray, FloatArray]:
     """Mass, centre of mass and inertia about it of one MuJoCo body, in the frame ``pose`` maps.
 
-    ``pose`` maps the body's coordinates into the link's; the principal moments are checked here
-    so that a refusal names the MuJoCo body.
+    ``pose`` maps the body's coordinates into the link's; the principal moments (and a non-zero
+    ``gravcomp``) are checked here so that a refusal names the MuJoCo body.
     """
+    gravcomp = float(model.body_gravcomp[body])
+    if gravcomp != 0.0:
+        raise ValueError(
+            f"MuJoCo body {name!r} has gravcomp={gravcomp}: MuJoCo would cancel part of its "
+            "weight, which SpatialRobot's gravity torque cannot know; set gravcomp to 0"
+        )
     mass = float(model.body_mass[body])
     moments = np.array(model.body_inertia[body], dtype=float)
     if mass == 0.0 and not np.any(moments):

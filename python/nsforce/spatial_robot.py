@@ -236,7 +236,8 @@ class SpatialRobot:
         gravity is ``model.opt.gravity`` (zero if the model disables gravity).
 
         The model has no joint armature, damping, friction loss or stiffness: a chain joint with a
-        non-zero value of one of them is refused rather than dropped.
+        non-zero value of one of them is refused rather than dropped, and so is a link's body with
+        a non-zero ``gravcomp`` (MuJoCo's gravity compensation).
 
         Parameters
         ----------
@@ -258,9 +259,10 @@ class SpatialRobot:
             ``model`` is not a ``mujoco.MjModel``.
         ValueError
             ``site`` is not in the model (the message lists its sites); a joint on the chain is
-            not a hinge (slide, ball, or a free joint at the root); a body on the chain has more
-            than one joint; a chain joint has non-zero armature, damping, frictionloss or
-            stiffness; a moving link has no mass; a body's inertia is not positive definite or
+            not a hinge (slide, ball, or a free joint at the root) or a body on it is a mocap
+            body; a body on the chain has more than one joint; a chain joint has non-zero
+            armature, damping, frictionloss or stiffness, or a link's body a non-zero gravcomp;
+            a moving link has no mass; a body's inertia is not positive definite or
             breaks the triangle inequality of its principal moments (1e-9 relative); no hinge lies
             between the world and ``site``. The message names the MuJoCo joint or body.
         """

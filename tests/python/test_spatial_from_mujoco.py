@@ -356,6 +356,13 @@ def _second_hinge(bodies, root):
     ET.SubElement(bodies["link2"], "joint", name="extra", type="hinge", axis="1 0 0")
 
 
+def _mocap_base(bodies, root):
+    world = root.find("worldbody")
+    base = ET.SubElement(world, "body", name="base", mocap="true", pos="0 0 0.5")
+    world.remove(bodies["link1"])
+    base.append(bodies["link1"])
+
+
 @pytest.mark.parametrize(
     ("change", "message"),
     [
@@ -365,6 +372,9 @@ def _second_hinge(bodies, root):
          "joint 'joint4' of MuJoCo body 'link4' .* ball joint"),
         (_free_base, "joint 'root' of MuJoCo body 'base' .* free joint"),
         (_second_hinge, r"MuJoCo body 'link2' .* has 2 joints \['joint2', 'extra'\]"),
+        (_mocap_base, "MuJoCo body 'base' on the chain to site 'tcp' is a mocap body"),
+        (lambda bodies, root: bodies["link4"].set("gravcomp", "1"),
+         "MuJoCo body 'link4' has gravcomp=1.0"),
         (_set_joint("joint2", armature="0.1"),
          r"joint 'joint2' has armature=0.1: SpatialRobot has no rotor inertia term"),
         (_set_joint("joint5", damping="0.5"), "joint 'joint5' has damping=0.5"),
