@@ -309,6 +309,63 @@ def test_side_branches_are_ignored_and_named():
     check_against_mujoco(robot, load(plain), seed=12)
 
 
+# A hand-written arm as MJCF is usually written: degrees, defaults, inertias from geoms (and one
+# fullinertia), euler angles, quaternions that turn by 90 degrees about y (rpy's gimbal lock), a
+# welded base on the world and a welded flange carrying the site.
+UR_LIKE = """
+<mujoco model="ur-like">
+  <compiler angle="degree"/>
+  <option gravity="0.3 -0.2 -9.81"/>
+  <default>
+    <joint axis="0 0 1" range="-360 360"/>
+    <geom type="capsule" size="0.05" density="800"/>
+  </default>
+  <worldbody>
+    <body name="base" pos="0 0 0.1">
+      <geom type="cylinder" size="0.08 0.05"/>
+      <body name="shoulder" pos="0 0 0.163">
+        <joint name="j1"/>
+        <geom fromto="0 0 0 0 0.1 0"/>
+        <body name="upper" pos="0 0.138 0" quat="0.707107 0 0.707107 0">
+          <joint name="j2" axis="0 1 0" pos="0 0 0.01"/>
+          <geom fromto="0 0 0 0 0 0.425"/>
+          <body name="fore" pos="0 -0.131 0.425" euler="10 20 30">
+            <joint name="j3" axis="0 1 0"/>
+            <geom fromto="0 0 0 0 0 0.392" size="0.04"/>
+            <body name="wrist1" pos="0 0 0.392" quat="0.707107 0 0.707107 0">
+              <joint name="j4" axis="0 1 0"/>
+              <inertial pos="0 0.1 0" mass="1.2"
+                        fullinertia="0.003 0.002 0.0025 0.0001 -0.0002 0.00005"/>
+              <body name="wrist2" pos="0 0.127 0">
+                <joint name="j5"/>
+                <geom type="box" size="0.03 0.04 0.05" euler="0 45 0"/>
+                <body name="wrist3" pos="0 0 0.1">
+                  <joint name="j6" axis="0 1 0"/>
+                  <geom type="sphere" size="0.04"/>
+                  <body name="flange" pos="0 0.1 0" quat="0.707107 -0.707107 0 0">
+                    <geom type="box" size="0.02 0.02 0.01"/>
+                    <site name="tcp" pos="0 0 0.05" euler="0 0 90"/>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def test_a_hand_written_arm_matches_mujoco():
+    model = mujoco.MjModel.from_xml_string(UR_LIKE)
+    robot = nf.SpatialRobot.from_mujoco(model, "tcp")
+    np.testing.assert_allclose(robot.lower_limits, np.full(6, -2 * np.pi), rtol=1e-15)
+    np.testing.assert_allclose(robot.gravity, [0.3, -0.2, -9.81], rtol=1e-15)
+    check_against_mujoco(robot, model, seed=14)
+
+
 def test_actuator_force_ranges_are_torque_limits():
     root = write_mjcf(panda_table(), np.random.default_rng(1), ref=False)
     for joint in root.iter("joint"):
