@@ -9,8 +9,9 @@ helpers are handed out as fixtures instead:
 - ``pin_model(params)``: a Pinocchio model built from the PARAMETERS (never from nsforce output).
 - ``assert_rel(a, b, tol)``: norm-wise relative agreement.
 - ``reference``: the test's own forward kinematics and energies, computed from the parameters.
-- ``random_spatial_table(rng, n)``: the keyword parameters of a random ``n``-joint
-  ``nsforce.SpatialRobot`` (random origins, axes, masses, centres of mass, inertias and gravity).
+- ``random_spatial_table(rng, n, limits=False)``: the keyword parameters of a random ``n``-joint
+  ``nsforce.SpatialRobot`` (random origins, axes, masses, centres of mass, inertias and gravity;
+  joint and torque limits too with ``limits``).
 - ``robot_params_strategy(n)``: a Hypothesis strategy of :class:`RobotParams` in the same ranges as
   ``draw_params`` (for ``@given`` tests, drawn with ``data.draw``).
 
@@ -199,8 +200,8 @@ def _random_rotation(rng: np.random.Generator) -> np.ndarray:
     ])  # fmt: skip
 
 
-def _random_spatial_table(rng: np.random.Generator, n: int) -> dict:
-    """Keywords of nsforce.SpatialRobot for a random n-joint chain, with gravity."""
+def _random_spatial_table(rng: np.random.Generator, n: int, limits: bool = False) -> dict:
+    """Keywords of nsforce.SpatialRobot for a random n-joint chain, with gravity (and limits)."""
     inertias = []
     for _ in range(n):
         a, b = rng.uniform(0.005, 0.1, 2)
@@ -209,7 +210,7 @@ def _random_spatial_table(rng: np.random.Generator, n: int) -> dict:
         inertia = rotation @ np.diag([a, b, c]) @ rotation.T
         inertias.append(0.5 * (inertia + inertia.T))
     axes = rng.uniform(-1.0, 1.0, (n, 3))
-    return {
+    table = {
         "origin_xyz": rng.uniform(-0.3, 0.3, (n, 3)),
         "origin_rpy": rng.uniform(-np.pi, np.pi, (n, 3)),
         "axis": axes / np.linalg.norm(axes, axis=1, keepdims=True),
@@ -220,6 +221,11 @@ def _random_spatial_table(rng: np.random.Generator, n: int) -> dict:
         "tcp_rpy": rng.uniform(-np.pi, np.pi, 3),
         "gravity": rng.uniform(-10.0, 10.0, 3),
     }
+    if limits:
+        table["lower_limits"] = rng.uniform(-3.0, -0.5, n)
+        table["upper_limits"] = rng.uniform(0.5, 3.0, n)
+        table["torque_limits"] = rng.uniform(5.0, 100.0, n)
+    return table
 
 
 @pytest.fixture
