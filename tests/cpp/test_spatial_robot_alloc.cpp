@@ -1,5 +1,9 @@
-// Real-time guarantees of SpatialRobot's per-state functions: noexcept, and no heap allocation
-// after construction, for a compile-time N and for kRuntimeJoints, at finite and non-finite states.
+// Real-time guarantees of SpatialRobot's per-state functions and of the spatial controller's step
+// (RobotTaskController on the Panda, pose and position tasks): noexcept, and no heap allocation
+// after construction, for a compile-time N and for kRuntimeJoints, at finite and non-finite states,
+// near singularities, under the output limits; and the step's statuses and safe torques on each
+// of those paths (the README's real-time promises, as test_realtime_alloc.cpp checks them for the
+// planar controller).
 //
 // Two independent checks at once, as in test_realtime_alloc.cpp: Eigen's own (this executable is
 // built with EIGEN_RUNTIME_NO_MALLOC and an eigen_assert that aborts in every build type,
@@ -23,6 +27,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "nsforce/robot_task_controller.hpp"
 #include "nsforce/spatial_robot.hpp"
 
 // ---- The allocation counter. -------------------------------------------------------------------
@@ -222,6 +227,187 @@ TEST(spatial_robot_alloc, fixed_joint_count_allocates_nothing) { check_no_alloca
 
 TEST(spatial_robot_alloc, runtime_joint_count_allocates_nothing) {
   check_no_allocation<nsforce::kRuntimeJoints>();
+}
+
+// ---- The spatial controller's step. -----------------------------------------------------------
+
+template <int N, int M>
+using SpatialController = nsforce::RobotTaskController<nsforce::SpatialRobot, N, M>;
+
+template <int N, int M>
+constexpr bool step_is_noexcept() {
+  using C = SpatialController<N, M>;
+  C* c = nullptr;
+  const typename C::Vector* v = nullptr;
+  const typename C::Reference* r = nullptr;
+  const typename C::TaskVector* f = nullptr;
+  const nsforce::ControllerGainsOf<M>* g = nullptr;
+  return noexcept(c->step(*v, *v, *r, *f)) && noexcept(c->reset()) && noexcept(c->reset(*v)) &&
+         noexcept(c->set_gains(*g));
+}
+static_assert(step_is_noexcept<7, 6>() && step_is_noexcept<7, 3>() &&
+                  step_is_noexcept<nsforce::kRuntimeJoints, 6>() &&
+                  step_is_noexcept<nsforce::kRuntimeJoints, 3>(),
+              "the spatial controller's step throws");
+
+/// The Panda's ready pose and a state near it (rad, rad/s).
+template <int N>
+typename Robot<N>::Vector ready_pose() {
+  typename Robot<N>::Vector q(7);
+  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
+  return q;
+}
+
+/// A reference a few cm and a tenth of a radian from the TCP pose at q.
+template <int N, int M>
+nsforce::TaskReferenceOf<M> reference_at(const Robot<N>& robot,
+                                         const typename Robot<N>::Vector& q) {
+  nsforce::TaskReferenceOf<M> reference;
+  reference.position = robot.tcp_position(q) + Eigen::Vector3d(0.02, -0.03, 0.01);
+  reference.velocity.setConstant(0.05);
+  reference.force.setConstant(1.0);
+  if constexpr (M == 6) {
+    reference.orientation =
+        nsforce::rotation_exp(Eigen::Vector3d(0.05, -0.1, 0.02)) * robot.tcp_rotation(q);
+  }
+  return reference;
+}
+
+/// The statuses the paths produced, counted inside the allocation bracket.
+struct PathStatuses {
+  int ok = 0;
+  int near_singular = 0;
+  int invalid_input = 0;
+  int saturated = 0;
+  int non_finite_torque = 0;
+  void count(const nsforce::Status status, bool finite) {
+    if (status == nsforce::Status::ok) ++ok;
+    if (has(status, nsforce::Status::near_singular)) ++near_singular;
+    if (has(status, nsforce::Status::invalid_input)) ++invalid_input;
+    if (has(status, nsforce::Status::saturated)) ++saturated;
+    if (!finite) ++non_finite_torque;
+  }
+};
+
+/// Every path of the step, kStates steps each, allocation-free: nominal states near the ready
+/// pose; the stretched arm (all joints 0) and the nearly straight elbow (joint 4 at -0.37); each
+/// input field non-finite in turn (the orientation included, and an orientation that is not a
+/// rotation); the torque limit active.
+template <int N, int M>
+void check_controller_paths(nsforce::SafeMode safe_mode) {
+  using Vector = typename Robot<N>::Vector;
+  using TaskVector = nsforce::VectorM<M>;
+  const Robot<N> robot = Robot<N>::panda();
+  nsforce::ControllerOptions<N> options = nsforce::pose_task_options<N>(7);
+  options.safe_mode = safe_mode;
+  SpatialController<N, M> controller(robot, nsforce::ControllerGainsOf<M>{},
+                                     nsforce::SecondaryTaskOf<M>{}, options);
+  nsforce::ControllerOptions<N> limited_options = options;
+  limited_options.torque_limit.setConstant(5.0);
+  SpatialController<N, M> limited(robot, nsforce::ControllerGainsOf<M>{},
+                                  nsforce::SecondaryTaskOf<M>{}, limited_options);
+  const Vector ready = ready_pose<N>();
+  const auto reference = reference_at<N, M>(robot, ready);
+  const TaskVector measured = TaskVector::Constant(0.5);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  PathStatuses nominal;
+  PathStatuses singular;
+  PathStatuses invalid;
+  PathStatuses saturated;
+  double largest_singular_torque = 0.0;
+  double largest_invalid_torque = 0.0;
+  const std::uint64_t calls = count_allocations([&] {
+    for (int k = 0; k < kStates; ++k) {
+      Vector q = ready;
+      Vector dq(7);
+      for (int i = 0; i < 7; ++i) {
+        q(i) += 0.2 * std::sin(0.37 * k + i);
+        dq(i) = 0.5 * std::cos(0.21 * k - i);
+      }
+      const auto& command = controller.step(q, dq, reference, measured);
+      nominal.count(command.status, command.torque.allFinite());
+      // The stretched arm and the nearly straight elbow, moving.
+      Vector stretched = Vector::Zero(7);
+      stretched(3) = (k % 2 == 0) ? 0.0 : -0.37;
+      const auto& near = controller.step(stretched, dq, reference, measured);
+      singular.count(near.status, near.torque.allFinite());
+      largest_singular_torque =
+          std::max(largest_singular_torque, near.torque.cwiseAbs().maxCoeff());
+      // Each field non-finite in turn.
+      const int field = k % 7;
+      const double bad = (k % 2 == 0) ? nan : -inf;
+      Vector bad_q = q;
+      Vector bad_dq = dq;
+      auto bad_reference = reference;
+      TaskVector bad_measured = measured;
+      switch (field) {
+        case 0:
+          bad_q(k % 7) = bad;
+          break;
+        case 1:
+          bad_dq(k % 7) = bad;
+          break;
+        case 2:
+          bad_reference.position(k % 3) = bad;
+          break;
+        case 3:
+          bad_reference.velocity(k % M) = bad;
+          break;
+        case 4:
+          bad_reference.acceleration(k % M) = bad;
+          break;
+        case 5:
+          bad_reference.force(k % M) = bad;
+          break;
+        default:
+          bad_measured(k % M) = bad;
+          break;
+      }
+      const auto& refused = controller.step(bad_q, bad_dq, bad_reference, bad_measured);
+      invalid.count(refused.status, refused.torque.allFinite());
+      largest_invalid_torque =
+          std::max(largest_invalid_torque, refused.torque.cwiseAbs().maxCoeff());
+      if constexpr (M == 6) {
+        auto turned = reference;
+        turned.orientation(k % 3, (k + 1) % 3) = (k % 3 == 0) ? nan : 2.0;  // or not a rotation
+        const auto& not_rotation = controller.step(q, dq, turned, measured);
+        invalid.count(not_rotation.status, not_rotation.torque.allFinite());
+      }
+      const auto& clamped = limited.step(q, dq, reference, measured);
+      saturated.count(clamped.status, clamped.torque.allFinite());
+      CHECK(clamped.torque.cwiseAbs().maxCoeff() <= 5.0);
+    }
+  });
+  CHECK_EQ(calls, std::uint64_t{0});
+  CHECK_EQ(nominal.ok, kStates);  // well-conditioned poses report OK and are not regularised
+  // Singular for the pose task (ratios 0 and 7e-4); the position task is not (0.1 and 0.08).
+  if constexpr (M == 6) CHECK_EQ(singular.near_singular, kStates);
+  CHECK_EQ(singular.non_finite_torque, 0);
+  CHECK(largest_singular_torque < 1e4);  // bounded (N m) through the singularity
+  CHECK_EQ(invalid.invalid_input, M == 6 ? 2 * kStates : kStates);
+  CHECK_EQ(invalid.non_finite_torque, 0);
+  if (safe_mode == nsforce::SafeMode::zero) CHECK_EQ(largest_invalid_torque, 0.0);
+  CHECK_EQ(saturated.saturated, kStates);
+}
+
+TEST(spatial_controller_realtime, step_is_noexcept) {
+  CHECK((step_is_noexcept<7, 6>()));
+  CHECK((step_is_noexcept<nsforce::kRuntimeJoints, 3>()));
+}
+
+TEST(spatial_controller_realtime, every_path_of_the_pose_task_allocates_nothing) {
+  for (const auto mode :
+       {nsforce::SafeMode::zero, nsforce::SafeMode::damping, nsforce::SafeMode::hold}) {
+    SCOPED_CONTEXT("safe mode ", static_cast<int>(mode));
+    check_controller_paths<7, 6>(mode);
+    check_controller_paths<nsforce::kRuntimeJoints, 6>(mode);
+  }
+}
+
+TEST(spatial_controller_realtime, every_path_of_the_position_task_allocates_nothing) {
+  check_controller_paths<7, 3>(nsforce::SafeMode::zero);
+  check_controller_paths<nsforce::kRuntimeJoints, 3>(nsforce::SafeMode::damping);
 }
 
 }  // namespace

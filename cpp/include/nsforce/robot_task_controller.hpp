@@ -9,7 +9,9 @@
 
 #include "nsforce/controller_options.hpp"
 #include "nsforce/objectives.hpp"
+#include "nsforce/planar_robot.hpp"
 #include "nsforce/robot_task_model.hpp"
+#include "nsforce/spatial_robot.hpp"
 #include "nsforce/task_controller.hpp"
 #include "nsforce/types.hpp"
 

@@ -73,11 +73,19 @@ bool secondary_task_terms(const TaskModel<N, M>& model, const VectorM<M>& force,
   MatrixMM<M> gram;
   gram.noalias() = jac * jac.transpose();
   MatrixMM<M> gram_inverse;
-  bool damped = false;
-  double conditioning = 0.0;
-  if (!detail::regularized_inverse<M>(gram, model.task_scale, regularization_onset, gram_inverse,
-                                      damped, conditioning)) {
-    return fail();
+  if (regularization_onset > 0.0) {
+    bool damped = false;
+    double conditioning = 0.0;
+    if (!detail::regularized_inverse<M>(gram, model.task_scale, regularization_onset,
+                                        gram_inverse, damped, conditioning)) {
+      return fail();
+    }
+  } else {
+    // Exact: a Cholesky solve, without the eigenvalues only the regularisation needs.
+    const Eigen::LLT<MatrixMM<M>> gram_factor(gram);
+    if (gram_factor.info() != Eigen::Success) return fail();
+    gram_inverse = gram_factor.solve(MatrixMM<M>::Identity());
+    if (!gram_inverse.allFinite()) return fail();
   }
   const MatrixNM<N, M> pinv = jac.transpose() * gram_inverse;
   VectorN<N> traces(n);  // tr(J+ dJ/dq_k)

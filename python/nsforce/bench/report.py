@@ -186,6 +186,12 @@ def derived_lines(derived: Mapping[str, Any]) -> list[str]:
             f"mins {format_ns(derived['controller_step_above_noop_min_ns'])} "
             f"(target <= {format_ns(CONTROLLER_STEP_TARGET_NS)}: {verdict})"
         )
+    panda = derived.get("panda_pose_step_above_noop_ns")
+    if panda is not None:
+        lines.append(
+            f"Controller.step (Panda, pose task) above do-nothing (difference of medians): "
+            f"{format_ns(panda)}, of mins {format_ns(derived['panda_pose_step_above_noop_min_ns'])}"
+        )
     sim = derived.get("simulate_ms")
     if sim is not None:
         met = sim <= SIMULATE_TARGET_MS and derived["real_time_factor"] >= REAL_TIME_FACTOR_TARGET

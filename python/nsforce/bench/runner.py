@@ -11,7 +11,14 @@ from typing import Any, TextIO
 import numpy as np
 
 from nsforce.bench.cpp_results import CppResults
-from nsforce.bench.inputs import OSC_DAMPING, STATE_COUNT, State, namespace, paper_states
+from nsforce.bench.inputs import (
+    OSC_DAMPING,
+    STATE_COUNT,
+    State,
+    namespace,
+    panda_states,
+    paper_states,
+)
 from nsforce.bench.peers import (
     AgreementCheck,
     import_peer,
@@ -40,12 +47,15 @@ from nsforce.plant import Plant
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios import Scenario, paper_scenario
 from nsforce.simulation import simulate
+from nsforce.spatial_robot import SpatialRobot
 from nsforce.status import Status
 
 NSFORCE_BENCHMARKS: tuple[str, ...] = (
     "controller/step/nsforce",
     "controller/noop_step/nsforce",
     "controller/basic_osc_step/nsforce",
+    "controller/panda_pose_step/nsforce",
+    "controller/panda_pose_noop_step/nsforce",
     "dynamics/mass_matrix/nsforce",
     "dynamics/coriolis_matrix/nsforce",
     "dynamics/forward_dynamics/nsforce",
@@ -94,6 +104,15 @@ def nsforce_benchmarks(
         posture_stiffness=0.0,
         posture_damping=OSC_DAMPING,
     )
+    panda = SpatialRobot.panda()
+    panda_controller = Controller(
+        panda, secondary=SecondaryTask(force=np.r_[0.0, 0.0, -10.0, 0.0, 0.0, 0.0], dim=6)
+    )
+    panda_states_ = panda_states(panda, len(states))
+    for s in panda_states_:
+        status = panda_controller.step(s.q, s.dq, s.reference, s.measured_force).status
+        if status != Status.OK:
+            raise RuntimeError(f"the Panda's Controller.step reports {status!r} at a bench state")
     free_plant = Plant(robot, Environment(), scenario.plant_dt)
     contact_plant = scenario.plant()
     for name, law in (("Controller.step", controller), ("the basic OSC law", osc)):
@@ -129,6 +148,23 @@ def nsforce_benchmarks(
             f"{OSC_DAMPING:g}: tau = J^T (M (xdd_c - Jdot dq) + F_E) + C dq + g + Nbar^T (-d dq)",
             "osc.step(q, dq, reference, force)",
             each(states, osc=osc),
+        ),
+        make_benchmark(
+            "controller/panda_pose_step/nsforce",
+            "Controller.step (Panda, pose task)",
+            "controller.step(q, dq, reference, measured_force): SpatialRobot.panda(), the pose "
+            "task (m = 6) with its default gains, SecondaryTask(force=(0, 0, -10, 0, 0, 0), "
+            "dim=6); velocity law with the secondary task",
+            "controller.step(q, dq, reference, force)",
+            each(panda_states_, controller=panda_controller),
+        ),
+        make_benchmark(
+            "controller/panda_pose_noop_step/nsforce",
+            "_core.noop_step (Panda, pose task)",
+            "panda_controller._core.noop_step(q, dq, reference._core, measured_force): the "
+            "binding's call with step's signature and return type, no work",
+            "controller._core.noop_step(q, dq, reference._core, force)",
+            each(panda_states_, controller=panda_controller),
         ),
         make_benchmark(
             "dynamics/mass_matrix/nsforce",
@@ -268,11 +304,15 @@ def run_benchmarks(
         if ours in by_id and peer in by_id
     ]
     step, noop = by_id["controller/step/nsforce"], by_id["controller/noop_step/nsforce"]
+    panda_step = by_id["controller/panda_pose_step/nsforce"]
+    panda_noop = by_id["controller/panda_pose_noop_step/nsforce"]
     sim = by_id["simulation/paper_scenario/nsforce"]
     derived = {
         "controller_step_above_noop_ns": step.median - noop.median,
         "controller_step_above_noop_min_ns": step.minimum - noop.minimum,
         "controller_step_above_noop_target_ns": CONTROLLER_STEP_TARGET_NS,
+        "panda_pose_step_above_noop_ns": panda_step.median - panda_noop.median,
+        "panda_pose_step_above_noop_min_ns": panda_step.minimum - panda_noop.minimum,
         "simulated_s": scenario.duration,
         "simulate_ms": sim.median / 1e6,
         "simulate_best_ms": sim.minimum / 1e6,
