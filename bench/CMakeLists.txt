@@ -121,16 +121,16 @@ if(NSFORCE_BENCH_PINOCCHIO)
   set(_nsforce_bench_pinocchio nsforce_bench_pinocchio_headers)
   message(STATUS "nsforce bench: Pinocchio headers in ${NSFORCE_BENCH_PINOCCHIO_INCLUDE_DIR} "
                  "(version ${_nsforce_bench_version}); definitions ${_nsforce_bench_pinocchio_definitions}")
-  list(APPEND NSFORCE_BENCH_PEER_SOURCES cpp/bench_pinocchio.cpp)
+  list(APPEND NSFORCE_BENCH_PEER_SOURCES cpp/bench_pinocchio.cpp cpp/bench_pinocchio_panda.cpp)
   if(NSFORCE_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
      AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # Same GCC < 13 family of false positives, in Pinocchio's joint code under AVX-512: Eigen's
     # 64-byte packet paths of dynamic-size blocks, unreachable for 6-vectors, trip -Warray-bounds
     # and -Wstringop-overread. Off for this one translation unit (warnings only, no codegen change).
-    set_source_files_properties(cpp/bench_pinocchio.cpp PROPERTIES
+    set_source_files_properties(cpp/bench_pinocchio.cpp cpp/bench_pinocchio_panda.cpp PROPERTIES
       COMPILE_OPTIONS "-Wno-array-bounds;-Wno-stringop-overread")
     string(APPEND NSFORCE_BENCH_FLAGS_TEXT
-           "; bench_pinocchio.cpp also -Wno-array-bounds -Wno-stringop-overread")
+           "; bench_pinocchio*.cpp also -Wno-array-bounds -Wno-stringop-overread")
     configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cpp/build_info.hpp.in
                    ${CMAKE_CURRENT_BINARY_DIR}/nsforce_bench_build_info.hpp @ONLY)
   endif()

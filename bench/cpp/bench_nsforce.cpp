@@ -1,4 +1,6 @@
-// nsforce C++ benchmarks (issue 5): the paper's arm, PlanarRobot<4>::paper().
+// nsforce C++ benchmarks (issue 5): the paper's arm, PlanarRobot<4>::paper(), and the Franka Panda,
+// SpatialRobot<7>::panda() (group "panda": compute() and its terms one by one, against the same
+// Panda built in Pinocchio by bench_pinocchio_panda.cpp).
 //
 // nsforce side: the dynamics (compute: H, C, g, J, Jdot in one call; and each convenience
 // function), Decomposition<4>::compute, secondary_task_terms, Controller<4>::step with the paper's
@@ -26,6 +28,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
+#include "bench_spatial.hpp"
 #include "nsforce/controller.hpp"
 #include "nsforce/decomposition.hpp"
 #include "nsforce/environment.hpp"
@@ -35,6 +38,7 @@
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/plant.hpp"
 #include "nsforce/simulation.hpp"
+#include "nsforce/spatial_robot.hpp"
 #include "nsforce_bench_build_info.hpp"
 #include "reference_law.hpp"
 #include "timing.hpp"
@@ -447,6 +451,151 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
              });
 }
 
+// ---- The Franka Panda (SpatialRobot<7>)
+// -----------------------------------------------------------
+
+using Panda = nsforce::SpatialRobot<kPandaJoints>;
+using PandaRuntime = nsforce::SpatialRobot<nsforce::kRuntimeJoints>;
+constexpr std::uint64_t kPandaSeed = kSeed + 7;
+
+struct PandaBench {
+  Panda robot = Panda::panda();
+  PandaRuntime runtime_robot = PandaRuntime::panda();
+  std::vector<SpatialState> states;
+  std::vector<PandaRuntime::Vector> runtime_q;
+  std::vector<PandaRuntime::Vector> runtime_dq;
+  nsforce::SpatialRobotData<kPandaJoints> data{};
+  nsforce::SpatialRobotData<nsforce::kRuntimeJoints> runtime_data{kPandaJoints};
+};
+
+/// kStateCount seeded states: q uniform within the Panda's joint limits, dq uniform in [-2, 2].
+std::vector<SpatialState> make_panda_states(const Panda& robot) {
+  Random random(kPandaSeed);
+  std::vector<SpatialState> states(kStateCount);
+  for (SpatialState& s : states) {
+    for (int i = 0; i < kPandaJoints; ++i) {
+      s.q(i) = random.uniform(robot.lower_limits()(i), robot.upper_limits()(i));
+    }
+    for (int i = 0; i < kPandaJoints; ++i) s.dq(i) = random.uniform(-2.0, 2.0);
+  }
+  return states;
+}
+
+SpatialExpected spatial_expected(const nsforce::SpatialRobotData<kPandaJoints>& d) {
+  SpatialExpected e;
+  e.mass_matrix = d.mass_matrix;
+  e.coriolis_matrix = d.coriolis_matrix;
+  e.coriolis_torque = d.coriolis_torque;
+  e.gravity_torque = d.gravity_torque;
+  e.jacobian = d.jacobian;
+  e.jacobian_dot = d.jacobian_dot;
+  e.tcp_position = d.tcp_position;
+  e.tcp_rotation = d.tcp_rotation;
+  return e;
+}
+
+/// nsforce's own Panda parameters (the validated joint table of SpatialRobot<7>::panda()), its
+/// states and its terms there, for the Pinocchio Panda.
+SpatialPeerContext panda_context(const PandaBench& b) {
+  SpatialPeerContext context;
+  context.label = "panda";
+  for (const nsforce::SpatialJoint& joint : b.robot.joints()) {
+    SpatialJointParameters p;
+    p.origin_xyz = joint.origin_xyz;
+    p.origin_rpy = joint.origin_rpy;
+    p.axis = joint.axis;
+    p.mass = joint.mass;
+    p.com = joint.com;
+    p.inertia = joint.inertia;
+    context.arm.joints.push_back(p);
+  }
+  context.arm.tcp_xyz = b.robot.tcp().xyz;
+  context.arm.tcp_rpy = b.robot.tcp().rpy;
+  context.arm.gravity = b.robot.gravity();
+  context.states = b.states;
+  nsforce::SpatialRobotData<kPandaJoints> data;
+  for (const SpatialState& s : b.states) {
+    b.robot.compute(s.q, s.dq, data);
+    context.expected.push_back(spatial_expected(data));
+  }
+  context.state_mask = b.states.size() - 1;
+  return context;
+}
+
+/// SpatialRobot<kRuntimeJoints>::panda() against SpatialRobot<7>::panda(): the same terms.
+void check_panda_runtime(const PandaBench& b, const SpatialPeerContext& context,
+                         Agreement& agreement) {
+  nsforce::SpatialRobotData<nsforce::kRuntimeJoints> d(kPandaJoints);
+  for (std::size_t i = 0; i < b.states.size(); ++i) {
+    b.runtime_robot.compute(b.runtime_q[i], b.runtime_dq[i], d);
+    const SpatialExpected& e = context.expected[i];
+    const double worst = std::max({relative_difference(Mat7(d.mass_matrix), e.mass_matrix),
+                                   relative_difference(Mat7(d.coriolis_matrix), e.coriolis_matrix),
+                                   relative_difference(Vec7(d.coriolis_torque), e.coriolis_torque),
+                                   relative_difference(Vec7(d.gravity_torque), e.gravity_torque),
+                                   relative_difference(Mat67(d.jacobian), e.jacobian),
+                                   relative_difference(Mat67(d.jacobian_dot), e.jacobian_dot),
+                                   relative_difference(d.tcp_position, e.tcp_position),
+                                   relative_difference(d.tcp_rotation, e.tcp_rotation)});
+    agreement.record("all terms, kRuntimeJoints vs 7", "nsforce", context.label,
+                     static_cast<int>(i), worst, true, "worst of H, C, C dq, g, J, Jdot, pose");
+  }
+}
+
+void register_nsforce_panda(Runner& runner, const std::shared_ptr<PandaBench>& b) {
+  const std::size_t mask = b->states.size() - 1;
+  const char* group = "panda";
+  const char* side = "nsforce";
+  runner.add(group, "all_terms", side,
+             "SpatialRobot<7>::compute(q, dq, data): TCP pose, J, Jdot, H, C, C dq, g in one call",
+             [b, mask](std::size_t i) {
+               const SpatialState& s = b->states[i & mask];
+               do_not_optimize(b->robot.compute(s.q, s.dq, b->data));
+             });
+  runner.add(group, "all_terms_runtime", side,
+             "SpatialRobot<kRuntimeJoints>::compute(q, dq, data), 7 joints: the same terms",
+             [b, mask](std::size_t i) {
+               const std::size_t k = i & mask;
+               do_not_optimize(
+                   b->runtime_robot.compute(b->runtime_q[k], b->runtime_dq[k], b->runtime_data));
+             });
+  runner.add(group, "forward_terms", side,
+             "SpatialRobot<7>::compute_forward_terms(q, dq, data): TCP pose, J, H, C dq, g",
+             [b, mask](std::size_t i) {
+               const SpatialState& s = b->states[i & mask];
+               do_not_optimize(b->robot.compute_forward_terms(s.q, s.dq, b->data));
+             });
+  runner.add(group, "mass_matrix", side, "SpatialRobot<7>::mass_matrix(q)",
+             [b, mask](std::size_t i) {
+               do_not_optimize(b->robot.mass_matrix(b->states[i & mask].q));
+             });
+  runner.add(group, "coriolis_matrix", side, "SpatialRobot<7>::coriolis_matrix(q, dq)",
+             [b, mask](std::size_t i) {
+               const SpatialState& s = b->states[i & mask];
+               do_not_optimize(b->robot.coriolis_matrix(s.q, s.dq));
+             });
+  runner.add(group, "gravity_torque", side, "SpatialRobot<7>::gravity_torque(q)",
+             [b, mask](std::size_t i) {
+               do_not_optimize(b->robot.gravity_torque(b->states[i & mask].q));
+             });
+  runner.add(group, "jacobian", side, "SpatialRobot<7>::jacobian(q) (6 x 7)",
+             [b, mask](std::size_t i) {
+               do_not_optimize(b->robot.jacobian(b->states[i & mask].q));
+             });
+  runner.add(group, "jacobian_dot", side, "SpatialRobot<7>::jacobian_dot(q, dq)",
+             [b, mask](std::size_t i) {
+               const SpatialState& s = b->states[i & mask];
+               do_not_optimize(b->robot.jacobian_dot(s.q, s.dq));
+             });
+  runner.add(group, "tcp_pose", side,
+             "SpatialRobot<7>::forward_kinematics(q, data): the frames and the TCP pose",
+             [b, mask](std::size_t i) {
+               b->robot.forward_kinematics(b->states[i & mask].q, b->data);
+               do_not_optimize(b->data.tcp_position);
+               do_not_optimize(b->data.tcp_rotation);
+             });
+}
+
 // ---- Report
 // ---------------------------------------------------------------------------------------
 
@@ -499,6 +648,20 @@ std::vector<Comparison> comparisons() {
       {"dynamics", "forward_dynamics", "mujoco", "forward_dynamics", ""},
       {"controller", "full_step", "pinocchio", "full_step", ""},
       {"controller", "basic_osc_step", "pinocchio", "basic_osc_step", ""},
+      {"panda", "all_terms", "pinocchio", "all_terms", ""},
+      {"panda", "all_terms", "pinocchio", "all_terms_reuse",
+       "the same terms, the frame getters on computeCoriolisMatrix's data.J, data.dJ"},
+      {"panda", "all_terms", "pinocchio", "all_terms_compute_all_terms",
+       "the same terms from computeAllTerms + computeCoriolisMatrix + the frame getters"},
+      {"panda", "all_terms_runtime", "pinocchio", "all_terms",
+       "nsforce at the runtime joint count (kRuntimeJoints) against Pinocchio's all_terms"},
+      {"panda", "forward_terms", "pinocchio", "forward_terms", ""},
+      {"panda", "mass_matrix", "pinocchio", "mass_matrix", ""},
+      {"panda", "coriolis_matrix", "pinocchio", "coriolis_matrix", ""},
+      {"panda", "gravity_torque", "pinocchio", "gravity_torque", ""},
+      {"panda", "jacobian", "pinocchio", "jacobian", ""},
+      {"panda", "jacobian_dot", "pinocchio", "jacobian_dot", ""},
+      {"panda", "tcp_pose", "pinocchio", "tcp_pose", ""},
       {"plant", "rk4_step", "mujoco", "rk4_step", ""},
       {"plant", "rk4_step_two_contacts", "mujoco", "rk4_step",
        "our two-contact step against MuJoCo's contact-free step"},
@@ -669,15 +832,29 @@ int run(int argc, char** argv) {
             << bench->contacts.size() << " with wall and bar contact from the paper run\n";
   if (bench->contacts.empty()) throw std::runtime_error("the paper run has no two-contact state");
 
+  // The Franka Panda: its states and nsforce's terms there.
+  auto panda = std::make_shared<PandaBench>();
+  panda->states = make_panda_states(panda->robot);
+  for (const SpatialState& s : panda->states) {
+    panda->runtime_q.emplace_back(s.q);
+    panda->runtime_dq.emplace_back(s.dq);
+  }
+  const SpatialPeerContext panda_peer = panda_context(*panda);
+  std::cout << "panda: " << panda->states.size() << " seeded states (seed " << kPandaSeed
+            << "), q uniform within the joint limits, dq uniform in [-2, 2] rad/s\n";
+
   // Registration: nsforce, then the peers (which check their agreement first).
   Agreement agreement;
   JsonObject peers;
   register_nsforce(runner, bench, scenario);
+  register_nsforce_panda(runner, panda);
   if (options.check) {
     check_reference_law(bench->paper.robot, context.cases[0], bench->law, agreement);
+    check_panda_runtime(*panda, panda_peer, agreement);
   }
 #ifdef NSFORCE_BENCH_WITH_PINOCCHIO
   peers.add("pinocchio", register_pinocchio(context, runner, agreement).str(4));
+  peers.add("pinocchio_panda", register_pinocchio_panda(panda_peer, runner, agreement).str(4));
 #endif
 #ifdef NSFORCE_BENCH_WITH_MUJOCO
   peers.add("mujoco", register_mujoco(context, runner, agreement).str(4));
@@ -740,6 +917,8 @@ int run(int argc, char** argv) {
         .add("states", json_integer(static_cast<long long>(bench->states.size())))
         .add("contact_states", json_integer(static_cast<long long>(bench->contacts.size())))
         .add("state_seed", json_integer(static_cast<long long>(kSeed)))
+        .add("panda_states", json_integer(static_cast<long long>(panda->states.size())))
+        .add("panda_state_seed", json_integer(static_cast<long long>(kPandaSeed)))
         .add_string("statistics",
                     "per-call ns = batch time / batch size (steady_clock); percentiles over all "
                     "batches of all rounds; others_cpu_share = CPU time other processes took on "

@@ -1,0 +1,73 @@
+// nsforce benchmarks: what the nsforce side hands to the spatial peer (the Franka Panda in
+// Pinocchio, bench_pinocchio_panda.cpp).
+//
+// Plain Eigen data only, as bench_common.hpp does for the planar arm: the arm's joint table (taken
+// from SpatialRobot<7>::panda(), i.e. nsforce's own Panda parameters), the benchmark states and,
+// per state, the terms SpatialRobot<7>::compute() gave there (the agreement check's reference).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "bench_common.hpp"
+#include "timing.hpp"
+
+namespace nsforce_bench {
+
+constexpr int kPandaJoints = 7;
+using Vec7 = Eigen::Matrix<double, kPandaJoints, 1>;
+using Mat7 = Eigen::Matrix<double, kPandaJoints, kPandaJoints>;
+using Mat67 = Eigen::Matrix<double, 6, kPandaJoints>;
+
+/// One revolute joint and its link, as URDF writes them (nsforce::SpatialJoint's fields).
+struct SpatialJointParameters {
+  Eigen::Vector3d origin_xyz = Eigen::Vector3d::Zero();  ///< in the previous joint's frame (m)
+  Eigen::Vector3d origin_rpy = Eigen::Vector3d::Zero();  ///< R = Rz(yaw) Ry(pitch) Rx(roll) (rad)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();       ///< unit, in the joint frame
+  double mass = 0.0;                                     ///< (kg)
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();         ///< in the joint frame (m)
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();     ///< about the COM, joint axes (kg m^2)
+};
+
+/// A spatial serial arm: its joints, the TCP frame on the last link and gravity (m/s^2).
+struct SpatialArmParameters {
+  std::vector<SpatialJointParameters> joints;
+  Eigen::Vector3d tcp_xyz = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tcp_rpy = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+};
+
+struct SpatialState {
+  Vec7 q = Vec7::Zero();
+  Vec7 dq = Vec7::Zero();
+};
+
+/// What SpatialRobot<7>::compute() gave at one state.
+struct SpatialExpected {
+  Mat7 mass_matrix = Mat7::Zero();
+  Mat7 coriolis_matrix = Mat7::Zero();
+  Vec7 coriolis_torque = Vec7::Zero();  ///< C dq
+  Vec7 gravity_torque = Vec7::Zero();
+  Mat67 jacobian = Mat67::Zero();      ///< rows (v; omega), world axes, at the TCP
+  Mat67 jacobian_dot = Mat67::Zero();  ///< its time derivative
+  Eigen::Vector3d tcp_position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d tcp_rotation = Eigen::Matrix3d::Identity();
+};
+
+struct SpatialPeerContext {
+  std::string label;  ///< "panda"
+  SpatialArmParameters arm{};
+  std::vector<SpatialState> states;
+  std::vector<SpatialExpected> expected;
+  std::size_t state_mask = 0;  ///< states.size() - 1 (a power of two)
+};
+
+/// Checks the Pinocchio Panda against `context` (into `agreement`) and registers its benchmarks
+/// (group "panda") in `runner`; returns metadata for the JSON. Defined in
+/// bench_pinocchio_panda.cpp.
+JsonObject register_pinocchio_panda(const SpatialPeerContext& context, Runner& runner,
+                                    Agreement& agreement);
+
+}  // namespace nsforce_bench
