@@ -4,7 +4,10 @@
 //
 // Nothing of nsforce is used: no closed forms of the planar arm, no O(N) contractions of the chain,
 // only the equations on dense matrices and tensors, as a user of a general rigid-body library would
-// write them. The basic operational-space step is shared by both sides of its comparison.
+// write them. The law is written for a task of M rows (task_law<N, M>): M = 2 for the planar arm's
+// TCP position (full_law<N>), M = 6 for a spatial arm's pose (rows (v; omega), the error
+// (p_d - p; log(R_d R^T)) given by the caller). The basic operational-space step is shared by both
+// sides of its comparison.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -17,17 +20,22 @@
 
 namespace nsforce_bench {
 
-/// Model quantities at (q, dq) for an arm with N joints and a 2-D task (the TCP's x, y).
-template <int N>
+/// Model quantities at (q, dq) for an arm with N joints and a task of M rows: M = 2, the TCP's
+/// (x, y) (tcp_position a 2-vector), or M = 6, the TCP's pose (rows (v; omega); tcp_position a
+/// 3-vector and tcp_rotation).
+template <int N, int M = 2>
 struct ModelQuantities {
+  using TaskJacobian = Eigen::Matrix<double, M, N>;
+  using Position = Eigen::Matrix<double, (M == 2 ? 2 : 3), 1>;
   Eigen::Matrix<double, N, N> mass_matrix = Eigen::Matrix<double, N, N>::Identity();  ///< H
   Eigen::Matrix<double, N, N> coriolis_matrix = Eigen::Matrix<double, N, N>::Zero();  ///< C
   Eigen::Matrix<double, N, 1> gravity_torque = Eigen::Matrix<double, N, 1>::Zero();   ///< g
-  Eigen::Matrix<double, 2, N> jacobian = Eigen::Matrix<double, 2, N>::Zero();         ///< J
-  Eigen::Matrix<double, 2, N> jacobian_dot = Eigen::Matrix<double, 2, N>::Zero();     ///< Jdot
-  Eigen::Vector2d tcp_position = Eigen::Vector2d::Zero();                             ///< x
-  std::array<Eigen::Matrix<double, 2, N>, N> jacobian_derivatives{};                  ///< dJ/dq_k
-  std::array<Eigen::Matrix<double, 2, N>, N> jacobian_derivative_rates{};  ///< d/dt dJ/dq_k
+  TaskJacobian jacobian = TaskJacobian::Zero();                                       ///< J
+  TaskJacobian jacobian_dot = TaskJacobian::Zero();                                   ///< Jdot
+  Position tcp_position = Position::Zero();                                           ///< x
+  Eigen::Matrix3d tcp_rotation = Eigen::Matrix3d::Identity();  ///< (M = 6) TCP axes in the world
+  std::array<TaskJacobian, N> jacobian_derivatives{};          ///< dJ/dq_k
+  std::array<TaskJacobian, N> jacobian_derivative_rates{};     ///< d/dt dJ/dq_k
 };
 
 template <int N>
@@ -51,52 +59,62 @@ struct FullLawResult {
 /// \endcode
 /// (exact inverses: the benchmark states stay away from singularities). False if H or J H^-1 J^T
 /// cannot be inverted or J J^T is singular.
-template <int N>
-bool full_law(const ModelQuantities<N>& m, const Eigen::Matrix<double, N, 1>& dq,
-              const LawInput& in, const LawSettings& s, FullLawResult<N>& out) {
+///
+/// task_law<N, M> is that law for a task of M rows: J, Jdot, dJ/dq_k are M x N, the gains M x M,
+/// the forces M-vectors, and `error` is the task's position error (x_d - x in full_law; for a pose
+/// (p_d - p; log(R_d R^T)), rows (v; omega) as J's). `Input` has M-vectors velocity, acceleration,
+/// force, measured_force; `Settings` has M x M kp, kv, kf, the M-vector secondary_force and kn,
+/// torque_weight, manipulability_weight, step (LawInput and LawSettings for M = 2). The task
+/// inertia M of the equations is `Lambda` in the code (M there is the row count).
+template <int N, int M, typename Input, typename Settings>
+bool task_law(const ModelQuantities<N, M>& m, const Eigen::Matrix<double, M, 1>& error,
+              const Eigen::Matrix<double, N, 1>& dq, const Input& in, const Settings& s,
+              FullLawResult<N>& out) {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = Eigen::Matrix<double, N, N>;
-  using MatrixN2 = Eigen::Matrix<double, N, 2>;
-  using Matrix2N = Eigen::Matrix<double, 2, N>;
+  using MatrixNM = Eigen::Matrix<double, N, M>;
+  using MatrixMN = Eigen::Matrix<double, M, N>;
+  using MatrixM = Eigen::Matrix<double, M, M>;
+  using VectorM = Eigen::Matrix<double, M, 1>;
   const Matrix& H = m.mass_matrix;
   const Matrix& C = m.coriolis_matrix;
-  const Matrix2N& J = m.jacobian;
-  const Matrix2N& Jdot = m.jacobian_dot;
+  const MatrixMN& J = m.jacobian;
+  const MatrixMN& Jdot = m.jacobian_dot;
 
   // Decomposition.
   const Eigen::LLT<Matrix> llt(H);
   if (llt.info() != Eigen::Success) return false;
   const Matrix Hinv = llt.solve(Matrix::Identity());
-  const MatrixN2 HinvJt = Hinv * J.transpose();
-  const Mat2 lambda_inverse = J * HinvJt;
+  const MatrixNM HinvJt = Hinv * J.transpose();
+  const MatrixM lambda_inverse = J * HinvJt;
   if (!(lambda_inverse.determinant() > 0.0)) return false;
-  const Mat2 M = lambda_inverse.inverse();
-  const MatrixN2 Jbar = HinvJt * M;
+  const MatrixM Lambda = lambda_inverse.inverse();
+  const MatrixNM Jbar = HinvJt * Lambda;
   const Matrix Nbar = Matrix::Identity() - Jbar * J;
   const Matrix Hdot = C + C.transpose();
-  const MatrixN2 Bdot = Hinv * (Jdot.transpose() - Hdot * HinvJt);
-  const Mat2 Adot = Jdot * HinvJt + J * Bdot;
-  const MatrixN2 Jbar_dot = (Bdot - Jbar * Adot) * M;
+  const MatrixNM Bdot = Hinv * (Jdot.transpose() - Hdot * HinvJt);
+  const MatrixM Adot = Jdot * HinvJt + J * Bdot;
+  const MatrixNM Jbar_dot = (Bdot - Jbar * Adot) * Lambda;
   const Matrix Nbar_dot = -(Jbar_dot * J + Jbar * Jdot);
 
   // Secondary task and its rate (full tensors dJ/dq_k and d/dt dJ/dq_k).
-  const Vec2& F = s.secondary_force;
+  const VectorM& F = s.secondary_force;
   const Vector tau_F = J.transpose() * F;
   const Vector tau_F_dot = Jdot.transpose() * F;
-  const Mat2 A = J * J.transpose();
+  const MatrixM A = J * J.transpose();
   const double det_A = A.determinant();
   if (!(det_A > 0.0)) return false;
   const double w = std::sqrt(det_A);
-  const Mat2 A_inverse = A.inverse();
-  const MatrixN2 Jplus = J.transpose() * A_inverse;
+  const MatrixM A_inverse = A.inverse();
+  const MatrixNM Jplus = J.transpose() * A_inverse;
   const double w_dot = w * (Jplus * Jdot).trace();
-  const Mat2 A_dot = Jdot * J.transpose() + J * Jdot.transpose();
-  const MatrixN2 Jplus_dot = (Jdot.transpose() - Jplus * A_dot) * A_inverse;
+  const MatrixM A_dot = Jdot * J.transpose() + J * Jdot.transpose();
+  const MatrixNM Jplus_dot = (Jdot.transpose() - Jplus * A_dot) * A_inverse;
   Vector psi;
   Vector psi_dot;
   for (int k = 0; k < N; ++k) {
-    const Matrix2N& dJ = m.jacobian_derivatives[static_cast<std::size_t>(k)];
-    const Matrix2N& dJ_rate = m.jacobian_derivative_rates[static_cast<std::size_t>(k)];
+    const MatrixMN& dJ = m.jacobian_derivatives[static_cast<std::size_t>(k)];
+    const MatrixMN& dJ_rate = m.jacobian_derivative_rates[static_cast<std::size_t>(k)];
     const double grad_p = 2.0 * F.dot(dJ * tau_F);
     const double grad_p_rate = 2.0 * (F.dot(dJ_rate * tau_F) + F.dot(dJ * tau_F_dot));
     const double trace = (Jplus * dJ).trace();
@@ -111,16 +129,24 @@ bool full_law(const ModelQuantities<N>& m, const Eigen::Matrix<double, N, 1>& dq
   out.null_space_acceleration = s.step * (Nbar_dot * y + Nbar * (Hinv * (psi_dot - Hdot * y)));
 
   // Task space and null space.
-  const Vec2 velocity = J * dq;
-  const Vec2 xdd_c = in.acceleration + s.kv * (in.velocity - velocity) +
-                     s.kp * (in.position - m.tcp_position) + s.kf * (in.force - in.measured_force);
+  const VectorM velocity = J * dq;
+  const VectorM xdd_c = in.acceleration + s.kv * (in.velocity - velocity) + s.kp * error +
+                        s.kf * (in.force - in.measured_force);
   const Vector& phid = out.null_space_velocity;
   const Vector en = Nbar * (phid - dq);
   const Vector phi =
       Nbar * out.null_space_acceleration + Nbar_dot * phid + s.kn * en + Hinv * (C * en);
-  out.torque = J.transpose() * (M * (xdd_c - Jdot * dq) + in.measured_force) +
+  out.torque = J.transpose() * (Lambda * (xdd_c - Jdot * dq) + in.measured_force) +
                Nbar.transpose() * (H * (phi + Jbar_dot * velocity)) + C * dq + m.gravity_torque;
   return true;
+}
+
+/// The planar arm's law: task_law with M = 2 and the error x_d - x.
+template <int N>
+bool full_law(const ModelQuantities<N>& m, const Eigen::Matrix<double, N, 1>& dq,
+              const LawInput& in, const LawSettings& s, FullLawResult<N>& out) {
+  const Vec2 error = in.position - m.tcp_position;
+  return task_law<N, 2>(m, error, dq, in, s, out);
 }
 
 /// A basic operational-space step (the usual OSC with joint damping in the null space):
