@@ -481,7 +481,8 @@ std::vector<SpatialState> make_panda_states(const Panda& robot) {
   return states;
 }
 
-SpatialExpected spatial_expected(const nsforce::SpatialRobotData<kPandaJoints>& d) {
+SpatialExpected spatial_expected(const Panda& robot,
+                                 const nsforce::SpatialRobotData<kPandaJoints>& d) {
   SpatialExpected e;
   e.mass_matrix = d.mass_matrix;
   e.coriolis_matrix = d.coriolis_matrix;
@@ -491,6 +492,10 @@ SpatialExpected spatial_expected(const nsforce::SpatialRobotData<kPandaJoints>& 
   e.jacobian_dot = d.jacobian_dot;
   e.tcp_position = d.tcp_position;
   e.tcp_rotation = d.tcp_rotation;
+  const auto derivatives = robot.jacobian_derivatives(d.joint_angles);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kPandaJoints); ++k) {
+    e.jacobian_derivatives[k] = derivatives[k];
+  }
   return e;
 }
 
@@ -516,7 +521,7 @@ SpatialPeerContext panda_context(const PandaBench& b) {
   nsforce::SpatialRobotData<kPandaJoints> data;
   for (const SpatialState& s : b.states) {
     b.robot.compute(s.q, s.dq, data);
-    context.expected.push_back(spatial_expected(data));
+    context.expected.push_back(spatial_expected(b.robot, data));
   }
   context.state_mask = b.states.size() - 1;
   return context;

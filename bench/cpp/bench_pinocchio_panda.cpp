@@ -28,8 +28,17 @@
 //   gravity_torque (computeGeneralizedGravity), jacobian (computeFrameJacobian, LWA),
 //   jacobian_dot (computeJointJacobiansTimeVariation + getFrameJacobianTimeVariation, LWA),
 //   tcp_pose (forwardKinematics + updateFramePlacement).
+//
+// Not compared with nsforce (nsforce has no controller for spatial arms yet): pose_law, the full
+// law of reference_law.hpp (task_law<7, 6>) for the 6-D pose task (rows (v; omega), error
+// (p_d - p; log3(R_d R^T))) on Pinocchio's terms: all_terms, dJ/dq_k from
+// computeJointKinematicHessians + getFrameKinematicHessian (LWA; checked against nsforce's
+// jacobian_derivatives) and d/dt dJ/dq_k from data.J, data.dJ with pinocchio::Motion::cross (no
+// Pinocchio function gives it; checked against a central difference of Pinocchio's Hessian).
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
@@ -39,22 +48,50 @@
 // clang-format off
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/math.hpp>
+#include <pinocchio/spatial.hpp>
 #include <pinocchio/algorithm/compute-all-terms.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
+#include <pinocchio/algorithm/kinematics-derivatives.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 // clang-format on
 
 #include "bench_common.hpp"
 #include "bench_spatial.hpp"
+#include "reference_law.hpp"
 #include "timing.hpp"
 
 namespace nsforce_bench {
 namespace {
 
 constexpr pinocchio::ReferenceFrame kWorldAligned = pinocchio::LOCAL_WORLD_ALIGNED;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using PoseQuantities = ModelQuantities<kPandaJoints, 6>;
+
+/// The pose task's reference and the measured wrench at one state (rows (v; omega)).
+struct PoseLawInput {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Vec6 velocity = Vec6::Zero();
+  Vec6 acceleration = Vec6::Zero();
+  Vec6 force = Vec6::Zero();           ///< F_d (force; moment)
+  Vec6 measured_force = Vec6::Zero();  ///< F_E
+};
+
+/// The law's settings for the pose task (plausible values; nothing is compared with them).
+struct PoseLawSettings {
+  Mat6 kp = Vec6(400, 400, 400, 100, 100, 100).asDiagonal();
+  Mat6 kv = Vec6(40, 40, 40, 20, 20, 20).asDiagonal();
+  Mat6 kf = Vec6(0, 0, 0.5, 0, 0, 0).asDiagonal();
+  double kn = 20.0;
+  double torque_weight = 0.01;
+  double manipulability_weight = 1.0;
+  double step = 1.0;
+  Vec6 secondary_force = (Vec6() << 0, 0, -10, 0, 0, 0).finished();
+};
 
 /// The Pinocchio terms at one state, in nsforce's layout (H full, J rows (v; omega)).
 struct PandaTerms {
@@ -71,7 +108,8 @@ struct PandaTerms {
 /// The Panda in Pinocchio with its Data and preallocated outputs.
 class PinocchioPanda {
  public:
-  explicit PinocchioPanda(const SpatialArmParameters& arm) {
+  explicit PinocchioPanda(const SpatialArmParameters& arm)
+      : hessian_(6, kPandaJoints, kPandaJoints) {
     if (arm.joints.size() != static_cast<std::size_t>(kPandaJoints)) {
       throw std::invalid_argument("the Pinocchio Panda needs 7 joints");
     }
@@ -92,6 +130,14 @@ class PinocchioPanda {
     model_.gravity.setZero();
     model_.gravity.linear() = arm.gravity;
     data_ = std::make_unique<pinocchio::Data>(model_);
+    hessian_.setZero();
+    // precedes_(i, k): joint i is on the path from the base to joint k (dS_k/dq_i = S_i x S_k).
+    for (int k = 0; k < kPandaJoints; ++k) {
+      for (pinocchio::JointIndex j = model_.parents[static_cast<std::size_t>(k + 1)]; j > 0;
+           j = model_.parents[j]) {
+        precedes_(model_.idx_vs[j], k) = true;
+      }
+    }
   }
 
   const pinocchio::Data& data() const noexcept { return *data_; }
@@ -162,6 +208,46 @@ class PinocchioPanda {
     return pinocchio::updateFramePlacement(model_, *data_, tcp_);
   }
 
+  // ---- The pose law's model terms ----
+  const pinocchio::Tensor<double, 3>& kinematic_hessian(const Vec7& q) {
+    pinocchio::computeJointJacobians(model_, *data_, q);
+    pinocchio::computeJointKinematicHessians(model_, *data_);
+    pinocchio::getFrameKinematicHessian(model_, *data_, tcp_, kWorldAligned, hessian_);
+    return hessian_;
+  }
+  /// all_terms, then dJ/dq_k and d/dt dJ/dq_k, into quantities().
+  const PoseQuantities& pose_law_terms(const Vec7& q, const Vec7& dq) {
+    all_terms(q, dq);
+    pinocchio::Data& d = *data_;
+    PoseQuantities& m = quantities_;
+    m.mass_matrix = mass_;
+    m.coriolis_matrix = d.C;
+    m.gravity_torque = d.g;
+    m.jacobian = jacobian_;
+    m.jacobian_dot = jacobian_dot_;
+    m.tcp_position = d.oMf[tcp_].translation();
+    m.tcp_rotation = d.oMf[tcp_].rotation();
+    pinocchio::computeJointKinematicHessians(model_, d);  // from all_terms()' data.J
+    pinocchio::getFrameKinematicHessian(model_, d, tcp_, kWorldAligned, hessian_);
+    for (int k = 0; k < kPandaJoints; ++k) {
+      // Slice k of the (6, nv, nv) tensor is dJ/dq_k (6 x nv, column-major).
+      m.jacobian_derivatives[static_cast<std::size_t>(k)] =
+          Eigen::Map<const Mat67>(hessian_.data() + 6 * kPandaJoints * k);
+    }
+    hessian_rates(dq);
+    return m;
+  }
+  /// The full law for the pose task on pose_law_terms().
+  bool pose_law(const SpatialState& s, const PoseLawInput& in, const PoseLawSettings& law,
+                FullLawResult<kPandaJoints>& out) {
+    const PoseQuantities& m = pose_law_terms(s.q, s.dq);
+    Vec6 error;
+    error.head<3>() = in.position - m.tcp_position;
+    error.tail<3>() = pinocchio::log3(Eigen::Matrix3d(in.rotation * m.tcp_rotation.transpose()));
+    return task_law<kPandaJoints, 6>(m, error, s.dq, in, law, out);
+  }
+  const PoseQuantities& quantities() const noexcept { return quantities_; }
+
   /// The outputs as they stand (fields the last call did not fill are stale).
   PandaTerms terms() const {
     const pinocchio::Data& d = *data_;
@@ -182,6 +268,41 @@ class PinocchioPanda {
   const Mat7& mass_out() const noexcept { return mass_; }
 
  private:
+  /// d/dt dJ/dq_i for the TCP, column k, with world quantities (S_k = data.J col k, Sdot_k =
+  /// data.dJ col k, motions [linear; angular]; J_p, Jdot_p the frame's LWA linear rows, p the TCP):
+  ///   J_k = (S_k.lin + S_k.ang x p; S_k.ang),
+  ///   dJ_k/dq_i = ([i precedes k] ((S_i x S_k).lin + (S_i x S_k).ang x p) + S_k.ang x J_p,i;
+  ///                [i precedes k] (S_i x S_k).ang),
+  /// differentiated in time with d/dt (S_i x S_k) = Sdot_i x S_k + S_i x Sdot_k and pdot = J_p dq.
+  void hessian_rates(const Vec7& dq) {
+    const pinocchio::Data& d = *data_;
+    const Eigen::Vector3d p = d.oMf[tcp_].translation();
+    const Eigen::Matrix<double, 3, kPandaJoints> jp = jacobian_.topRows<3>();
+    const Eigen::Matrix<double, 3, kPandaJoints> jp_dot = jacobian_dot_.topRows<3>();
+    const Eigen::Vector3d p_dot = jp * dq;
+    for (int k = 0; k < kPandaJoints; ++k) {
+      const pinocchio::Motion s_k(d.J.col(k));
+      const pinocchio::Motion s_k_dot(d.dJ.col(k));
+      for (int i = 0; i < kPandaJoints; ++i) {
+        Eigen::Vector3d linear =
+            s_k_dot.angular().cross(jp.col(i)) + s_k.angular().cross(jp_dot.col(i));
+        Eigen::Vector3d angular = Eigen::Vector3d::Zero();
+        if (precedes_(i, k)) {
+          const pinocchio::Motion s_i(d.J.col(i));
+          const pinocchio::Motion s_i_dot(d.dJ.col(i));
+          const pinocchio::Motion bracket = s_i.cross(s_k);
+          const pinocchio::Motion bracket_rate = s_i_dot.cross(s_k) + s_i.cross(s_k_dot);
+          linear += bracket_rate.linear() + bracket_rate.angular().cross(p) +
+                    bracket.angular().cross(p_dot);
+          angular = bracket_rate.angular();
+        }
+        Mat67& rate = quantities_.jacobian_derivative_rates[static_cast<std::size_t>(i)];
+        rate.col(k).head<3>() = linear;
+        rate.col(k).tail<3>() = angular;
+      }
+    }
+  }
+
   /// crba and computeAllTerms fill the upper triangle of data.M: H in full.
   void symmetrise_mass(const pinocchio::Data& d) {
     mass_ = d.M;
@@ -195,7 +316,55 @@ class PinocchioPanda {
   Vec7 coriolis_torque_ = Vec7::Zero();
   Mat67 jacobian_ = Mat67::Zero();
   Mat67 jacobian_dot_ = Mat67::Zero();
+  pinocchio::Tensor<double, 3> hessian_;
+  Eigen::Matrix<bool, kPandaJoints, kPandaJoints> precedes_ =
+      Eigen::Matrix<bool, kPandaJoints, kPandaJoints>::Constant(false);
+  PoseQuantities quantities_{};
 };
+
+/// dJ/dq_k stacked side by side (6 x 49).
+Eigen::Matrix<double, 6, kPandaJoints * kPandaJoints> stacked(
+    const std::array<Mat67, kPandaJoints>& slices) {
+  Eigen::Matrix<double, 6, kPandaJoints * kPandaJoints> out;
+  for (int k = 0; k < kPandaJoints; ++k) {
+    out.middleCols<kPandaJoints>(kPandaJoints * k) = slices[static_cast<std::size_t>(k)];
+  }
+  return out;
+}
+
+std::array<Mat67, kPandaJoints> slices_of(const pinocchio::Tensor<double, 3>& hessian) {
+  std::array<Mat67, kPandaJoints> slices;
+  for (int k = 0; k < kPandaJoints; ++k) {
+    slices[static_cast<std::size_t>(k)] =
+        Eigen::Map<const Mat67>(hessian.data() + 6 * kPandaJoints * k);
+  }
+  return slices;
+}
+
+/// A pose reference near the TCP at each state (deterministic), with a wrench to track.
+std::vector<PoseLawInput> pose_inputs(const SpatialPeerContext& context) {
+  std::vector<PoseLawInput> inputs;
+  for (std::size_t index = 0; index < context.states.size(); ++index) {
+    const SpatialExpected& e = context.expected[index];
+    const double t = static_cast<double>(index);
+    PoseLawInput in;
+    in.position = e.tcp_position +
+                  0.01 * Eigen::Vector3d(std::sin(1.3 * t), std::cos(0.7 * t), std::sin(2.1 * t));
+    const Eigen::Vector3d turn =
+        0.02 * Eigen::Vector3d(std::cos(1.1 * t), std::sin(0.5 * t), std::cos(1.7 * t));
+    in.rotation = e.tcp_rotation * pinocchio::exp3(turn);
+    for (int r = 0; r < 6; ++r) {
+      const double u = static_cast<double>(r) + t;
+      in.velocity(r) = 0.1 * std::sin(0.9 * u);
+      in.acceleration(r) = 0.5 * std::cos(1.9 * u);
+      in.measured_force(r) = 0.5 * std::sin(2.3 * u);
+    }
+    in.force << 0.0, 0.0, -10.0, 0.0, 0.0, 0.0;
+    in.measured_force += in.force;
+    inputs.push_back(in);
+  }
+  return inputs;
+}
 
 /// Which terms a sequence gives.
 struct Gives {
@@ -245,6 +414,7 @@ void record_terms(Agreement& agreement, const std::string& sequence, const std::
 
 void check_agreement(const SpatialPeerContext& context, Agreement& agreement) {
   PinocchioPanda arm(context.arm);
+  const std::vector<PoseLawInput> inputs = pose_inputs(context);
   const std::string& label = context.label;
   const Gives everything{true, true, true, true, true, true, true};
   for (std::size_t index = 0; index < context.states.size(); ++index) {
@@ -279,6 +449,30 @@ void check_agreement(const SpatialPeerContext& context, Agreement& agreement) {
     agreement.record("TCP pose (forwardKinematics alone)", "pinocchio", label, i,
                      std::max(relative_difference(pose.translation(), e.tcp_position),
                               relative_difference(pose.rotation(), e.tcp_rotation)));
+    // The pose law's extra terms: dJ/dq_k against nsforce, d/dt dJ/dq_k against a central
+    // difference of Pinocchio's own Hessian along dq, and a finite torque from the law.
+    agreement.record("dJ/dq (getFrameKinematicHessian)", "pinocchio", label, i,
+                     relative_difference(stacked(slices_of(arm.kinematic_hessian(s.q))),
+                                         stacked(e.jacobian_derivatives)));
+    const PoseQuantities m = arm.pose_law_terms(s.q, s.dq);
+    agreement.record("dJ/dq (pose_law_terms)", "pinocchio", label, i,
+                     relative_difference(stacked(m.jacobian_derivatives),
+                                         stacked(e.jacobian_derivatives)));
+    {
+      const double h = 1e-6;
+      const auto plus = stacked(slices_of(arm.kinematic_hessian(s.q + h * s.dq)));
+      const auto minus = stacked(slices_of(arm.kinematic_hessian(s.q - h * s.dq)));
+      const Eigen::Matrix<double, 6, kPandaJoints * kPandaJoints> difference =
+          (plus - minus) / (2.0 * h);
+      agreement.record("d/dt dJ/dq vs central difference (h 1e-6)", "pinocchio", label, i,
+                       relative_difference(stacked(m.jacobian_derivative_rates), difference), false,
+                       "self-check of hessian_rates(); truncation ~1e-9");
+    }
+    FullLawResult<kPandaJoints> law;
+    const bool ok = arm.pose_law(s, inputs[index], PoseLawSettings{}, law);
+    agreement.record("pose law (task_law<7, 6>) gives a finite torque", "pinocchio", label, i,
+                     ok && law.torque.allFinite() ? 0.0 : 1.0, true,
+                     "not compared with nsforce: no spatial controller yet");
   }
 }
 
@@ -292,9 +486,13 @@ JsonObject register_pinocchio_panda(const SpatialPeerContext& context, Runner& r
     explicit Bench(const SpatialArmParameters& parameters) : arm(parameters) {}
     PinocchioPanda arm;
     std::vector<SpatialState> states;
+    std::vector<PoseLawInput> inputs;
+    PoseLawSettings law{};
+    FullLawResult<kPandaJoints> result;
   };
   auto b = std::make_shared<Bench>(context.arm);
   b->states = context.states;
+  b->inputs = pose_inputs(context);
   const std::size_t mask = context.state_mask;
   const char* side = "pinocchio";
   const char* group = "panda";
@@ -364,6 +562,23 @@ JsonObject register_pinocchio_panda(const SpatialPeerContext& context, Runner& r
   runner.add(group, "tcp_pose", side, "forwardKinematics(model, data, q) + updateFramePlacement",
              [b, mask](std::size_t i) { do_not_optimize(b->arm.tcp_pose(b->states[i & mask].q)); });
 
+  runner.add(group, "pose_law", side,
+             "the full law for the 6-D pose task (reference_law.hpp task_law<7, 6>) on "
+             "Pinocchio's all_terms, dJ/dq (computeJointKinematicHessians + "
+             "getFrameKinematicHessian, LWA) and d/dt dJ/dq (Motion::cross); no nsforce "
+             "counterpart yet",
+             [b, mask](std::size_t i) {
+               const std::size_t k = i & mask;
+               do_not_optimize(b->arm.pose_law(b->states[k], b->inputs[k], b->law, b->result));
+               do_not_optimize(b->result);
+             });
+  runner.add(group, "pose_law_model_terms", side,
+             "only the Pinocchio part of pose_law (all_terms, dJ/dq, d/dt dJ/dq)",
+             [b, mask](std::size_t i) {
+               const SpatialState& s = b->states[i & mask];
+               do_not_optimize(b->arm.pose_law_terms(s.q, s.dq));
+             });
+
   JsonObject meta;
   meta.add_string("model",
                   "7 JointModelRZ in series, built in code from SpatialRobot<7>::panda()'s joint "
@@ -381,7 +596,14 @@ JsonObject register_pinocchio_panda(const SpatialPeerContext& context, Runner& r
       .add_string("all_terms_compute_all_terms",
                   "computeAllTerms + copy, C dq = nle - g, computeCoriolisMatrix, "
                   "getFrameJacobian, getFrameJacobianTimeVariation")
-      .add_string("forward_terms", "computeAllTerms + copy, C dq = nle - g, getFrameJacobian");
+      .add_string("forward_terms", "computeAllTerms + copy, C dq = nle - g, getFrameJacobian")
+      .add_string("pose_law",
+                  "reference_law.hpp task_law<7, 6> (the full law, 6-D pose task, error (p_d - p; "
+                  "log3(R_d R^T))) on all_terms + computeJointKinematicHessians + "
+                  "getFrameKinematicHessian (LWA) + d/dt dJ/dq from data.J, data.dJ "
+                  "(Motion::cross); kp diag(400, 400, 400, 100, 100, 100), kv diag(40, 40, 40, 20, "
+                  "20, 20), kf 0.5 on z, kn 20, w_tau 0.01, w_man 1, k_o 1, F = (0, 0, -10, 0, 0, "
+                  "0); timed alone (no nsforce counterpart yet)");
   return meta;
 }
 

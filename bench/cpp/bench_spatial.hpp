@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -54,6 +55,7 @@ struct SpatialExpected {
   Mat67 jacobian_dot = Mat67::Zero();  ///< its time derivative
   Eigen::Vector3d tcp_position = Eigen::Vector3d::Zero();
   Eigen::Matrix3d tcp_rotation = Eigen::Matrix3d::Identity();
+  std::array<Mat67, kPandaJoints> jacobian_derivatives{};  ///< dJ/dq_k (jacobian_derivatives(q))
 };
 
 struct SpatialPeerContext {
