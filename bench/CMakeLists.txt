@@ -1,6 +1,6 @@
 # nsforce C++ benchmarks (issue 5), added by the top level with -DNSFORCE_BUILD_BENCHMARKS=ON:
 #
-#   nsforce_bench        nsforce only (always built).
+#   nsforce_bench        nsforce only (always built): the planar arm and the Franka Panda.
 #   nsforce_bench_peers  nsforce and its peers in one run, with -DNSFORCE_BENCH_PINOCCHIO=ON (the
 #                        `pin` wheel's headers, used header-only) and/or -DNSFORCE_BENCH_MUJOCO=ON
 #                        (the `mujoco` wheel's libmujoco), both found in the Python environment of
