@@ -470,7 +470,7 @@ void check_agreement(const SpatialPeerContext& context, Agreement& agreement) {
     }
     FullLawResult<kPandaJoints> law;
     const bool ok = arm.pose_law(s, inputs[index], PoseLawSettings{}, law);
-    agreement.record("pose law (task_law<7, 6>) gives a finite torque", "pinocchio", label, i,
+    agreement.record("pose law torque finite (task_law<7, 6>)", "pinocchio", label, i,
                      ok && law.torque.allFinite() ? 0.0 : 1.0, true,
                      "not compared with nsforce: no spatial controller yet");
   }
