@@ -101,13 +101,13 @@ if(NSFORCE_BUILD_PYTHON)
   find_package(pybind11 CONFIG REQUIRED)
   file(GLOB NSFORCE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
   # Build time (docs/developing.md#build-time). instances_*.cpp compile the nsforce templates the
-  # extension calls, once, for the runtime joint count, at -O3 and without pybind11; the binding
-  # sources see them as extern templates (instances.hpp) and hold only the glue (argument
-  # conversion, classes, docstrings), built at -Og as one unity source: pybind11's headers cost
-  # each source 9 to 13 s, so a split glue takes more CPU, and -Og takes 14 % less time than -O1
-  # for the same per-call speed. The two instance sources share one job slot (one after the
-  # other, about as long as the glue), so that the glue gets a core of its own: three jobs on two
-  # cores made it the last to finish.
+  # extension calls, once, for the runtime joint count, at -O3 and without pybind11, each from the
+  # headers its list needs; the binding sources see them as extern templates (bindings.hpp) and
+  # hold only the glue (argument conversion, classes, docstrings), built at -Og as one unity
+  # source: pybind11's headers cost each source 9 to 13 s, so a split glue takes more CPU, and -Og
+  # takes 14 % less time than -O1 for the same per-call speed. The three instance sources and the
+  # glue build in parallel (no job pool: with the general controller's instances the instance
+  # sources, one after the other, took longer than the glue).
   set(NSFORCE_INSTANCE_SOURCES ${NSFORCE_BINDING_SOURCES})
   list(FILTER NSFORCE_INSTANCE_SOURCES INCLUDE REGEX "/instances_[a-z]+\\.cpp$")
   set(NSFORCE_GLUE_SOURCES ${NSFORCE_BINDING_SOURCES})
@@ -123,8 +123,6 @@ if(NSFORCE_BUILD_PYTHON)
   # NO_EXTRAS: no LTO (it doubles the build time of these template-heavy sources for no gain).
   pybind11_add_module(_core NO_EXTRAS ${NSFORCE_INSTANCE_SOURCES})
   target_link_libraries(_core PRIVATE nsforce_bindings_glue nsforce::nsforce)
-  set_property(GLOBAL APPEND PROPERTY JOB_POOLS nsforce_instances=1)
-  set_target_properties(_core PROPERTIES JOB_POOL_COMPILE nsforce_instances)
   nsforce_strict_warnings(_core)
   install(TARGETS _core LIBRARY DESTINATION nsforce)
 endif()

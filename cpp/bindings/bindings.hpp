@@ -12,6 +12,10 @@
 #include "instances.hpp"
 #include "nsforce/nsforce.hpp"
 
+NSFORCE_MODEL_INSTANCES(extern);
+NSFORCE_CONTROL_INSTANCES(extern);
+NSFORCE_TASK_INSTANCES(extern);
+
 namespace nsforce::bindings {
 
 namespace py = pybind11;

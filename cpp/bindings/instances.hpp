@@ -1,12 +1,12 @@
 // The nsforce templates the extension calls, for the runtime joint count (kRuntimeJoints), in three
 // lists: the arm model, the controller with the closed loop, and the general controller of the
 // other tasks (planar pose, spatial position and pose). instances_model.cpp, instances_control.cpp
-// and instances_task.cpp compile them (at -O3, without pybind11); every binding source sees them
-// here as explicit instantiation declarations (extern template), so it calls them instead of
-// compiling them again, and the bindings' own glue builds at -O1 (docs/developing.md#build-time).
+// and instances_task.cpp compile them (at -O3, without pybind11), each including only the headers
+// its list needs; the binding sources see every list as explicit instantiation declarations
+// (extern template, bindings.hpp), so they call them instead of compiling them again, and the
+// bindings' own glue builds at -Og (docs/developing.md#build-time). This header only defines the
+// lists: whoever expands one includes its headers first.
 #pragma once
-
-#include "nsforce/nsforce.hpp"
 
 // NSFORCE_MODEL_INSTANCES(extern) declares, NSFORCE_MODEL_INSTANCES() defines.
 #define NSFORCE_MODEL_INSTANCES(KEYWORD)                                                           \
@@ -74,7 +74,3 @@
                                                       nsforce::kRuntimeJoints, 3>;                 \
   KEYWORD template class nsforce::RobotTaskController<nsforce::SpatialRobot,                       \
                                                       nsforce::kRuntimeJoints, 6>
-
-NSFORCE_MODEL_INSTANCES(extern);
-NSFORCE_CONTROL_INSTANCES(extern);
-NSFORCE_TASK_INSTANCES(extern);

@@ -76,8 +76,8 @@ bool secondary_task_terms(const TaskModel<N, M>& model, const VectorM<M>& force,
   if (regularization_onset > 0.0) {
     bool damped = false;
     double conditioning = 0.0;
-    if (!detail::regularized_inverse<M>(gram, model.task_scale, regularization_onset,
-                                        gram_inverse, damped, conditioning)) {
+    if (!detail::regularized_inverse<M>(gram, model.task_scale, regularization_onset, gram_inverse,
+                                        damped, conditioning)) {
       return fail();
     }
   } else {
