@@ -3,6 +3,7 @@
 
 #include "nsforce/batch.hpp"
 #include "nsforce/cholesky.hpp"
+#include "nsforce/control_law.hpp"
 #include "nsforce/controller.hpp"
 #include "nsforce/controller_options.hpp"
 #include "nsforce/decomposition.hpp"

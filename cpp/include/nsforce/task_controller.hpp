@@ -8,10 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "nsforce/controller.hpp"
+#include "nsforce/control_law.hpp"
 #include "nsforce/controller_options.hpp"
 #include "nsforce/decomposition.hpp"
-#include "nsforce/null_space_reference.hpp"
 #include "nsforce/output_stage.hpp"
 #include "nsforce/task_model.hpp"
 #include "nsforce/task_objectives.hpp"
@@ -64,7 +63,7 @@ class TaskController {
   const ControllerOptions<N>& options() const noexcept { return options_; }
   const Command& command() const noexcept { return command_; }
   /// The dynamically consistent decomposition of the last step that computed one.
-  const Decomposition<N, M>& decomposition() const noexcept { return consistent_; }
+  const Decomposition<N, M>& decomposition() const noexcept { return work_.consistent; }
 
   /// Replaces the gains if they are valid (Status::ok); otherwise keeps them and returns
   /// Status::invalid_input. noexcept, no allocation.
@@ -97,7 +96,8 @@ class TaskController {
       return out;
     }
     output_.accept_velocity(dq);
-    const Status law_status = control_law(q, dq, model, reference, measured_force, out);
+    const Status law_status = control_law(model, q, dq, reference, measured_force, gains_,
+                                          secondary_, options_, work_, out);
     out.status |= law_status;
     if (has(law_status, Status::factorization_failed)) {
       out.status |= output_.safe_torque(options_, out.torque);
@@ -151,98 +151,11 @@ class TaskController {
     return true;
   }
 
-  /// The control law of eq. (11), as Controller<N>::control_law() (docs/method.md#equations).
-  Status control_law(const Vector& q, const Vector& dq, const Model& model,
-                     const Reference& reference, const TaskVector& measured_force,
-                     Command& out) noexcept {
-    const double onset = options_.regularization_onset;
-    consistent_.set_task_scale(model.task_scale);
-    mass_dot_ = model.coriolis_matrix + model.coriolis_matrix.transpose();  // Hdot = C + C^T
-    Status status =
-        consistent_.compute(model.mass_matrix, mass_dot_, model.jacobian, model.jacobian_dot,
-                            InverseType::dynamically_consistent, onset);
-    const bool moore_penrose = options_.inverse == InverseType::moore_penrose;
-    const double gram_onset = consistent_.regularized() ? onset : 0.0;
-    if (moore_penrose && status == Status::ok) {
-      projection_.set_task_scale(model.task_scale);
-      status |= projection_.compute(model.mass_matrix, mass_dot_, model.jacobian,
-                                    model.jacobian_dot, InverseType::moore_penrose, gram_onset);
-    }
-    if (status != Status::ok) return status;
-    const Decomposition<N, M>& proj = moore_penrose ? projection_ : consistent_;
-    out.task_conditioning = consistent_.task_conditioning();
-    if (out.task_conditioning < options_.singularity_warning) status |= Status::near_singular;
-    out.manipulability = task_manipulability<M, N>(model.jacobian, model.task_scale);
-
-    // Task space, eq. (16).
-    const TaskVector velocity = model.jacobian * dq;
-    out.task_acceleration = reference.acceleration;
-    out.task_acceleration.noalias() += gains_.kv * (reference.velocity - velocity);
-    out.task_acceleration.noalias() += gains_.kp * task_error(model, reference);
-    out.task_acceleration.noalias() += gains_.kf * (reference.force - measured_force);
-    TaskVector task_term = out.task_acceleration;
-    task_term.noalias() -= model.jacobian_dot * dq;
-    const TaskVector task_force = consistent_.task_inertia() * task_term;
-
-    Vector& tau = out.torque;
-    tau.noalias() = model.jacobian.transpose() * (task_force + measured_force);
-    tau += model.coriolis_torque;
-    tau += model.gravity_torque;
-
-    // Null space.
-    Vector null_acceleration(joints_);  // phi + Jbar_dot J dq
-    null_acceleration.noalias() = proj.jbar_dot() * velocity;
-    switch (options_.null_space_law) {
-      case NullSpaceLaw::velocity: {
-        null_space_reference(model, consistent_, secondary_, secondary_fade(), true, gram_onset,
-                             terms_, out.null_space_velocity, out.null_space_acceleration);
-        out.null_space_error.noalias() = proj.nbar() * (out.null_space_velocity - dq);
-        null_acceleration.noalias() += proj.nbar() * out.null_space_acceleration;
-        null_acceleration.noalias() += proj.nbar_dot() * out.null_space_velocity;
-        null_acceleration += gains_.kn * out.null_space_error;
-        const Vector coriolis_error = model.coriolis_matrix * out.null_space_error;
-        null_acceleration.noalias() += consistent_.mass_inverse() * coriolis_error;
-        const Vector null_force = model.mass_matrix * null_acceleration;
-        tau.noalias() += proj.nbar().transpose() * null_force;
-        break;
-      }
-      case NullSpaceLaw::posture: {
-        out.null_space_velocity.setZero();
-        out.null_space_acceleration.setZero();
-        out.null_space_error.noalias() = -(proj.nbar() * dq);
-        Vector posture_torque = options_.posture_stiffness * (options_.posture - q);
-        posture_torque -= options_.posture_damping * dq;
-        tau.noalias() += proj.nbar().transpose() * posture_torque;
-        break;
-      }
-      case NullSpaceLaw::none: {
-        out.null_space_velocity.setZero();
-        out.null_space_acceleration.setZero();
-        out.null_space_error.noalias() = -(proj.nbar() * dq);
-        const Vector null_force = model.mass_matrix * null_acceleration;
-        tau.noalias() += proj.nbar().transpose() * null_force;
-        break;
-      }
-    }
-    if (!tau.allFinite()) status |= Status::factorization_failed;
-    return status;
-  }
-
-  /// Controller<N>::secondary_fade(): (r / onset)^2 inside the regularised region, else 1.
-  double secondary_fade() const noexcept {
-    if (!consistent_.regularized()) return 1.0;
-    const double relative = consistent_.task_conditioning() / options_.regularization_onset;
-    return relative * relative;
-  }
-
   int joints_;
   Gains gains_;
   Secondary secondary_;
   ControllerOptions<N> options_;
-  Decomposition<N, M> consistent_{};
-  Decomposition<N, M> projection_{};
-  Matrix mass_dot_ = Matrix::Zero(max_joints<N>, max_joints<N>);
-  SecondaryTaskTerms<N> terms_{};
+  ControlLawWorkspace<N, M> work_{};
   Command command_;
   OutputStage<N> output_;
 };
