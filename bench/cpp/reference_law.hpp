@@ -51,7 +51,7 @@ struct FullLawResult {
 ///   M = (J H^-1 J^T)^-1, Jbar = H^-1 J^T M, Nbar = I - Jbar J, Hdot = C + C^T
 ///   Bdot = H^-1 (Jdot^T - Hdot H^-1 J^T), Adot = Jdot H^-1 J^T + J Bdot
 ///   Jbar_dot = (Bdot - Jbar Adot) M, Nbar_dot = -(Jbar_dot J + Jbar Jdot)
-///   psi = -w_tau grad p + w_man grad w,  p = |J^T F|^2,  w = sqrt(det J J^T)
+///   psi = -w_tau grad p + w_man grad w,  p = |J^T F|^2,  w = sqrt(det D J J^T D)
 ///   phid = k_o Nbar H^-1 psi,  phidd = k_o (Nbar_dot y + Nbar H^-1 (psi_dot - Hdot y)), y = H^-1
 ///   psi xdd_c = xdd_d + Kv (xd_d - J dq) + Kp (x_d - x) + Kf (F_d - F_E) en = Nbar (phid - dq),
 ///   phi = Nbar phidd + Nbar_dot phid + kn en + H^-1 C en tau = J^T (M (xdd_c - Jdot dq) + F_E) +
@@ -66,10 +66,16 @@ struct FullLawResult {
 /// force, measured_force; `Settings` has M x M kp, kv, kf, the M-vector secondary_force and kn,
 /// torque_weight, manipulability_weight, step (LawInput and LawSettings for M = 2). The task
 /// inertia M of the equations is `Lambda` in the code (M there is the row count).
+///
+/// `task_scale` is the diagonal of D, the unit of the task's rows in the manipulability of mixed
+/// units (docs/spatial.md#mixed-units; D = diag(1, 1, 1, L, L, L) for the pose, L the
+/// characteristic length; ones by default): w = sqrt(det(D J J^T D)) = det(D) sqrt(det(J J^T)), so
+/// grad w = w tr(J+ dJ/dq_k) with J+ = J^T (J J^T)^-1 unscaled. D changes nothing else.
 template <int N, int M, typename Input, typename Settings>
 bool task_law(const ModelQuantities<N, M>& m, const Eigen::Matrix<double, M, 1>& error,
               const Eigen::Matrix<double, N, 1>& dq, const Input& in, const Settings& s,
-              FullLawResult<N>& out) {
+              FullLawResult<N>& out,
+              const Eigen::Matrix<double, M, 1>& task_scale = Eigen::Matrix<double, M, 1>::Ones()) {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = Eigen::Matrix<double, N, N>;
   using MatrixNM = Eigen::Matrix<double, N, M>;
@@ -102,7 +108,8 @@ bool task_law(const ModelQuantities<N, M>& m, const Eigen::Matrix<double, M, 1>&
   const Vector tau_F = J.transpose() * F;
   const Vector tau_F_dot = Jdot.transpose() * F;
   const MatrixM A = J * J.transpose();
-  const double det_A = A.determinant();
+  const MatrixM scaled_A = task_scale.asDiagonal() * A * task_scale.asDiagonal();  // D A D
+  const double det_A = scaled_A.determinant();
   if (!(det_A > 0.0)) return false;
   const double w = std::sqrt(det_A);
   const MatrixM A_inverse = A.inverse();
