@@ -1,6 +1,7 @@
 // nsforce C++ benchmarks (issue 5): the paper's arm, PlanarRobot<4>::paper(), and the Franka Panda,
-// SpatialRobot<7>::panda() (group "panda": compute() and its terms one by one, against the same
-// Panda built in Pinocchio by bench_pinocchio_panda.cpp).
+// SpatialRobot<7>::panda() (group "panda": compute() and its terms one by one, and the 6-D pose
+// task's controller step RobotTaskController<SpatialRobot, 7, 6>::step() (pose_law), against the
+// same Panda built in Pinocchio by bench_pinocchio_panda.cpp and the same law on its terms).
 //
 // nsforce side: the dynamics (compute: H, C, g, J, Jdot in one call; and each convenience
 // function), Decomposition<4>::compute, secondary_task_terms, Controller<4>::step with the paper's
@@ -12,6 +13,7 @@
 //   nsforce_bench [--json FILE] [--filter REGEX] [--min-time S] [--repetitions R] ... (--help)
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -20,6 +22,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -37,6 +40,8 @@
 #include "nsforce/objectives.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/plant.hpp"
+#include "nsforce/robot_task_controller.hpp"
+#include "nsforce/robot_task_model.hpp"
 #include "nsforce/simulation.hpp"
 #include "nsforce/spatial_robot.hpp"
 #include "nsforce_bench_build_info.hpp"
@@ -456,7 +461,9 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
 
 using Panda = nsforce::SpatialRobot<kPandaJoints>;
 using PandaRuntime = nsforce::SpatialRobot<nsforce::kRuntimeJoints>;
+using PoseController = nsforce::RobotTaskController<nsforce::SpatialRobot, kPandaJoints, 6>;
 constexpr std::uint64_t kPandaSeed = kSeed + 7;
+constexpr std::uint64_t kPandaPoseSeed = kSeed + 8;
 
 struct PandaBench {
   Panda robot = Panda::panda();
@@ -466,6 +473,12 @@ struct PandaBench {
   std::vector<PandaRuntime::Vector> runtime_dq;
   nsforce::SpatialRobotData<kPandaJoints> data{};
   nsforce::SpatialRobotData<nsforce::kRuntimeJoints> runtime_data{kPandaJoints};
+  // The pose task (pose_law): its states, references, measured wrenches and controller.
+  std::vector<SpatialState> pose_states;
+  std::vector<nsforce::TaskReferenceOf<6>> pose_references;
+  std::vector<Vec6> pose_wrenches;
+  PoseLawSettings pose_settings{};
+  std::unique_ptr<PoseController> pose_controller;
 };
 
 /// kStateCount seeded states: q uniform within the Panda's joint limits, dq uniform in [-2, 2].
@@ -479,6 +492,77 @@ std::vector<SpatialState> make_panda_states(const Panda& robot) {
     for (int i = 0; i < kPandaJoints; ++i) s.dq(i) = random.uniform(-2.0, 2.0);
   }
   return states;
+}
+
+/// kStateCount seeded states near the ready pose q_r = (0, -0.785, 0, -2.356, 0, 1.571, 0.785): q
+/// uniform in q_r +- 0.3 rad, dq uniform in [-1, 1] rad/s (the pose task's conditioning stays
+/// above its warning threshold there; check_pose_law() checks every step's status).
+std::vector<SpatialState> make_pose_states() {
+  Random random(kPandaPoseSeed);
+  const Vec7 ready = (Vec7() << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785).finished();
+  std::vector<SpatialState> states(kStateCount);
+  for (SpatialState& s : states) {
+    for (int i = 0; i < kPandaJoints; ++i) s.q(i) = ready(i) + random.uniform(-0.3, 0.3);
+    for (int i = 0; i < kPandaJoints; ++i) s.dq(i) = random.uniform(-1.0, 1.0);
+  }
+  return states;
+}
+
+/// A pose reference near the TCP pose of each state (deterministic), with a wrench to track.
+std::vector<PoseLawInput> make_pose_inputs(const Panda& robot,
+                                           const std::vector<SpatialState>& states) {
+  std::vector<PoseLawInput> inputs;
+  nsforce::SpatialRobotData<kPandaJoints> data;
+  for (std::size_t index = 0; index < states.size(); ++index) {
+    robot.forward_kinematics(states[index].q, data);
+    const double t = static_cast<double>(index);
+    PoseLawInput in;
+    in.position = data.tcp_position +
+                  0.01 * Eigen::Vector3d(std::sin(1.3 * t), std::cos(0.7 * t), std::sin(2.1 * t));
+    const Eigen::Vector3d turn =
+        0.02 * Eigen::Vector3d(std::cos(1.1 * t), std::sin(0.5 * t), std::cos(1.7 * t));
+    in.rotation = data.tcp_rotation * Eigen::AngleAxisd(turn.norm(), turn.normalized());
+    for (int r = 0; r < 6; ++r) {
+      const double u = static_cast<double>(r) + t;
+      in.velocity(r) = 0.1 * std::sin(0.9 * u);
+      in.acceleration(r) = 0.5 * std::cos(1.9 * u);
+      in.measured_force(r) = 0.5 * std::sin(2.3 * u);
+    }
+    in.force << 0.0, 0.0, -10.0, 0.0, 0.0, 0.0;
+    in.measured_force += in.force;
+    inputs.push_back(in);
+  }
+  return inputs;
+}
+
+/// RobotTaskController<SpatialRobot, 7, 6> with the pose law's settings: gains kp, kv, kf (6 x 6)
+/// and kn, the secondary task (w_tau, w_man, k_o, F), pose_task_options() (the velocity null-space
+/// law, the dynamically consistent inverse, the pose thresholds) and the characteristic length.
+std::unique_ptr<PoseController> make_pose_controller(const Panda& robot,
+                                                     const PoseLawSettings& settings) {
+  nsforce::ControllerGainsOf<6> gains;
+  gains.kp = settings.kp;
+  gains.kv = settings.kv;
+  gains.kf = settings.kf;
+  gains.kn = settings.kn;
+  nsforce::SecondaryTaskOf<6> secondary;
+  secondary.torque_weight = settings.torque_weight;
+  secondary.manipulability_weight = settings.manipulability_weight;
+  secondary.step = settings.step;
+  secondary.force = settings.secondary_force;
+  return std::make_unique<PoseController>(robot, gains, secondary,
+                                          nsforce::pose_task_options<kPandaJoints>(kPandaJoints),
+                                          settings.characteristic_length);
+}
+
+nsforce::TaskReferenceOf<6> pose_reference(const PoseLawInput& in) {
+  nsforce::TaskReferenceOf<6> reference;
+  reference.position = in.position;
+  reference.orientation = in.rotation;
+  reference.velocity = in.velocity;
+  reference.acceleration = in.acceleration;
+  reference.force = in.force;
+  return reference;
 }
 
 SpatialExpected spatial_expected(const Panda& robot,
@@ -524,7 +608,47 @@ SpatialPeerContext panda_context(const PandaBench& b) {
     context.expected.push_back(spatial_expected(b.robot, data));
   }
   context.state_mask = b.states.size() - 1;
+  // The pose law: nsforce's step at each pose state (a fresh controller: no history).
+  context.pose_states = b.pose_states;
+  context.pose_inputs = make_pose_inputs(b.robot, b.pose_states);
+  context.pose_settings = b.pose_settings;
+  for (std::size_t i = 0; i < b.pose_states.size(); ++i) {
+    const std::unique_ptr<PoseController> controller =
+        make_pose_controller(b.robot, b.pose_settings);
+    const SpatialState& s = b.pose_states[i];
+    const PoseLawInput& in = context.pose_inputs[i];
+    const auto& command = controller->step(s.q, s.dq, pose_reference(in), in.measured_force);
+    PoseLawExpected e;
+    e.torque = command.torque;
+    e.null_space_velocity = command.null_space_velocity;
+    e.null_space_acceleration = command.null_space_acceleration;
+    context.pose_expected.push_back(e);
+  }
   return context;
+}
+
+/// Every pose-law step of the benchmark's controller is Status::ok (no regularisation, no
+/// warning), the same as a fresh controller's (the step has no history without limits), and its
+/// task conditioning (the smallest over the states in the note) is above the warning threshold.
+void check_pose_law(const PandaBench& b, const SpatialPeerContext& context, Agreement& agreement) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < b.pose_states.size(); ++i) {
+    const SpatialState& s = b.pose_states[i];
+    const auto& command =
+        b.pose_controller->step(s.q, s.dq, b.pose_references[i], b.pose_wrenches[i]);
+    smallest = std::min(smallest, command.task_conditioning);
+    const int state = static_cast<int>(i);
+    agreement.record("pose_law step status is ok", "nsforce", context.label, state,
+                     command.status == nsforce::Status::ok ? 0.0 : 1.0, true,
+                     "RobotTaskController<SpatialRobot, 7, 6>::step");
+    agreement.record("pose_law torque, timed vs fresh controller", "nsforce", context.label, state,
+                     relative_difference(Vec7(command.torque), context.pose_expected[i].torque));
+  }
+  char note[96];
+  std::snprintf(note, sizeof(note), "smallest task conditioning %.3g (warning %.3g, onset %.3g)",
+                smallest, nsforce::kPoseSingularityWarning, nsforce::kPoseRegularizationOnset);
+  agreement.record("pose_law conditioning above the warning", "nsforce", context.label, 0,
+                   smallest > nsforce::kPoseSingularityWarning ? 0.0 : 1.0, true, note);
 }
 
 /// SpatialRobot<kRuntimeJoints>::panda() against SpatialRobot<7>::panda(): the same terms.
@@ -599,6 +723,16 @@ void register_nsforce_panda(Runner& runner, const std::shared_ptr<PandaBench>& b
                do_not_optimize(b->data.tcp_position);
                do_not_optimize(b->data.tcp_rotation);
              });
+  runner.add(group, "pose_law", side,
+             "RobotTaskController<SpatialRobot, 7, 6>::step(q, dq, reference, F_E): the full law "
+             "for the 6-D pose task (compute(), dJ/dq and their rates, the decomposition, the "
+             "secondary task, the torque), at the pose states near the ready pose",
+             [b, mask](std::size_t i) {
+               const std::size_t k = i & mask;
+               const SpatialState& s = b->pose_states[k];
+               do_not_optimize(
+                   b->pose_controller->step(s.q, s.dq, b->pose_references[k], b->pose_wrenches[k]));
+             });
 }
 
 // ---- Report
@@ -667,6 +801,9 @@ std::vector<Comparison> comparisons() {
       {"panda", "jacobian", "pinocchio", "jacobian", ""},
       {"panda", "jacobian_dot", "pinocchio", "jacobian_dot", ""},
       {"panda", "tcp_pose", "pinocchio", "tcp_pose", ""},
+      {"panda", "pose_law", "pinocchio", "pose_law", ""},
+      {"panda", "pose_law", "pinocchio", "pose_law_model_terms",
+       "nsforce's whole pose step against only the model terms of Pinocchio's pose law"},
       {"plant", "rk4_step", "mujoco", "rk4_step", ""},
       {"plant", "rk4_step_two_contacts", "mujoco", "rk4_step",
        "our two-contact step against MuJoCo's contact-free step"},
@@ -844,9 +981,17 @@ int run(int argc, char** argv) {
     panda->runtime_q.emplace_back(s.q);
     panda->runtime_dq.emplace_back(s.dq);
   }
+  panda->pose_states = make_pose_states();
+  panda->pose_controller = make_pose_controller(panda->robot, panda->pose_settings);
   const SpatialPeerContext panda_peer = panda_context(*panda);
+  for (const PoseLawInput& in : panda_peer.pose_inputs) {
+    panda->pose_references.push_back(pose_reference(in));
+    panda->pose_wrenches.push_back(in.measured_force);
+  }
   std::cout << "panda: " << panda->states.size() << " seeded states (seed " << kPandaSeed
-            << "), q uniform within the joint limits, dq uniform in [-2, 2] rad/s\n";
+            << "), q uniform within the joint limits, dq uniform in [-2, 2] rad/s; pose law: "
+            << panda->pose_states.size() << " states (seed " << kPandaPoseSeed
+            << ") within +-0.3 rad of the ready pose, dq uniform in [-1, 1] rad/s\n";
 
   // Registration: nsforce, then the peers (which check their agreement first).
   Agreement agreement;
@@ -856,6 +1001,7 @@ int run(int argc, char** argv) {
   if (options.check) {
     check_reference_law(bench->paper.robot, context.cases[0], bench->law, agreement);
     check_panda_runtime(*panda, panda_peer, agreement);
+    check_pose_law(*panda, panda_peer, agreement);
   }
 #ifdef NSFORCE_BENCH_WITH_PINOCCHIO
   peers.add("pinocchio", register_pinocchio(context, runner, agreement).str(4));

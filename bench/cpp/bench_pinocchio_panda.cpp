@@ -29,12 +29,15 @@
 //   jacobian_dot (computeJointJacobiansTimeVariation + getFrameJacobianTimeVariation, LWA),
 //   tcp_pose (forwardKinematics + updateFramePlacement).
 //
-// Not compared with nsforce (nsforce has no controller for spatial arms yet): pose_law, the full
-// law of reference_law.hpp (task_law<7, 6>) for the 6-D pose task (rows (v; omega), error
-// (p_d - p; log3(R_d R^T))) on Pinocchio's terms: all_terms, dJ/dq_k from
-// computeJointKinematicHessians + getFrameKinematicHessian (LWA; checked against nsforce's
-// jacobian_derivatives) and d/dt dJ/dq_k from data.J, data.dJ with pinocchio::Motion::cross (no
-// Pinocchio function gives it; checked against a central difference of Pinocchio's Hessian).
+// And pose_law, against nsforce's RobotTaskController<SpatialRobot, 7, 6>::step(): the full law of
+// reference_law.hpp (task_law<7, 6>, written from the equations) for the 6-D pose task (rows
+// (v; omega), error (p_d - p; log3(R_d R^T)), manipulability sqrt(det(D J J^T D)), D = diag(1, 1,
+// 1, L, L, L)) with nsforce's settings (SpatialPeerContext::pose_settings) at the pose states, on
+// Pinocchio's terms: all_terms, dJ/dq_k from computeJointKinematicHessians +
+// getFrameKinematicHessian (LWA; checked against nsforce's jacobian_derivatives) and d/dt dJ/dq_k
+// from data.J, data.dJ with pinocchio::Motion::cross (no Pinocchio function gives it; checked
+// against a central difference of Pinocchio's Hessian). Its torque, phid and phidd are checked
+// against nsforce's step at every pose state (gated, 1e-10 relative).
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -67,31 +70,7 @@ namespace nsforce_bench {
 namespace {
 
 constexpr pinocchio::ReferenceFrame kWorldAligned = pinocchio::LOCAL_WORLD_ALIGNED;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
 using PoseQuantities = ModelQuantities<kPandaJoints, 6>;
-
-/// The pose task's reference and the measured wrench at one state (rows (v; omega)).
-struct PoseLawInput {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Vec6 velocity = Vec6::Zero();
-  Vec6 acceleration = Vec6::Zero();
-  Vec6 force = Vec6::Zero();           ///< F_d (force; moment)
-  Vec6 measured_force = Vec6::Zero();  ///< F_E
-};
-
-/// The law's settings for the pose task (plausible values; nothing is compared with them).
-struct PoseLawSettings {
-  Mat6 kp = Vec6(400, 400, 400, 100, 100, 100).asDiagonal();
-  Mat6 kv = Vec6(40, 40, 40, 20, 20, 20).asDiagonal();
-  Mat6 kf = Vec6(0, 0, 0.5, 0, 0, 0).asDiagonal();
-  double kn = 20.0;
-  double torque_weight = 0.01;
-  double manipulability_weight = 1.0;
-  double step = 1.0;
-  Vec6 secondary_force = (Vec6() << 0, 0, -10, 0, 0, 0).finished();
-};
 
 /// The Pinocchio terms at one state, in nsforce's layout (H full, J rows (v; omega)).
 struct PandaTerms {
@@ -237,14 +216,14 @@ class PinocchioPanda {
     hessian_rates(dq);
     return m;
   }
-  /// The full law for the pose task on pose_law_terms().
+  /// The full law for the pose task on pose_law_terms(), rows scaled by D in the manipulability.
   bool pose_law(const SpatialState& s, const PoseLawInput& in, const PoseLawSettings& law,
                 FullLawResult<kPandaJoints>& out) {
     const PoseQuantities& m = pose_law_terms(s.q, s.dq);
     Vec6 error;
     error.head<3>() = in.position - m.tcp_position;
     error.tail<3>() = pinocchio::log3(Eigen::Matrix3d(in.rotation * m.tcp_rotation.transpose()));
-    return task_law<kPandaJoints, 6>(m, error, s.dq, in, law, out);
+    return task_law<kPandaJoints, 6>(m, error, s.dq, in, law, out, law.task_scale());
   }
   const PoseQuantities& quantities() const noexcept { return quantities_; }
 
@@ -341,31 +320,6 @@ std::array<Mat67, kPandaJoints> slices_of(const pinocchio::Tensor<double, 3>& he
   return slices;
 }
 
-/// A pose reference near the TCP at each state (deterministic), with a wrench to track.
-std::vector<PoseLawInput> pose_inputs(const SpatialPeerContext& context) {
-  std::vector<PoseLawInput> inputs;
-  for (std::size_t index = 0; index < context.states.size(); ++index) {
-    const SpatialExpected& e = context.expected[index];
-    const double t = static_cast<double>(index);
-    PoseLawInput in;
-    in.position = e.tcp_position +
-                  0.01 * Eigen::Vector3d(std::sin(1.3 * t), std::cos(0.7 * t), std::sin(2.1 * t));
-    const Eigen::Vector3d turn =
-        0.02 * Eigen::Vector3d(std::cos(1.1 * t), std::sin(0.5 * t), std::cos(1.7 * t));
-    in.rotation = e.tcp_rotation * pinocchio::exp3(turn);
-    for (int r = 0; r < 6; ++r) {
-      const double u = static_cast<double>(r) + t;
-      in.velocity(r) = 0.1 * std::sin(0.9 * u);
-      in.acceleration(r) = 0.5 * std::cos(1.9 * u);
-      in.measured_force(r) = 0.5 * std::sin(2.3 * u);
-    }
-    in.force << 0.0, 0.0, -10.0, 0.0, 0.0, 0.0;
-    in.measured_force += in.force;
-    inputs.push_back(in);
-  }
-  return inputs;
-}
-
 /// Which terms a sequence gives.
 struct Gives {
   bool mass = false;
@@ -414,7 +368,6 @@ void record_terms(Agreement& agreement, const std::string& sequence, const std::
 
 void check_agreement(const SpatialPeerContext& context, Agreement& agreement) {
   PinocchioPanda arm(context.arm);
-  const std::vector<PoseLawInput> inputs = pose_inputs(context);
   const std::string& label = context.label;
   const Gives everything{true, true, true, true, true, true, true};
   for (std::size_t index = 0; index < context.states.size(); ++index) {
@@ -468,11 +421,24 @@ void check_agreement(const SpatialPeerContext& context, Agreement& agreement) {
                        relative_difference(stacked(m.jacobian_derivative_rates), difference), false,
                        "self-check of hessian_rates(); truncation ~1e-9");
     }
+  }
+  // The pose law against nsforce's step at the pose states (same settings, same references).
+  for (std::size_t index = 0; index < context.pose_states.size(); ++index) {
+    const PoseLawExpected& e = context.pose_expected[index];
+    const int i = static_cast<int>(index);
     FullLawResult<kPandaJoints> law;
-    const bool ok = arm.pose_law(s, inputs[index], PoseLawSettings{}, law);
-    agreement.record("pose law torque finite (task_law<7, 6>)", "pinocchio", label, i,
-                     ok && law.torque.allFinite() ? 0.0 : 1.0, true,
-                     "not compared with nsforce: no spatial controller yet");
+    const bool ok = arm.pose_law(context.pose_states[index], context.pose_inputs[index],
+                                 context.pose_settings, law);
+    const char* note = "task_law<7, 6> vs RobotTaskController<SpatialRobot, 7, 6>::step";
+    agreement.record("pose law torque (vs RobotTaskController)", "pinocchio", label, i,
+                     ok ? relative_difference(law.torque, e.torque) : 1.0, true, note);
+    agreement.record("pose law phid (vs RobotTaskController)", "pinocchio", label, i,
+                     ok ? relative_difference(law.null_space_velocity, e.null_space_velocity) : 1.0,
+                     true, note);
+    agreement.record(
+        "pose law phidd (vs RobotTaskController)", "pinocchio", label, i,
+        ok ? relative_difference(law.null_space_acceleration, e.null_space_acceleration) : 1.0,
+        true, note);
   }
 }
 
@@ -486,13 +452,16 @@ JsonObject register_pinocchio_panda(const SpatialPeerContext& context, Runner& r
     explicit Bench(const SpatialArmParameters& parameters) : arm(parameters) {}
     PinocchioPanda arm;
     std::vector<SpatialState> states;
+    std::vector<SpatialState> pose_states;
     std::vector<PoseLawInput> inputs;
     PoseLawSettings law{};
     FullLawResult<kPandaJoints> result;
   };
   auto b = std::make_shared<Bench>(context.arm);
   b->states = context.states;
-  b->inputs = pose_inputs(context);
+  b->pose_states = context.pose_states;
+  b->inputs = context.pose_inputs;
+  b->law = context.pose_settings;
   const std::size_t mask = context.state_mask;
   const char* side = "pinocchio";
   const char* group = "panda";
@@ -563,19 +532,20 @@ JsonObject register_pinocchio_panda(const SpatialPeerContext& context, Runner& r
              [b, mask](std::size_t i) { do_not_optimize(b->arm.tcp_pose(b->states[i & mask].q)); });
 
   runner.add(group, "pose_law", side,
-             "the full law for the 6-D pose task (reference_law.hpp task_law<7, 6>) on "
-             "Pinocchio's all_terms, dJ/dq (computeJointKinematicHessians + "
-             "getFrameKinematicHessian, LWA) and d/dt dJ/dq (Motion::cross); no nsforce "
-             "counterpart yet",
+             "the full law for the 6-D pose task (reference_law.hpp task_law<7, 6>, nsforce's "
+             "settings and unit scaling) on Pinocchio's all_terms, dJ/dq "
+             "(computeJointKinematicHessians + getFrameKinematicHessian, LWA) and d/dt dJ/dq "
+             "(Motion::cross), at the pose states",
              [b, mask](std::size_t i) {
                const std::size_t k = i & mask;
-               do_not_optimize(b->arm.pose_law(b->states[k], b->inputs[k], b->law, b->result));
+               do_not_optimize(b->arm.pose_law(b->pose_states[k], b->inputs[k], b->law, b->result));
                do_not_optimize(b->result);
              });
   runner.add(group, "pose_law_model_terms", side,
-             "only the Pinocchio part of pose_law (all_terms, dJ/dq, d/dt dJ/dq)",
+             "only the Pinocchio part of pose_law (all_terms, dJ/dq, d/dt dJ/dq), at the pose "
+             "states",
              [b, mask](std::size_t i) {
-               const SpatialState& s = b->states[i & mask];
+               const SpatialState& s = b->pose_states[i & mask];
                do_not_optimize(b->arm.pose_law_terms(s.q, s.dq));
              });
 
@@ -602,8 +572,10 @@ JsonObject register_pinocchio_panda(const SpatialPeerContext& context, Runner& r
                   "log3(R_d R^T))) on all_terms + computeJointKinematicHessians + "
                   "getFrameKinematicHessian (LWA) + d/dt dJ/dq from data.J, data.dJ "
                   "(Motion::cross); kp diag(400, 400, 400, 100, 100, 100), kv diag(40, 40, 40, 20, "
-                  "20, 20), kf 0.5 on z, kn 20, w_tau 0.01, w_man 1, k_o 1, F = (0, 0, -10, 0, 0, "
-                  "0); timed alone (no nsforce counterpart yet)");
+                  "20, 20), kf 0.5 on z, kn 20, w_tau 0.01, w_man 1000, k_o 1, F = (0, 0, -10, 0, "
+                  "0, 0), w = sqrt(det(D J J^T D)), D = diag(1, 1, 1, L, L, L), L = 0.1 m: the "
+                  "settings of nsforce's panda/pose_law, checked against its step at every pose "
+                  "state");
   return meta;
 }
 
