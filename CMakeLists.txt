@@ -108,8 +108,11 @@ if(NSFORCE_BUILD_PYTHON)
   # takes 14 % less time than -O1 for the same per-call speed. The three instance sources and the
   # glue build in parallel (no job pool: with the general controller's instances the instance
   # sources, one after the other, took longer than the glue).
-  set(NSFORCE_INSTANCE_SOURCES ${NSFORCE_BINDING_SOURCES})
-  list(FILTER NSFORCE_INSTANCE_SOURCES INCLUDE REGEX "/instances_[a-z]+\\.cpp$")
+  # Longest first: ninja starts them in this order, beside the glue.
+  set(NSFORCE_INSTANCE_SOURCES
+      ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_task.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_model.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_control.cpp)
   set(NSFORCE_GLUE_SOURCES ${NSFORCE_BINDING_SOURCES})
   list(FILTER NSFORCE_GLUE_SOURCES EXCLUDE REGEX "/instances_[a-z]+\\.cpp$")
   add_library(nsforce_bindings_glue OBJECT ${NSFORCE_GLUE_SOURCES})

@@ -60,6 +60,21 @@
 // NSFORCE_TASK_INSTANCES(extern) declares, NSFORCE_TASK_INSTANCES() defines: the tasks of 3 and 6
 // dimensions (the planar arm's position task, M = 2, is the list above).
 #define NSFORCE_TASK_INSTANCES(KEYWORD)                                                            \
+  KEYWORD template struct nsforce::ControllerGainsOf<3>;                                           \
+  KEYWORD template struct nsforce::ControllerGainsOf<6>;                                           \
+  KEYWORD template const char* nsforce::detail::gains_problem<3>(                                  \
+      const ControllerGainsOf<3>&) noexcept;                                                       \
+  KEYWORD template const char* nsforce::detail::gains_problem<6>(                                  \
+      const ControllerGainsOf<6>&) noexcept;                                                       \
+  KEYWORD template void nsforce::fill_task_model(const RobotData<kRuntimeJoints>&,                 \
+                                                 TaskModel<kRuntimeJoints, 3>&, bool,              \
+                                                 double) noexcept;                                 \
+  KEYWORD template void nsforce::fill_task_model(const SpatialRobotData<kRuntimeJoints>&,          \
+                                                 TaskModel<kRuntimeJoints, 3>&, bool,              \
+                                                 double) noexcept;                                 \
+  KEYWORD template void nsforce::fill_task_model(const SpatialRobotData<kRuntimeJoints>&,          \
+                                                 TaskModel<kRuntimeJoints, 6>&, bool,              \
+                                                 double) noexcept;                                 \
   KEYWORD template class nsforce::Decomposition<nsforce::kRuntimeJoints, 3>;                       \
   KEYWORD template class nsforce::Decomposition<nsforce::kRuntimeJoints, 6>;                       \
   KEYWORD template struct nsforce::TaskModel<nsforce::kRuntimeJoints, 3>;                          \

@@ -2,15 +2,20 @@
 // runtime joint count) fed by model terms of no particular model: random positive definite H,
 // random full-rank J, and their derivatives along a random quadratic path in time. References:
 // the paper's identities, dynamic-size Eigen inverses, central differences in time, the 2 x 2
-// closed forms against the general path, and no heap allocation in compute().
+// closed forms against the general path, and no heap allocation in compute(). symmetric_eigen()
+// (the eigenvalues behind the conditioning and the damped inverse) against Eigen's
+// SelfAdjointEigenSolver and its own identities.
 // Force-includes realtime_eigen_assert.hpp (tests/cpp/CMakeLists.txt): Eigen's assertions and its
 // allocation guard are live in Release too.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "check.hpp"
 #include "nsforce/decomposition.hpp"
+#include "nsforce/symmetric_eigen.hpp"
 
 #ifndef NSFORCE_CHECK_REALTIME_EIGEN_ASSERT
 #error "test_task_decomposition needs realtime_eigen_assert.hpp force-included"
@@ -298,4 +303,75 @@ TEST(task_decomposition, compute_does_not_allocate) {
   statuses[3] = fixed.compute(h7, h7_dot, j7, j7_dot);
   Eigen::internal::set_is_malloc_allowed(true);
   for (const Status status : statuses) CHECK(status == Status::ok);
+}
+
+namespace {
+
+/// symmetric_eigen<M> on `a` against Eigen's dynamic-size SelfAdjointEigenSolver and its own
+/// identities: ascending values to round-off of the norm, A V = V diag(values), V^T V = I.
+template <int M>
+void check_symmetric_eigen(const MatrixX& a) {
+  const nsforce::MatrixMM<M> matrix = a;
+  nsforce::VectorM<M> values;
+  nsforce::VectorM<M> values_only;
+  nsforce::MatrixMM<M> vectors;
+  Eigen::internal::set_is_malloc_allowed(false);
+  const bool found = nsforce::symmetric_eigen<M>(matrix, values, &vectors);
+  const bool found_values = nsforce::symmetric_eigen<M>(matrix, values_only);
+  Eigen::internal::set_is_malloc_allowed(true);
+  REQUIRE(found);
+  REQUIRE(found_values);
+  CHECK(values == values_only);  // the same rotations with or without the vectors
+  const Eigen::SelfAdjointEigenSolver<MatrixX> reference(a);
+  const double norm = std::max(1e-300, a.norm());
+  EXPECT_EIGEN_NEAR(VectorX(values) / norm, reference.eigenvalues() / norm, 1e-13);
+  for (int i = 0; i + 1 < M; ++i) CHECK(values(i) <= values(i + 1));
+  EXPECT_EIGEN_NEAR(MatrixX(matrix * vectors) / norm,
+                    MatrixX(vectors * values.asDiagonal()) / norm, 1e-13);
+  EXPECT_EIGEN_NEAR(MatrixX(vectors.transpose() * vectors), MatrixX::Identity(M, M), 1e-13);
+}
+
+template <int M>
+void check_symmetric_eigen_cases(std::mt19937& generator) {
+  for (int k = 0; k < 200; ++k) {
+    SCOPED_CONTEXT("M = ", M, ", random symmetric ", k);
+    check_symmetric_eigen<M>(random_symmetric(generator, M));
+  }
+  for (int k = 0; k < 50; ++k) {
+    SCOPED_CONTEXT("M = ", M, ", structured ", k);
+    const MatrixX q = random_orthonormal(generator, M);
+    VectorX spectrum = VectorX::LinSpaced(M, 1.0, 2.0);
+    spectrum(0) = (k % 2 == 0) ? 0.0 : 1e-9;       // singular / near-singular
+    if (M > 2) spectrum(2) = spectrum(1);            // a repeated eigenvalue
+    const double scale = std::pow(10.0, k % 7 - 3);  // 1e-3 .. 1e3
+    check_symmetric_eigen<M>(scale * q * spectrum.asDiagonal() * q.transpose());
+  }
+  check_symmetric_eigen<M>(MatrixX::Zero(M, M));
+  check_symmetric_eigen<M>(VectorX::LinSpaced(M, 3.0, -2.0).asDiagonal().toDenseMatrix());
+}
+
+}  // namespace
+
+TEST(symmetric_eigen, agrees_with_eigens_solver_on_random_and_structured_matrices) {
+  std::mt19937 generator(97);
+  check_symmetric_eigen_cases<2>(generator);
+  check_symmetric_eigen_cases<3>(generator);
+  check_symmetric_eigen_cases<6>(generator);
+}
+
+TEST(symmetric_eigen, refuses_non_finite_entries_and_reads_the_lower_triangle) {
+  std::mt19937 generator(98);
+  nsforce::MatrixMM<6> a = random_symmetric(generator, 6);
+  nsforce::VectorM<6> values;
+  nsforce::VectorM<6> mirrored_values;
+  REQUIRE(nsforce::symmetric_eigen<6>(a, values));
+  nsforce::MatrixMM<6> upper_garbage = a;
+  upper_garbage(0, 5) = 123.0;  // only the lower triangle is read
+  REQUIRE(nsforce::symmetric_eigen<6>(upper_garbage, mirrored_values));
+  CHECK(values == mirrored_values);
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    nsforce::MatrixMM<6> broken = a;
+    broken(4, 1) = bad;
+    CHECK(!nsforce::symmetric_eigen<6>(broken, values));
+  }
 }

@@ -40,18 +40,7 @@ class Controller {
   using Matrix = MatrixNN<N>;
 
   Controller(const PlanarRobot<N>& robot, const ControllerGains& gains,
-             const SecondaryTask& secondary, const ControllerOptions<N>& options = {})
-      : robot_(robot),
-        gains_(gains),
-        secondary_(secondary),
-        options_(options),
-        data_(robot.joint_count()),
-        command_(robot.joint_count()),
-        output_(robot.joint_count()) {
-    gains.validate("gains");
-    secondary.validate("secondary");
-    options.validate("", robot.joint_count());
-  }
+             const SecondaryTask& secondary, const ControllerOptions<N>& options = {});
 
   /// The number of joints (the robot's).
   int joint_count() const noexcept { return robot_.joint_count(); }
@@ -89,23 +78,7 @@ class Controller {
   /// Status::near_singular; below `regularization_onset` its inverse is regularised. The torque
   /// and torque-rate limits are applied last (Status::saturated when active).
   const ControlCommand<N>& step(const Vector& q, const Vector& dq, const TaskReference& reference,
-                                const Vector2& measured_force) noexcept {
-    ControlCommand<N>& out = command_;
-    out.status = Status::ok;
-    if (!input_valid(q, dq, reference, measured_force)) {
-      // Nothing was computed at this state: no diagnostics left over from the last valid step.
-      out = ControlCommand<N>(joint_count());
-      out.status = Status::invalid_input;
-      return finish_with_safe_torque(out);
-    }
-    output_.accept_velocity(dq);
-    const Status law_status = control_law(q, dq, reference, measured_force, out);
-    out.status |= law_status;
-    if (has(law_status, Status::factorization_failed)) return finish_with_safe_torque(out);
-    output_.accept_torque(out.torque);
-    out.status |= output_.limit(options_, out.torque);
-    return out;
-  }
+                                const Vector2& measured_force) noexcept;
 
   /// phid(q) = k_o Nbar H^-1 psi(q) (eq. 27 without its Jbar xdot term), dynamically consistent.
   /// Returns zeros where the decomposition does not exist.
@@ -171,5 +144,45 @@ class Controller {
   ControlCommand<N> command_;
   OutputStage<N> output_;
 };
+
+// The construction and the step are defined out of the class: not inline, so that a translation
+// unit that sees an explicit instantiation declaration (extern template) of the class does not
+// instantiate them again (docs/developing.md#build-time).
+
+template <int N>
+Controller<N>::Controller(const PlanarRobot<N>& robot, const ControllerGains& gains,
+                          const SecondaryTask& secondary, const ControllerOptions<N>& options)
+    : robot_(robot),
+      gains_(gains),
+      secondary_(secondary),
+      options_(options),
+      data_(robot.joint_count()),
+      command_(robot.joint_count()),
+      output_(robot.joint_count()) {
+  gains.validate("gains");
+  secondary.validate("secondary");
+  options.validate("", robot.joint_count());
+}
+
+template <int N>
+const ControlCommand<N>& Controller<N>::step(const Vector& q, const Vector& dq,
+                                             const TaskReference& reference,
+                                             const Vector2& measured_force) noexcept {
+  ControlCommand<N>& out = command_;
+  out.status = Status::ok;
+  if (!input_valid(q, dq, reference, measured_force)) {
+    // Nothing was computed at this state: no diagnostics left over from the last valid step.
+    out = ControlCommand<N>(joint_count());
+    out.status = Status::invalid_input;
+    return finish_with_safe_torque(out);
+  }
+  output_.accept_velocity(dq);
+  const Status law_status = control_law(q, dq, reference, measured_force, out);
+  out.status |= law_status;
+  if (has(law_status, Status::factorization_failed)) return finish_with_safe_torque(out);
+  output_.accept_torque(out.torque);
+  out.status |= output_.limit(options_, out.torque);
+  return out;
+}
 
 }  // namespace nsforce

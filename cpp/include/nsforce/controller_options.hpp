@@ -3,13 +3,13 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "nsforce/symmetric_eigen.hpp"
 #include "nsforce/types.hpp"
 #include "nsforce/validation.hpp"
 
@@ -61,7 +61,7 @@ struct ControllerGainsOf {
   /// Throws std::invalid_argument naming the gain and showing its value and why it is refused:
   /// `gains.kp must be symmetric positive semi-definite, got [[1, 0], [0, -1]] (eigenvalues -1,
   /// 1)`.
-  inline void validate(const std::string& name = "gains") const;
+  void validate(const std::string& name = "gains") const;
 };
 
 /// The planar position task's gains (2 x 2).
@@ -79,12 +79,14 @@ bool symmetric_gain(const MatrixMM<M>& m) noexcept {
   }
   return true;
 }
-/// The ascending eigenvalues of m / max|m_ij| (a symmetric m; a fixed-size solver: no allocation).
+/// The ascending eigenvalues of m / max|m_ij| (a symmetric, finite m; no allocation). NaN where
+/// they cannot be found, so that every comparison with them refuses the gain.
 template <int M>
 VectorM<M> unit_eigenvalues(const MatrixMM<M>& m, double scale) noexcept {
   const MatrixMM<M> unit = m / scale;
-  Eigen::SelfAdjointEigenSolver<MatrixMM<M>> eigen(unit, Eigen::EigenvaluesOnly);
-  return eigen.eigenvalues();
+  VectorM<M> values;
+  if (!symmetric_eigen<M>(unit, values)) values.setConstant(std::numeric_limits<double>::quiet_NaN());
+  return values;
 }
 // Both tests work on m / max|m_ij|, so they are scale-free: neither the determinant's round-off
 // (about 1e-16 max^2 for a rank-one gain k v v^T along a tilted direction) nor its underflow or
@@ -184,8 +186,7 @@ std::string gains_message(const ControllerGainsOf<M>& gains, const GainsProblem<
     const double radius = std::hypot(0.5 * (m(0, 0) - m(1, 1)), m(1, 0));
     values << mean - radius, mean + radius;
   } else {
-    Eigen::SelfAdjointEigenSolver<MatrixMM<M>> eigen(m, Eigen::EigenvaluesOnly);
-    values = eigen.eigenvalues();
+    if (!symmetric_eigen<M>(m, values)) return text;
   }
   text += " (eigenvalues ";
   for (int i = 0; i < M; ++i) text += (i > 0 ? ", " : "") + format_number(values(i));
@@ -195,7 +196,7 @@ std::string gains_message(const ControllerGainsOf<M>& gains, const GainsProblem<
 }  // namespace detail
 
 template <int M>
-inline void ControllerGainsOf<M>::validate(const std::string& name) const {
+void ControllerGainsOf<M>::validate(const std::string& name) const {
   if (const detail::GainsProblem<M> problem = detail::find_gains_problem<M>(*this);
       problem.message) {
     throw std::invalid_argument(detail::gains_message<M>(*this, problem, name));

@@ -4,12 +4,12 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
 #include "nsforce/cholesky.hpp"
 #include "nsforce/planar_robot.hpp"
+#include "nsforce/symmetric_eigen.hpp"
 #include "nsforce/types.hpp"
 
 namespace nsforce {
@@ -82,7 +82,7 @@ inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2
 /// the largest eigenvalue of `D A D`. At or above `onset` (or with onset = 0) the result is the
 /// exact inverse (a Cholesky solve of A); below, `D V diag(l / (l^2 + mu^2)) V^T D` with `D A D = V
 /// diag(l) V^T` and the same variable damping mu. False when A is not positive definite (exact
-/// inverse) or a result is not finite. Fixed-size Eigen solvers only: no allocation.
+/// inverse) or a result is not finite. Fixed-size, no allocation (symmetric_eigen()).
 template <int M>
 bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, double onset,
                          MatrixMM<M>& inverse, bool& damped, double& conditioning) noexcept {
@@ -91,11 +91,10 @@ bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, dou
   MatrixMM<M> scaled = scale.asDiagonal() * matrix * scale.asDiagonal();
   scaled = (0.5 * (scaled + scaled.transpose())).eval();
   if (!scaled.allFinite()) return false;
-  Eigen::SelfAdjointEigenSolver<MatrixMM<M>> eigen;
+  // The eigenvalues first; the eigenvectors only where the damped inverse needs them.
+  VectorM<M> values;  // ascending
+  if (!symmetric_eigen<M>(scaled, values)) return false;
   const bool regularizing = onset > 0.0;
-  eigen.compute(scaled, regularizing ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
-  if (eigen.info() != Eigen::Success) return false;
-  const VectorM<M>& values = eigen.eigenvalues();  // ascending
   const double largest = values(M - 1);
   if (!(largest > 0.0) || !std::isfinite(largest)) return false;
   const double smallest = std::max(0.0, values(0));
@@ -107,6 +106,9 @@ bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, dou
     return inverse.allFinite();
   }
   damped = true;
+  // The same rotations again, now accumulated: the same values, and their eigenvectors.
+  MatrixMM<M> vectors;
+  if (!symmetric_eigen<M>(scaled, values, &vectors)) return false;
   const double relative = conditioning / onset;
   const double damping_scale = onset * largest;
   const double damping_sq = (1.0 - relative * relative) * damping_scale * damping_scale;
@@ -115,8 +117,7 @@ bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, dou
     const double value = std::max(0.0, values(i));
     gains(i) = value / (value * value + damping_sq);
   }
-  const MatrixMM<M> scaled_inverse =
-      eigen.eigenvectors() * gains.asDiagonal() * eigen.eigenvectors().transpose();
+  const MatrixMM<M> scaled_inverse = vectors * gains.asDiagonal() * vectors.transpose();
   inverse = scale.asDiagonal() * scaled_inverse * scale.asDiagonal();
   return inverse.allFinite();
 }
@@ -208,79 +209,10 @@ class Decomposition {
   const TaskVector& task_scale() const noexcept { return task_scale_; }
 
  private:
-  /// compute() with mass_dot_ already set.
+  /// compute() with mass_dot_ already set (defined out of the class: not inline, so that an extern
+  /// template declaration of the class keeps it out of the units that only call it).
   Status compute_with_mass_dot(const Matrix& mass, const Jacobian& jac, const Jacobian& jac_dot,
-                               InverseType inverse, double regularization_onset) noexcept {
-    inverse_ = inverse;
-    regularized_ = false;
-    if (mass.rows() != jac.cols() || jac_dot.cols() != jac.cols() ||
-        mass_dot_.rows() != jac.cols()) {
-      valid_ = false;
-      return Status::invalid_input;
-    }
-
-    if (!mass_factor_.compute(mass)) return fail();
-    mass_factor_.inverse(mass_inverse_);
-    mass_inverse_jacobian_t_.noalias() = mass_inverse_ * jac.transpose();  // H^-1 J^T
-    task_inertia_inverse_.noalias() = jac * mass_inverse_jacobian_t_;      // J H^-1 J^T
-    bool clamped = false;
-    if (!task_inverse(task_inertia_inverse_, regularization_onset, task_inertia_, clamped,
-                      task_conditioning_)) {
-      return fail();
-    }
-    regularized_ = clamped;
-
-    // B = W^-1 J^T, A = J B, Jsharp = B A^-1 and their time derivatives.
-    TaskMatrix weighted_inverse;  // A^-1
-    if (inverse == InverseType::dynamically_consistent) {
-      weighted_right_ = mass_inverse_jacobian_t_;
-      weighted_inverse = task_inertia_;
-      // Bdot = -H^-1 Hdot H^-1 J^T + H^-1 Jdot^T = H^-1 (Jdot^T - Hdot B)
-      work_n2_ = jac_dot.transpose();
-      work_n2_.noalias() -= mass_dot_ * weighted_right_;
-      weighted_right_dot_.noalias() = mass_inverse_ * work_n2_;
-    } else {
-      weighted_right_ = jac.transpose();
-      TaskMatrix gram;
-      gram.noalias() = jac * jac.transpose();
-      double gram_conditioning = 0.0;
-      if (!task_inverse(gram, regularization_onset, weighted_inverse, clamped, gram_conditioning)) {
-        return fail();
-      }
-      regularized_ = regularized_ || clamped;
-      weighted_right_dot_ = jac_dot.transpose();
-    }
-    jbar_.noalias() = weighted_right_ * weighted_inverse;
-    TaskMatrix weighted_gram_dot;  // Adot = Jdot B + J Bdot
-    weighted_gram_dot.noalias() = jac_dot * weighted_right_;
-    weighted_gram_dot.noalias() += jac * weighted_right_dot_;
-    work_n2_ = weighted_right_dot_;
-    work_n2_.noalias() -= jbar_ * weighted_gram_dot;
-    jbar_dot_.noalias() = work_n2_ * weighted_inverse;
-
-    nbar_.setIdentity(jac.cols(), jac.cols());
-    nbar_.noalias() -= jbar_ * jac;
-    nbar_dot_.noalias() = -jbar_dot_ * jac;
-    nbar_dot_.noalias() -= jbar_ * jac_dot;
-
-    if (inverse == InverseType::dynamically_consistent) {
-      // H_n = H - J^T M J ;  H_n^+ = H^-1 - Jbar (H^-1 J^T)^T = Nbar H^-1
-      work_n2_.noalias() = jac.transpose() * task_inertia_;
-      null_space_inertia_ = mass;
-      null_space_inertia_.noalias() -= work_n2_ * jac;
-      null_space_inertia_inverse_ = mass_inverse_;
-      null_space_inertia_inverse_.noalias() -= jbar_ * mass_inverse_jacobian_t_.transpose();
-    } else {
-      Matrix product(jac.cols(), jac.cols());
-      product.noalias() = mass * nbar_;
-      null_space_inertia_.noalias() = nbar_.transpose() * product;
-      product.noalias() = mass_inverse_ * nbar_.transpose();
-      null_space_inertia_inverse_.noalias() = nbar_ * product;
-    }
-    if (!all_finite()) return fail();
-    valid_ = true;
-    return Status::ok;
-  }
+                               InverseType inverse, double regularization_onset) noexcept;
 
   /// The (regularised) inverse of a task matrix and its conditioning: the closed forms for the
   /// planar position task in one unit, the general path otherwise.
@@ -376,5 +308,80 @@ class Decomposition {
   bool valid_ = false;
   bool regularized_ = false;
 };
+
+template <int N, int M>
+Status Decomposition<N, M>::compute_with_mass_dot(const Matrix& mass, const Jacobian& jac,
+                                                 const Jacobian& jac_dot, InverseType inverse,
+                                                 double regularization_onset) noexcept {
+  inverse_ = inverse;
+  regularized_ = false;
+  if (mass.rows() != jac.cols() || jac_dot.cols() != jac.cols() ||
+      mass_dot_.rows() != jac.cols()) {
+    valid_ = false;
+    return Status::invalid_input;
+  }
+
+  if (!mass_factor_.compute(mass)) return fail();
+  mass_factor_.inverse(mass_inverse_);
+  mass_inverse_jacobian_t_.noalias() = mass_inverse_ * jac.transpose();  // H^-1 J^T
+  task_inertia_inverse_.noalias() = jac * mass_inverse_jacobian_t_;      // J H^-1 J^T
+  bool clamped = false;
+  if (!task_inverse(task_inertia_inverse_, regularization_onset, task_inertia_, clamped,
+                    task_conditioning_)) {
+    return fail();
+  }
+  regularized_ = clamped;
+
+  // B = W^-1 J^T, A = J B, Jsharp = B A^-1 and their time derivatives.
+  TaskMatrix weighted_inverse;  // A^-1
+  if (inverse == InverseType::dynamically_consistent) {
+    weighted_right_ = mass_inverse_jacobian_t_;
+    weighted_inverse = task_inertia_;
+    // Bdot = -H^-1 Hdot H^-1 J^T + H^-1 Jdot^T = H^-1 (Jdot^T - Hdot B)
+    work_n2_ = jac_dot.transpose();
+    work_n2_.noalias() -= mass_dot_ * weighted_right_;
+    weighted_right_dot_.noalias() = mass_inverse_ * work_n2_;
+  } else {
+    weighted_right_ = jac.transpose();
+    TaskMatrix gram;
+    gram.noalias() = jac * jac.transpose();
+    double gram_conditioning = 0.0;
+    if (!task_inverse(gram, regularization_onset, weighted_inverse, clamped, gram_conditioning)) {
+      return fail();
+    }
+    regularized_ = regularized_ || clamped;
+    weighted_right_dot_ = jac_dot.transpose();
+  }
+  jbar_.noalias() = weighted_right_ * weighted_inverse;
+  TaskMatrix weighted_gram_dot;  // Adot = Jdot B + J Bdot
+  weighted_gram_dot.noalias() = jac_dot * weighted_right_;
+  weighted_gram_dot.noalias() += jac * weighted_right_dot_;
+  work_n2_ = weighted_right_dot_;
+  work_n2_.noalias() -= jbar_ * weighted_gram_dot;
+  jbar_dot_.noalias() = work_n2_ * weighted_inverse;
+
+  nbar_.setIdentity(jac.cols(), jac.cols());
+  nbar_.noalias() -= jbar_ * jac;
+  nbar_dot_.noalias() = -jbar_dot_ * jac;
+  nbar_dot_.noalias() -= jbar_ * jac_dot;
+
+  if (inverse == InverseType::dynamically_consistent) {
+    // H_n = H - J^T M J ;  H_n^+ = H^-1 - Jbar (H^-1 J^T)^T = Nbar H^-1
+    work_n2_.noalias() = jac.transpose() * task_inertia_;
+    null_space_inertia_ = mass;
+    null_space_inertia_.noalias() -= work_n2_ * jac;
+    null_space_inertia_inverse_ = mass_inverse_;
+    null_space_inertia_inverse_.noalias() -= jbar_ * mass_inverse_jacobian_t_.transpose();
+  } else {
+    Matrix product(jac.cols(), jac.cols());
+    product.noalias() = mass * nbar_;
+    null_space_inertia_.noalias() = nbar_.transpose() * product;
+    product.noalias() = mass_inverse_ * nbar_.transpose();
+    null_space_inertia_inverse_.noalias() = nbar_ * product;
+  }
+  if (!all_finite()) return fail();
+  valid_ = true;
+  return Status::ok;
+}
 
 }  // namespace nsforce

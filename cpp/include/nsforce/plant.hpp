@@ -27,15 +27,7 @@ class Plant {
  public:
   using Vector = VectorN<N>;
 
-  Plant(const PlanarRobot<N>& robot, const Environment& environment, double dt)
-      : robot_(robot),
-        environment_(environment),
-        dt_(dt),
-        data_(robot.joint_count()),
-        first_stage_(robot.joint_count()),
-        forces_(environment.template make_forces<N>(robot.joint_count())) {
-    detail::require(std::isfinite(dt) && dt > 0.0, "dt", -1, "positive and finite", dt);
-  }
+  Plant(const PlanarRobot<N>& robot, const Environment& environment, double dt);
 
   const PlanarRobot<N>& robot() const noexcept { return robot_; }
   const Environment& environment() const noexcept { return environment_; }
@@ -52,30 +44,7 @@ class Plant {
   /// (state left as the non-finite result, for the caller to detect divergence) when a stage fails.
   /// The later stages take their trigonometry from the first
   /// (PlanarRobot::compute_forward_terms_near).
-  Status step(Vector& q, Vector& dq, const Vector& tau) noexcept {
-    const int n = robot_.joint_count();
-    if (q.size() != n || dq.size() != n || tau.size() != n) return Status::invalid_input;
-    const double h = dt_;
-    Vector k1q = dq;
-    Vector k1v(n);
-    robot_.compute_forward_terms(q, dq, first_stage_);
-    bool ok = acceleration_from(first_stage_, tau, k1v);
-    Vector k2q = dq + 0.5 * h * k1v;
-    Vector k2v(n);
-    robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k1q, k2q, data_);
-    ok = acceleration_from(data_, tau, k2v) && ok;
-    Vector k3q = dq + 0.5 * h * k2v;
-    Vector k3v(n);
-    robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k2q, k3q, data_);
-    ok = acceleration_from(data_, tau, k3v) && ok;
-    Vector k4q = dq + h * k3v;
-    Vector k4v(n);
-    robot_.compute_forward_terms_near(first_stage_, q + h * k3q, k4q, data_);
-    ok = acceleration_from(data_, tau, k4v) && ok;
-    q += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
-    dq += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-    return ok && q.allFinite() && dq.allFinite() ? Status::ok : Status::factorization_failed;
-  }
+  Status step(Vector& q, Vector& dq, const Vector& tau) noexcept;
 
   /// The contact forces at (q, dq) (what a sensor would read at that state).
   const ContactForces<N>& contacts(const Vector& q, const Vector& dq) noexcept {
@@ -106,5 +75,46 @@ class Plant {
   ContactForces<N> forces_;
   Cholesky<N> factor_{};
 };
+
+// The construction and the RK4 step are defined out of the class: not inline, so that a translation
+// unit that sees an explicit instantiation declaration (extern template) of the class does not
+// instantiate them again (docs/developing.md#build-time).
+
+template <int N>
+Plant<N>::Plant(const PlanarRobot<N>& robot, const Environment& environment, double dt)
+    : robot_(robot),
+      environment_(environment),
+      dt_(dt),
+      data_(robot.joint_count()),
+      first_stage_(robot.joint_count()),
+      forces_(environment.template make_forces<N>(robot.joint_count())) {
+  detail::require(std::isfinite(dt) && dt > 0.0, "dt", -1, "positive and finite", dt);
+}
+
+template <int N>
+Status Plant<N>::step(Vector& q, Vector& dq, const Vector& tau) noexcept {
+  const int n = robot_.joint_count();
+  if (q.size() != n || dq.size() != n || tau.size() != n) return Status::invalid_input;
+  const double h = dt_;
+  Vector k1q = dq;
+  Vector k1v(n);
+  robot_.compute_forward_terms(q, dq, first_stage_);
+  bool ok = acceleration_from(first_stage_, tau, k1v);
+  Vector k2q = dq + 0.5 * h * k1v;
+  Vector k2v(n);
+  robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k1q, k2q, data_);
+  ok = acceleration_from(data_, tau, k2v) && ok;
+  Vector k3q = dq + 0.5 * h * k2v;
+  Vector k3v(n);
+  robot_.compute_forward_terms_near(first_stage_, q + 0.5 * h * k2q, k3q, data_);
+  ok = acceleration_from(data_, tau, k3v) && ok;
+  Vector k4q = dq + h * k3v;
+  Vector k4v(n);
+  robot_.compute_forward_terms_near(first_stage_, q + h * k3q, k4q, data_);
+  ok = acceleration_from(data_, tau, k4v) && ok;
+  q += (h / 6.0) * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
+  dq += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  return ok && q.allFinite() && dq.allFinite() ? Status::ok : Status::factorization_failed;
+}
 
 }  // namespace nsforce

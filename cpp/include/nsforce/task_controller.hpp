@@ -45,17 +45,7 @@ class TaskController {
   /// For an arm of `joints` joints (N, or 1 to kMaxRuntimeJoints for kRuntimeJoints; at least M:
   /// with N = M there is no null space and the law is the operational-space one).
   TaskController(int joints, const Gains& gains, const Secondary& secondary,
-                 const ControllerOptions<N>& options)
-      : joints_(checked_joints(joints)),
-        gains_(gains),
-        secondary_(secondary),
-        options_(options),
-        command_(joints_),
-        output_(joints_) {
-    gains.validate("gains");
-    secondary.validate("secondary");
-    options.validate("", joints_);
-  }
+                 const ControllerOptions<N>& options);
 
   int joint_count() const noexcept { return joints_; }
   const Gains& gains() const noexcept { return gains_; }
@@ -67,11 +57,7 @@ class TaskController {
 
   /// Replaces the gains if they are valid (Status::ok); otherwise keeps them and returns
   /// Status::invalid_input. noexcept, no allocation.
-  Status set_gains(const Gains& gains) noexcept {
-    if (detail::gains_problem<M>(gains) != nullptr) return Status::invalid_input;
-    gains_ = gains;
-    return Status::ok;
-  }
+  Status set_gains(const Gains& gains) noexcept;
 
   /// Forgets the history (Controller<N>::reset()).
   void reset() noexcept { reset(Vector::Zero(joints_)); }
@@ -86,27 +72,7 @@ class TaskController {
   /// model of another size, or a missing term the configured law needs (the Jacobian derivatives
   /// of an active secondary task) is invalid input.
   const Command& step(const Vector& q, const Vector& dq, const Model& model,
-                      const Reference& reference, const TaskVector& measured_force) noexcept {
-    Command& out = command_;
-    out.status = Status::ok;
-    if (!input_valid(q, dq, model, reference, measured_force)) {
-      out = Command(joints_);
-      out.status = Status::invalid_input;
-      out.status |= output_.safe_torque(options_, out.torque);
-      return out;
-    }
-    output_.accept_velocity(dq);
-    const Status law_status = control_law(model, q, dq, reference, measured_force, gains_,
-                                          secondary_, options_, work_, out);
-    out.status |= law_status;
-    if (has(law_status, Status::factorization_failed)) {
-      out.status |= output_.safe_torque(options_, out.torque);
-      return out;
-    }
-    output_.accept_torque(out.torque);
-    out.status |= output_.limit(options_, out.torque);
-    return out;
-  }
+                      const Reference& reference, const TaskVector& measured_force) noexcept;
 
  private:
   static int checked_joints(int joints) {
@@ -159,5 +125,55 @@ class TaskController {
   Command command_;
   OutputStage<N> output_;
 };
+
+// The construction and the step are defined out of the class: not inline, so that a translation
+// unit that sees an explicit instantiation declaration (extern template) of the class does not
+// instantiate them again (docs/developing.md#build-time).
+
+template <int N, int M>
+TaskController<N, M>::TaskController(int joints, const Gains& gains, const Secondary& secondary,
+                                     const ControllerOptions<N>& options)
+    : joints_(checked_joints(joints)),
+      gains_(gains),
+      secondary_(secondary),
+      options_(options),
+      command_(joints_),
+      output_(joints_) {
+  gains.validate("gains");
+  secondary.validate("secondary");
+  options.validate("", joints_);
+}
+
+template <int N, int M>
+Status TaskController<N, M>::set_gains(const Gains& gains) noexcept {
+  if (detail::gains_problem<M>(gains) != nullptr) return Status::invalid_input;
+  gains_ = gains;
+  return Status::ok;
+}
+
+template <int N, int M>
+auto TaskController<N, M>::step(const Vector& q, const Vector& dq, const Model& model,
+                                const Reference& reference,
+                                const TaskVector& measured_force) noexcept -> const Command& {
+  Command& out = command_;
+  out.status = Status::ok;
+  if (!input_valid(q, dq, model, reference, measured_force)) {
+    out = Command(joints_);
+    out.status = Status::invalid_input;
+    out.status |= output_.safe_torque(options_, out.torque);
+    return out;
+  }
+  output_.accept_velocity(dq);
+  const Status law_status = control_law(model, q, dq, reference, measured_force, gains_,
+                                        secondary_, options_, work_, out);
+  out.status |= law_status;
+  if (has(law_status, Status::factorization_failed)) {
+    out.status |= output_.safe_torque(options_, out.torque);
+    return out;
+  }
+  output_.accept_torque(out.torque);
+  out.status |= output_.limit(options_, out.torque);
+  return out;
+}
 
 }  // namespace nsforce
