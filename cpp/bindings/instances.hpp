@@ -66,9 +66,8 @@
       const ControllerGainsOf<3>&) noexcept;                                                       \
   KEYWORD template const char* nsforce::detail::gains_problem<6>(                                  \
       const ControllerGainsOf<6>&) noexcept;                                                       \
-  KEYWORD template void nsforce::fill_task_model(const RobotData<kRuntimeJoints>&,                 \
-                                                 TaskModel<kRuntimeJoints, 3>&, bool,              \
-                                                 double) noexcept;                                 \
+  KEYWORD template void nsforce::fill_task_model(                                                  \
+      const RobotData<kRuntimeJoints>&, TaskModel<kRuntimeJoints, 3>&, bool, double) noexcept;     \
   KEYWORD template void nsforce::fill_task_model(const SpatialRobotData<kRuntimeJoints>&,          \
                                                  TaskModel<kRuntimeJoints, 3>&, bool,              \
                                                  double) noexcept;                                 \

@@ -326,8 +326,8 @@ void check_symmetric_eigen(const MatrixX& a) {
   const double norm = std::max(1e-300, a.norm());
   EXPECT_EIGEN_NEAR(VectorX(values) / norm, reference.eigenvalues() / norm, 1e-13);
   for (int i = 0; i + 1 < M; ++i) CHECK(values(i) <= values(i + 1));
-  EXPECT_EIGEN_NEAR(MatrixX(matrix * vectors) / norm,
-                    MatrixX(vectors * values.asDiagonal()) / norm, 1e-13);
+  EXPECT_EIGEN_NEAR(MatrixX(matrix * vectors) / norm, MatrixX(vectors * values.asDiagonal()) / norm,
+                    1e-13);
   EXPECT_EIGEN_NEAR(MatrixX(vectors.transpose() * vectors), MatrixX::Identity(M, M), 1e-13);
 }
 
@@ -341,7 +341,7 @@ void check_symmetric_eigen_cases(std::mt19937& generator) {
     SCOPED_CONTEXT("M = ", M, ", structured ", k);
     const MatrixX q = random_orthonormal(generator, M);
     VectorX spectrum = VectorX::LinSpaced(M, 1.0, 2.0);
-    spectrum(0) = (k % 2 == 0) ? 0.0 : 1e-9;       // singular / near-singular
+    spectrum(0) = (k % 2 == 0) ? 0.0 : 1e-9;         // singular / near-singular
     if (M > 2) spectrum(2) = spectrum(1);            // a repeated eigenvalue
     const double scale = std::pow(10.0, k % 7 - 3);  // 1e-3 .. 1e3
     check_symmetric_eigen<M>(scale * q * spectrum.asDiagonal() * q.transpose());

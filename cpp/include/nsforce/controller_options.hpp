@@ -85,7 +85,8 @@ template <int M>
 VectorM<M> unit_eigenvalues(const MatrixMM<M>& m, double scale) noexcept {
   const MatrixMM<M> unit = m / scale;
   VectorM<M> values;
-  if (!symmetric_eigen<M>(unit, values)) values.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (!symmetric_eigen<M>(unit, values))
+    values.setConstant(std::numeric_limits<double>::quiet_NaN());
   return values;
 }
 // Both tests work on m / max|m_ij|, so they are scale-free: neither the determinant's round-off

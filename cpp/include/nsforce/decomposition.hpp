@@ -311,12 +311,11 @@ class Decomposition {
 
 template <int N, int M>
 Status Decomposition<N, M>::compute_with_mass_dot(const Matrix& mass, const Jacobian& jac,
-                                                 const Jacobian& jac_dot, InverseType inverse,
-                                                 double regularization_onset) noexcept {
+                                                  const Jacobian& jac_dot, InverseType inverse,
+                                                  double regularization_onset) noexcept {
   inverse_ = inverse;
   regularized_ = false;
-  if (mass.rows() != jac.cols() || jac_dot.cols() != jac.cols() ||
-      mass_dot_.rows() != jac.cols()) {
+  if (mass.rows() != jac.cols() || jac_dot.cols() != jac.cols() || mass_dot_.rows() != jac.cols()) {
     valid_ = false;
     return Status::invalid_input;
   }

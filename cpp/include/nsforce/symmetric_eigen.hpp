@@ -3,9 +3,10 @@
 //
 // Why not Eigen::SelfAdjointEigenSolver: for the task and gain matrices here (M = 3 to 6) it
 // gives the same values, but instantiating it costs about 11 s of compile time in every
-// translation unit that uses it (its Householder tridiagonalisation brings the blocked, dynamic-size
-// kernels along), the largest single item of the install time (docs/developing.md#build-time).
-// The rotations cost well under a second and need nothing beyond Eigen/Jacobi.
+// translation unit that uses it (its Householder tridiagonalisation brings the blocked,
+// dynamic-size kernels along), the largest single item of the install time
+// (docs/developing.md#build-time). The rotations cost well under a second and need nothing beyond
+// Eigen/Jacobi.
 #pragma once
 
 #include <Eigen/Core>

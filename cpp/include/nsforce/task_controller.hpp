@@ -164,8 +164,8 @@ auto TaskController<N, M>::step(const Vector& q, const Vector& dq, const Model& 
     return out;
   }
   output_.accept_velocity(dq);
-  const Status law_status = control_law(model, q, dq, reference, measured_force, gains_,
-                                        secondary_, options_, work_, out);
+  const Status law_status = control_law(model, q, dq, reference, measured_force, gains_, secondary_,
+                                        options_, work_, out);
   out.status |= law_status;
   if (has(law_status, Status::factorization_failed)) {
     out.status |= output_.safe_torque(options_, out.torque);
