@@ -126,13 +126,6 @@ if(NSFORCE_BUILD_PYTHON)
   # NO_EXTRAS: no LTO (it doubles the build time of these template-heavy sources for no gain).
   pybind11_add_module(_core NO_EXTRAS ${NSFORCE_INSTANCE_SOURCES})
   target_link_libraries(_core PRIVATE nsforce_bindings_glue nsforce::nsforce)
-  # GCC collects its garbage from a heap of 128 MB on; these sources use 1 to 2 GB, and raising
-  # the threshold to 2 GB saves 10 to 18 % of their compile time (the same object code; about
-  # 25 % more memory: at most 2.2 GB a source). docs/developing.md#build-time.
-  foreach(target IN ITEMS _core nsforce_bindings_glue)
-    target_compile_options(${target} PRIVATE
-      $<$<CXX_COMPILER_ID:GNU>:--param=ggc-min-heapsize=2097152>)
-  endforeach()
   nsforce_strict_warnings(_core)
   install(TARGETS _core LIBRARY DESTINATION nsforce)
 endif()
