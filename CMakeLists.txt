@@ -108,13 +108,14 @@ if(NSFORCE_BUILD_PYTHON)
   # takes 14 % less time than -O1 for the same per-call speed. The three instance sources and the
   # glue build in parallel (no job pool: with the general controller's instances the instance
   # sources, one after the other, took longer than the glue).
-  # Longest first: ninja starts them in this order, beside the glue.
+  # Longest first: a -j2 build starts them in this order, beside the glue (pip's Ninja runs all
+  # four at once). The glue is every other binding source.
   set(NSFORCE_INSTANCE_SOURCES
       ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_task.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_model.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_control.cpp)
   set(NSFORCE_GLUE_SOURCES ${NSFORCE_BINDING_SOURCES})
-  list(FILTER NSFORCE_GLUE_SOURCES EXCLUDE REGEX "/instances_[a-z]+\\.cpp$")
+  list(REMOVE_ITEM NSFORCE_GLUE_SOURCES ${NSFORCE_INSTANCE_SOURCES})
   add_library(nsforce_bindings_glue OBJECT ${NSFORCE_GLUE_SOURCES})
   set_target_properties(nsforce_bindings_glue PROPERTIES
     UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0 POSITION_INDEPENDENT_CODE ON
