@@ -2,7 +2,6 @@
 // N-joint arm and an M-dimensional task.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -100,9 +99,12 @@ bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, dou
   const double smallest = std::max(0.0, values(0));
   conditioning = smallest / largest;
   if (!regularizing || conditioning >= onset) {
-    const Eigen::LLT<MatrixMM<M>> factor(0.5 * (matrix + matrix.transpose()));
-    if (factor.info() != Eigen::Success) return false;
-    inverse = factor.solve(MatrixMM<M>::Identity());
+    // Cholesky<M>, not Eigen::LLT: LLT brings its blocked matrix kernels into every source that
+    // instantiates it (docs/developing.md#build-time).
+    const MatrixMM<M> symmetric = 0.5 * (matrix + matrix.transpose());
+    Cholesky<M> factor;
+    if (!factor.compute(symmetric)) return false;
+    factor.inverse(inverse);
     return inverse.allFinite();
   }
   damped = true;

@@ -140,28 +140,11 @@ class SpatialRobot {
 
   /// Fills every quantity of `data` at (q (rad), dq (rad/s)): the frames, the TCP pose, J, Jdot,
   /// H, C, C dq and g.
-  const Data& compute(const Vector& q, const Vector& dq, Data& data) const noexcept {
-    forward_kinematics(q, data);
-    forward_velocities(dq, data);
-    fill_jacobian(data);
-    fill_jacobian_dot(data);
-    fill_mass_and_coriolis(data, true);
-    fill_coriolis_torque(data);
-    fill_gravity(data);
-    return data;
-  }
+  const Data& compute(const Vector& q, const Vector& dq, Data& data) const noexcept;
 
   /// What forward dynamics needs, and no more: the frames, the TCP pose, J, H, C dq and g
   /// (`jacobian_dot` and `coriolis_matrix` are left as they were).
-  const Data& compute_forward_terms(const Vector& q, const Vector& dq, Data& data) const noexcept {
-    forward_kinematics(q, data);
-    forward_velocities(dq, data);
-    fill_jacobian(data);
-    fill_mass_and_coriolis(data, false);
-    fill_coriolis_torque(data);
-    fill_gravity(data);
-    return data;
-  }
+  const Data& compute_forward_terms(const Vector& q, const Vector& dq, Data& data) const noexcept;
 
   // ---- Per-quantity functions (each computes what it needs; bounded storage, no allocation). --
 
@@ -486,5 +469,34 @@ class SpatialRobot {
   SpatialFrame tcp_;
   std::vector<SpatialJoint> joints_;
 };
+
+// The one-pass workspace is defined out of the class: not inline, so that a translation unit that
+// sees an explicit instantiation declaration (extern template) of the class calls it instead of
+// instantiating it again (docs/developing.md#build-time).
+
+template <int N>
+auto SpatialRobot<N>::compute(const Vector& q, const Vector& dq, Data& data) const noexcept
+    -> const Data& {
+  forward_kinematics(q, data);
+  forward_velocities(dq, data);
+  fill_jacobian(data);
+  fill_jacobian_dot(data);
+  fill_mass_and_coriolis(data, true);
+  fill_coriolis_torque(data);
+  fill_gravity(data);
+  return data;
+}
+
+template <int N>
+auto SpatialRobot<N>::compute_forward_terms(const Vector& q, const Vector& dq,
+                                            Data& data) const noexcept -> const Data& {
+  forward_kinematics(q, data);
+  forward_velocities(dq, data);
+  fill_jacobian(data);
+  fill_mass_and_coriolis(data, false);
+  fill_coriolis_torque(data);
+  fill_gravity(data);
+  return data;
+}
 
 }  // namespace nsforce

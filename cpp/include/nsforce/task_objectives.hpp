@@ -2,11 +2,11 @@
 // model terms of a TaskModel (dJ/dq_k and their rates), with unit-aware manipulability.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
 
+#include "nsforce/cholesky.hpp"
 #include "nsforce/decomposition.hpp"
 #include "nsforce/objectives.hpp"
 #include "nsforce/task_model.hpp"
@@ -14,16 +14,27 @@
 
 namespace nsforce {
 
+namespace detail {
+
+/// `w = sqrt(det(D A D))` from the `L D' L^T` factor of `A = J J^T`: `sqrt(prod d'_i) prod D`;
+/// 0 unless positive and finite.
+template <int M>
+double manipulability_of_factor(const Cholesky<M>& gram_factor, const VectorM<M>& scale) noexcept {
+  const double root = std::sqrt(gram_factor.diagonal().prod()) * scale.prod();
+  return std::isfinite(root) && root > 0.0 ? root : 0.0;
+}
+
+}  // namespace detail
+
 /// Yoshikawa's manipulability of the scaled task Jacobian, `w = sqrt(det(D J J^T D))`, D =
 /// diag(`scale`) (m^M with the scale of TaskModel::task_scale); 0 where J J^T is singular.
 template <int M, int N>
 double task_manipulability(const MatrixMN<M, N>& jacobian, const VectorM<M>& scale) noexcept {
   MatrixMM<M> gram;
   gram.noalias() = jacobian * jacobian.transpose();
-  const Eigen::LLT<MatrixMM<M>> factor(gram);
-  if (factor.info() != Eigen::Success) return 0.0;
-  const double root = factor.matrixLLT().diagonal().prod() * scale.prod();  // sqrt(det)
-  return std::isfinite(root) && root > 0.0 ? root : 0.0;
+  Cholesky<M> gram_factor;
+  if (!gram_factor.compute(gram)) return 0.0;
+  return detail::manipulability_of_factor<M>(gram_factor, scale);
 }
 
 /// psi (and, with `with_rate`, its exact rate along dq) of the secondary task at the state of
@@ -67,11 +78,13 @@ bool secondary_task_terms(const TaskModel<N, M>& model, const VectorM<M>& force,
   for (int k = 0; k < n; ++k) torque_gradient(k) = 2.0 * force.dot(derivative(k) * torque);
 
   // ---- manipulability ----
-  const double manip = task_manipulability<M, N>(jac, model.task_scale);
+  MatrixMM<M> gram;  // A = J J^T, factorised once for w and (unregularised) for A^-1
+  gram.noalias() = jac * jac.transpose();
+  Cholesky<M> gram_factor;
+  if (!gram_factor.compute(gram)) return fail();
+  const double manip = detail::manipulability_of_factor<M>(gram_factor, model.task_scale);
   if (!(manip > 0.0)) return fail();
   terms.manipulability = manip;
-  MatrixMM<M> gram;
-  gram.noalias() = jac * jac.transpose();
   MatrixMM<M> gram_inverse;
   if (regularization_onset > 0.0) {
     bool damped = false;
@@ -81,10 +94,8 @@ bool secondary_task_terms(const TaskModel<N, M>& model, const VectorM<M>& force,
       return fail();
     }
   } else {
-    // Exact: a Cholesky solve, without the eigenvalues only the regularisation needs.
-    const Eigen::LLT<MatrixMM<M>> gram_factor(gram);
-    if (gram_factor.info() != Eigen::Success) return fail();
-    gram_inverse = gram_factor.solve(MatrixMM<M>::Identity());
+    // Exact: the factor's inverse, without the eigenvalues only the regularisation needs.
+    gram_factor.inverse(gram_inverse);
     if (!gram_inverse.allFinite()) return fail();
   }
   const MatrixNM<N, M> pinv = jac.transpose() * gram_inverse;
