@@ -14,8 +14,8 @@ The single ``pytest`` command covers the C++ side too:
   ``eigen_assert`` that aborts in both (``tests/cpp/realtime_eigen_assert.hpp``);
   ``test_check_build_modes`` verifies all three in the compile commands;
 - the harness self-test (``tests/cpp/check_selftest.cpp``) must fail exactly as designed;
-- ``examples/realtime_loop.cpp`` (built with the checks) runs 1000 cycles at 1 ms against the
-  simulated plant and reports every status it checked;
+- ``examples/realtime_loop.cpp`` and ``examples/realtime_loop_spatial.cpp`` (built with the
+  checks) run 1000 cycles at 1 ms against a simulated arm and report every status they checked;
 - ``cmake --install`` of the top-level project into a temporary prefix, then ``tests/consumer``
   built against it with ``find_package(nsforce)``, checking the paper robot's mass matrix against
   one computed here from the kinetic energy of the links.
@@ -415,6 +415,48 @@ def test_realtime_loop_example(check_build: Callable[[str], CheckBuild]):
     assert ran.seconds >= 0.9 * EXAMPLE_CYCLES * EXAMPLE_PERIOD_US * 1e-6, ran.describe()
     # It controlled the arm: the TCP is on the wall (y = 0.65 m) within 5 mm after 1 s.
     assert abs(float(summary["y"]) - 0.65) < 5e-3, ran.describe()
+
+
+SPATIAL_EXAMPLE_SUMMARY = re.compile(
+    r"realtime_loop_spatial: (?P<cycles>\d+) cycles, status checked (?P<checked>\d+) times: "
+    r"(?P<ok>\d+) ok, (?P<near_singular>\d+) near_singular, (?P<saturated>\d+) saturated, "
+    r"(?P<invalid_input>\d+) invalid_input, (?P<factorization_failed>\d+) factorization_failed; "
+    r"(?P<missed>\d+) deadlines missed; largest position error (?P<position_mm>\S+) mm, "
+    r"largest orientation error (?P<orientation_mrad>\S+) mrad"
+)
+
+
+def test_realtime_loop_spatial_example(check_build: Callable[[str], CheckBuild]):
+    """The spatial embedding example (TaskController<7, 6> fed with a TaskModel the loop fills
+    from a robot library's terms, the Panda's pose task) runs 1000 cycles against its simulated
+    arm, checks every status, never needs the safe torque, tracks the moving pose reference, and
+    exits with 0."""
+    build = check_build(EXAMPLE_CONFIGURATION)
+    build.require_configured()
+    executable = build.directory / "examples" / "realtime_loop_spatial"
+    if not executable.is_file():
+        pytest.fail(
+            f"realtime_loop_spatial was not built:\n{build.errors_of('realtime_loop_spatial')}"
+        )
+    ran = _run([executable, str(EXAMPLE_CYCLES), str(EXAMPLE_PERIOD_US)], timeout=RUN_TIMEOUT_S)
+    assert ran.returncode == 0, ran.describe()
+    summary = SPATIAL_EXAMPLE_SUMMARY.search(ran.stdout)
+    assert summary is not None, f"no summary line:\n{ran.describe()}"
+    count = {
+        name: int(value)
+        for name, value in summary.groupdict().items()
+        if name not in ("position_mm", "orientation_mrad")
+    }
+    assert count["cycles"] == EXAMPLE_CYCLES, ran.describe()
+    assert count["checked"] == EXAMPLE_CYCLES, "not every status was checked:\n" + ran.describe()
+    assert count["invalid_input"] == 0, ran.describe()
+    assert count["factorization_failed"] == 0, ran.describe()
+    assert 0 < count["ok"] <= EXAMPLE_CYCLES, ran.describe()
+    assert count["ok"] + count["near_singular"] + count["saturated"] >= EXAMPLE_CYCLES
+    assert ran.seconds >= 0.9 * EXAMPLE_CYCLES * EXAMPLE_PERIOD_US * 1e-6, ran.describe()
+    # It controlled the arm: the TCP followed the 3.6 cm move within 0.1 mm and 1 mrad throughout.
+    assert float(summary["position_mm"]) < 0.1, ran.describe()
+    assert float(summary["orientation_mrad"]) < 1.0, ran.describe()
 
 
 # The harness self-test: 2 tests pass, the others fail in the ways listed here.
