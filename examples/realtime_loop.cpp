@@ -20,44 +20,8 @@
 #include <cstring>
 #include <ctime>
 
+#include "loop_support.hpp"
 #include "nsforce/nsforce.hpp"
-
-namespace {
-
-timespec add_nanoseconds(timespec t, long nanoseconds) {
-  t.tv_nsec += nanoseconds;
-  while (t.tv_nsec >= 1000000000L) {
-    t.tv_nsec -= 1000000000L;
-    ++t.tv_sec;
-  }
-  return t;
-}
-
-bool later(const timespec& a, const timespec& b) {
-  return a.tv_sec != b.tv_sec ? a.tv_sec > b.tv_sec : a.tv_nsec > b.tv_nsec;
-}
-
-/// How often each status bit was seen: plain counters, updated in the loop without allocation.
-struct StatusCounts {
-  long checked = 0;  ///< cycles whose status was inspected (all of them)
-  long ok = 0;
-  long near_singular = 0;         ///< warning: J H^-1 J^T ill-conditioned (regularised below 3e-2)
-  long saturated = 0;             ///< warning: a torque or rate limit was active
-  long invalid_input = 0;         ///< failure: the safe torque was commanded
-  long factorization_failed = 0;  ///< failure: the safe torque was commanded
-
-  void count(nsforce::Status status) {
-    ++checked;
-    if (status == nsforce::Status::ok) ++ok;
-    if (nsforce::has(status, nsforce::Status::near_singular)) ++near_singular;
-    if (nsforce::has(status, nsforce::Status::saturated)) ++saturated;
-    if (nsforce::has(status, nsforce::Status::invalid_input)) ++invalid_input;
-    if (nsforce::has(status, nsforce::Status::factorization_failed)) ++factorization_failed;
-  }
-  long failures() const { return invalid_input + factorization_failed; }
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   const long cycles = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 1000;
@@ -104,7 +68,7 @@ int main(int argc, char** argv) {
   controller.reset();
 
   // ---- The loop: no allocation, no exception, no lock, no I/O. ----
-  StatusCounts statuses;
+  example::StatusCounts statuses;
   long missed_deadlines = 0;
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
@@ -118,10 +82,10 @@ int main(int argc, char** argv) {
     // are warnings.
     statuses.count(command.status);
     for (int s = 0; s < substeps; ++s) plant.step(q, dq, command.torque);  // drive write
-    next = add_nanoseconds(next, period_us * 1000L);
+    next = example::add_nanoseconds(next, period_us * 1000L);
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
-    if (later(now, next)) ++missed_deadlines;  // this cycle overran its period
+    if (example::later(now, next)) ++missed_deadlines;  // this cycle overran its period
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
   }
 

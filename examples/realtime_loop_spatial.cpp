@@ -29,6 +29,7 @@
 #include <cstring>
 #include <ctime>
 
+#include "loop_support.hpp"
 #include "nsforce/nsforce.hpp"
 
 namespace {
@@ -36,39 +37,6 @@ namespace {
 constexpr int kJoints = 7;
 constexpr int kTask = 6;
 using Vector = nsforce::VectorN<kJoints>;
-
-timespec add_nanoseconds(timespec t, long nanoseconds) {
-  t.tv_nsec += nanoseconds;
-  while (t.tv_nsec >= 1000000000L) {
-    t.tv_nsec -= 1000000000L;
-    ++t.tv_sec;
-  }
-  return t;
-}
-
-bool later(const timespec& a, const timespec& b) {
-  return a.tv_sec != b.tv_sec ? a.tv_sec > b.tv_sec : a.tv_nsec > b.tv_nsec;
-}
-
-/// How often each status bit was seen: plain counters, updated in the loop without allocation.
-struct StatusCounts {
-  long checked = 0;  ///< cycles whose status was inspected (all of them)
-  long ok = 0;
-  long near_singular = 0;         ///< warning: the scaled J H^-1 J^T is ill-conditioned
-  long saturated = 0;             ///< warning: a torque or rate limit was active
-  long invalid_input = 0;         ///< failure: the safe torque was commanded
-  long factorization_failed = 0;  ///< failure: the safe torque was commanded
-
-  void count(nsforce::Status status) {
-    ++checked;
-    if (status == nsforce::Status::ok) ++ok;
-    if (nsforce::has(status, nsforce::Status::near_singular)) ++near_singular;
-    if (nsforce::has(status, nsforce::Status::saturated)) ++saturated;
-    if (nsforce::has(status, nsforce::Status::invalid_input)) ++invalid_input;
-    if (nsforce::has(status, nsforce::Status::factorization_failed)) ++factorization_failed;
-  }
-  long failures() const { return invalid_input + factorization_failed; }
-};
 
 /// The simulated arm: one RK4 step of `dt` (s) of the rigid model under the torque `tau` (N m).
 void integrate(const nsforce::SpatialRobot<kJoints>& arm, double dt, const Vector& tau, Vector& q,
@@ -150,7 +118,7 @@ int main(int argc, char** argv) {
   controller.reset(library.gravity_torque(q));
 
   // ---- The loop: no allocation, no exception, no lock, no I/O. ----
-  StatusCounts statuses;
+  example::StatusCounts statuses;
   long missed_deadlines = 0;
   nsforce::TaskReferenceOf<kTask> reference;
   double largest_position_error = 0.0;     // m, over every cycle
@@ -173,10 +141,10 @@ int main(int argc, char** argv) {
     // was commanded; NEAR_SINGULAR and SATURATED are warnings.
     statuses.count(command.status);
     for (int s = 0; s < substeps; ++s) integrate(library, plant_dt, command.torque, q, dq);
-    next = add_nanoseconds(next, period_us * 1000L);
+    next = example::add_nanoseconds(next, period_us * 1000L);
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
-    if (later(now, next)) ++missed_deadlines;
+    if (example::later(now, next)) ++missed_deadlines;
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
   }
 

@@ -377,33 +377,47 @@ def test_check_build_modes(check_build: Callable[[str], CheckBuild], configurati
     assert "EIGEN_RUNTIME_NO_MALLOC" in (CHECK_SOURCES / REALTIME_ASSERT_HEADER).read_text()
 
 
-# examples/realtime_loop.cpp: run once, in Release (the build a real-time user runs) when built.
+# examples/realtime_loop.cpp and realtime_loop_spatial.cpp: run once each, in Release (the build a
+# real-time user runs) when built.
 EXAMPLE_CONFIGURATION = "Release" if "Release" in CONFIGURATIONS else CONFIGURATIONS[0]
 EXAMPLE_CYCLES = 1000
 EXAMPLE_PERIOD_US = 1000  # 1000 cycles of 1 ms: about 1 s
-EXAMPLE_SUMMARY = re.compile(
-    r"realtime_loop: (?P<cycles>\d+) cycles, status checked (?P<checked>\d+) times: "
+# The status counts both examples print, then what each prints about the arm.
+_STATUS_COUNTS = (
+    r"(?P<cycles>\d+) cycles, status checked (?P<checked>\d+) times: "
     r"(?P<ok>\d+) ok, (?P<near_singular>\d+) near_singular, (?P<saturated>\d+) saturated, "
     r"(?P<invalid_input>\d+) invalid_input, (?P<factorization_failed>\d+) factorization_failed; "
-    r"(?P<missed>\d+) deadlines missed; TCP \((?P<x>\S+), (?P<y>\S+)\) m"
+    r"(?P<missed>\d+) deadlines missed; "
 )
+EXAMPLE_SUMMARY = re.compile(
+    r"realtime_loop: " + _STATUS_COUNTS + r"TCP \((?P<x>\S+), (?P<y>\S+)\) m"
+)
+SPATIAL_EXAMPLE_SUMMARY = re.compile(
+    r"realtime_loop_spatial: "
+    + _STATUS_COUNTS
+    + r"largest position error (?P<position_mm>\S+) mm, "
+    r"largest orientation error (?P<orientation_mrad>\S+) mrad"
+)
+_COUNT_NAMES = ("cycles", "checked", "ok", "near_singular", "saturated", "invalid_input")
 
 
-def test_realtime_loop_example(check_build: Callable[[str], CheckBuild]):
-    """The real-time example runs 1000 cycles against the plant, checks the status of every cycle
-    (its summary line says so, with a count per status bit), never needs the safe torque, keeps
-    the TCP on the wall, and exits with 0."""
+def _run_example(
+    check_build: Callable[[str], CheckBuild], name: str, summary_line: re.Pattern[str]
+) -> re.Match[str]:
+    """Builds (with the checks) and runs the example `name` for EXAMPLE_CYCLES cycles of
+    EXAMPLE_PERIOD_US; asserts that it exits with 0, checked the status of every cycle (its summary
+    line says so, with a count per status bit), never needed the safe torque (no failure bit) and
+    kept its rate; returns the summary line's match."""
     build = check_build(EXAMPLE_CONFIGURATION)
     build.require_configured()
-    executable = build.directory / "examples" / "realtime_loop"
+    executable = build.directory / "examples" / name
     if not executable.is_file():
-        pytest.fail(f"realtime_loop was not built:\n{build.errors_of('realtime_loop')}")
+        pytest.fail(f"{name} was not built:\n{build.errors_of(name)}")
     ran = _run([executable, str(EXAMPLE_CYCLES), str(EXAMPLE_PERIOD_US)], timeout=RUN_TIMEOUT_S)
     assert ran.returncode == 0, ran.describe()
-    summary = EXAMPLE_SUMMARY.search(ran.stdout)
+    summary = summary_line.search(ran.stdout)
     assert summary is not None, f"no summary line:\n{ran.describe()}"
-    fields = summary.groupdict()
-    count = {name: int(value) for name, value in fields.items() if name not in ("x", "y")}
+    count = {field: int(summary[field]) for field in (*_COUNT_NAMES, "factorization_failed")}
     assert count["cycles"] == EXAMPLE_CYCLES, ran.describe()
     assert count["checked"] == EXAMPLE_CYCLES, "not every status was checked:\n" + ran.describe()
     assert count["invalid_input"] == 0, ran.describe()
@@ -413,17 +427,15 @@ def test_realtime_loop_example(check_build: Callable[[str], CheckBuild]):
     assert count["ok"] + count["near_singular"] + count["saturated"] >= EXAMPLE_CYCLES
     # The loop kept its rate (clock_nanosleep to absolute deadlines): at least the nominal time.
     assert ran.seconds >= 0.9 * EXAMPLE_CYCLES * EXAMPLE_PERIOD_US * 1e-6, ran.describe()
+    return summary
+
+
+def test_realtime_loop_example(check_build: Callable[[str], CheckBuild]):
+    """The real-time example runs 1000 cycles against the plant, checks the status of every cycle,
+    never needs the safe torque, keeps the TCP on the wall, and exits with 0."""
+    summary = _run_example(check_build, "realtime_loop", EXAMPLE_SUMMARY)
     # It controlled the arm: the TCP is on the wall (y = 0.65 m) within 5 mm after 1 s.
-    assert abs(float(summary["y"]) - 0.65) < 5e-3, ran.describe()
-
-
-SPATIAL_EXAMPLE_SUMMARY = re.compile(
-    r"realtime_loop_spatial: (?P<cycles>\d+) cycles, status checked (?P<checked>\d+) times: "
-    r"(?P<ok>\d+) ok, (?P<near_singular>\d+) near_singular, (?P<saturated>\d+) saturated, "
-    r"(?P<invalid_input>\d+) invalid_input, (?P<factorization_failed>\d+) factorization_failed; "
-    r"(?P<missed>\d+) deadlines missed; largest position error (?P<position_mm>\S+) mm, "
-    r"largest orientation error (?P<orientation_mrad>\S+) mrad"
-)
+    assert abs(float(summary["y"]) - 0.65) < 5e-3, summary.string
 
 
 def test_realtime_loop_spatial_example(check_build: Callable[[str], CheckBuild]):
@@ -431,32 +443,10 @@ def test_realtime_loop_spatial_example(check_build: Callable[[str], CheckBuild])
     from a robot library's terms, the Panda's pose task) runs 1000 cycles against its simulated
     arm, checks every status, never needs the safe torque, tracks the moving pose reference, and
     exits with 0."""
-    build = check_build(EXAMPLE_CONFIGURATION)
-    build.require_configured()
-    executable = build.directory / "examples" / "realtime_loop_spatial"
-    if not executable.is_file():
-        pytest.fail(
-            f"realtime_loop_spatial was not built:\n{build.errors_of('realtime_loop_spatial')}"
-        )
-    ran = _run([executable, str(EXAMPLE_CYCLES), str(EXAMPLE_PERIOD_US)], timeout=RUN_TIMEOUT_S)
-    assert ran.returncode == 0, ran.describe()
-    summary = SPATIAL_EXAMPLE_SUMMARY.search(ran.stdout)
-    assert summary is not None, f"no summary line:\n{ran.describe()}"
-    count = {
-        name: int(value)
-        for name, value in summary.groupdict().items()
-        if name not in ("position_mm", "orientation_mrad")
-    }
-    assert count["cycles"] == EXAMPLE_CYCLES, ran.describe()
-    assert count["checked"] == EXAMPLE_CYCLES, "not every status was checked:\n" + ran.describe()
-    assert count["invalid_input"] == 0, ran.describe()
-    assert count["factorization_failed"] == 0, ran.describe()
-    assert 0 < count["ok"] <= EXAMPLE_CYCLES, ran.describe()
-    assert count["ok"] + count["near_singular"] + count["saturated"] >= EXAMPLE_CYCLES
-    assert ran.seconds >= 0.9 * EXAMPLE_CYCLES * EXAMPLE_PERIOD_US * 1e-6, ran.describe()
+    summary = _run_example(check_build, "realtime_loop_spatial", SPATIAL_EXAMPLE_SUMMARY)
     # It controlled the arm: the TCP followed the 3.6 cm move within 0.1 mm and 1 mrad throughout.
-    assert float(summary["position_mm"]) < 0.1, ran.describe()
-    assert float(summary["orientation_mrad"]) < 1.0, ran.describe()
+    assert float(summary["position_mm"]) < 0.1, summary.string
+    assert float(summary["orientation_mrad"]) < 1.0, summary.string
 
 
 # The harness self-test: 2 tests pass, the others fail in the ways listed here.
