@@ -1,7 +1,7 @@
 // Shared fixtures of the real-time checks (test_realtime_alloc.cpp, test_realtime_input.cpp,
 // test_realtime_limits.cpp): the paper robot at the paper's start pose, one valid controller input
-// and a way to address every input component, the invalid values of the checks, a contact
-// environment, and bitwise comparison of torques.
+// and a way to address every input component, and a contact environment; the invalid values and
+// the bitwise comparison of torques come from bit_checks.hpp.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bit_checks.hpp"
 #include "nsforce/controller.hpp"
 #include "nsforce/environment.hpp"
 #include "nsforce/planar_robot.hpp"
@@ -165,60 +166,6 @@ inline std::vector<FieldComponent> all_components() {
     for (int i = 0; i < field_size(field); ++i) components.push_back({field, i});
   }
   return components;
-}
-
-/// A value the controller must refuse (non-finite, or finite and beyond every documented limit).
-struct InvalidValue {
-  const char* name;
-  double value;
-};
-
-inline const std::vector<InvalidValue>& invalid_values() {
-  static const std::vector<InvalidValue> values = {
-      {"quiet NaN", std::numeric_limits<double>::quiet_NaN()},
-      {"signalling NaN", std::numeric_limits<double>::signaling_NaN()},
-      {"+Inf", std::numeric_limits<double>::infinity()},
-      {"-Inf", -std::numeric_limits<double>::infinity()},
-      {"+1e300", 1e300},
-      {"-1e300", -1e300},
-  };
-  return values;
-}
-
-inline const char* mode_name(SafeMode mode) {
-  switch (mode) {
-    case SafeMode::zero:
-      return "zero";
-    case SafeMode::damping:
-      return "damping";
-    case SafeMode::hold:
-      return "hold";
-  }
-  return "?";
-}
-
-inline constexpr SafeMode kSafeModes[] = {SafeMode::zero, SafeMode::damping, SafeMode::hold};
-
-/// The bit pattern of a double (memcpy: the only portable, well-defined way).
-inline std::uint64_t bits_of(double value) {
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &value, sizeof bits);
-  return bits;
-}
-
-/// "(1.5 [0x3ff8000000000000], ...)": values and bit patterns, so that a failed bitwise comparison
-/// shows where the vectors differ (-0.0 against 0.0, two NaN payloads).
-template <typename Derived>
-std::string bits_text(const Eigen::MatrixBase<Derived>& values) {
-  std::ostringstream out;
-  out.precision(17);
-  out << '(';
-  for (Eigen::Index i = 0; i < values.size(); ++i) {
-    out << (i > 0 ? ", " : "") << values(i) << " [0x" << std::hex << bits_of(values(i)) << std::dec
-        << ']';
-  }
-  out << ')';
-  return out.str();
 }
 
 /// Safe-torque expectations of the checks, written from the documentation (README "Real-time

@@ -49,9 +49,6 @@ Options safe_mode_options(SafeMode mode) {
   return options;
 }
 
-/// Bitwise equality of two torques, with both printed (values and bit patterns) on failure.
-#define CHECK_SAME_BITS(actual, expected) CHECK_EQ(bits_text(actual), bits_text(expected))
-
 TEST(realtime_input, the_invalid_values_are_what_they_claim) {
   // The signalling NaN must reach the controller as a signalling NaN (quiet bit, the top bit of
   // the mantissa, clear): copies through the input structs must not quiet it.

@@ -25,16 +25,15 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <iostream>
 #include <limits>
 #include <new>
 #include <random>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "bit_checks.hpp"
 #include "check.hpp"
 #include "nsforce/robot_task_controller.hpp"
 #include "nsforce/spatial_robot.hpp"
@@ -436,44 +435,12 @@ using nsforce::Status;
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 
-constexpr SafeMode kSafeModes[] = {SafeMode::zero, SafeMode::damping, SafeMode::hold};
-
-const char* mode_name(SafeMode mode) {
-  switch (mode) {
-    case SafeMode::zero:
-      return "zero";
-    case SafeMode::damping:
-      return "damping";
-    case SafeMode::hold:
-      return "hold";
-  }
-  return "?";
-}
-
-/// The bit pattern of a double (memcpy: the only portable, well-defined way).
-std::uint64_t bits_of(double value) {
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &value, sizeof bits);
-  return bits;
-}
-
-/// "(1.5 [0x3ff8000000000000], ...)": values and bit patterns, so that a failed bitwise comparison
-/// shows where two torques differ (-0.0 against 0.0, two NaN payloads).
-template <typename Derived>
-std::string bits_text(const Eigen::MatrixBase<Derived>& values) {
-  std::ostringstream out;
-  out.precision(17);
-  out << '(';
-  for (Eigen::Index i = 0; i < values.size(); ++i) {
-    out << (i > 0 ? ", " : "") << values(i) << " [0x" << std::hex << bits_of(values(i)) << std::dec
-        << ']';
-  }
-  out << ')';
-  return out.str();
-}
-
-/// Bitwise equality of two torques, with both printed (values and bit patterns) on failure.
-#define CHECK_SAME_BITS(actual, expected) CHECK_EQ(bits_text(actual), bits_text(expected))
+using nsforce_realtime::bits_of;
+using nsforce_realtime::bits_text;
+using nsforce_realtime::invalid_values;
+using nsforce_realtime::InvalidValue;
+using nsforce_realtime::kSafeModes;
+using nsforce_realtime::mode_name;
 
 /// Non-default safe-mode settings (test_realtime_input.cpp's), so that a safe torque using the
 /// default instead shows.
@@ -656,21 +623,6 @@ std::vector<InputComponent> input_components() {
   return components;
 }
 
-/// A value the controller must refuse (non-finite, or finite and beyond every documented limit).
-struct InvalidValue {
-  const char* name;
-  double value;
-};
-
-constexpr InvalidValue kInvalidValues[] = {
-    {"quiet NaN", std::numeric_limits<double>::quiet_NaN()},
-    {"signalling NaN", std::numeric_limits<double>::signaling_NaN()},
-    {"+Inf", std::numeric_limits<double>::infinity()},
-    {"-Inf", -std::numeric_limits<double>::infinity()},
-    {"+1e300", 1e300},
-    {"-1e300", -1e300},
-};
-
 /// A finite matrix made from a rotation R that is not a rotation (docs/spatial.md#tasks).
 struct NotARotation {
   const char* name;
@@ -712,7 +664,7 @@ template <int M>
 std::vector<InvalidInput> invalid_inputs() {
   std::vector<InvalidInput> inputs;
   for (const InputComponent& target : input_components<M>()) {
-    for (const InvalidValue& invalid : kInvalidValues) {
+    for (const InvalidValue& invalid : invalid_values()) {
       inputs.push_back({std::string(input_field_name(target.field)) + "[" +
                             std::to_string(target.index) + "] = " + invalid.name,
                         target.field, target.index, invalid.value, nullptr});
