@@ -807,6 +807,71 @@ TEST(spatial_controller_input, every_invalid_field_gives_the_exact_safe_torque) 
   CHECK_EQ((check_every_invalid_input<nsforce::kRuntimeJoints, 3>(runtime_panda)), 3 * 29 * 6);
 }
 
+/// Invalid M x M gains, each a valid set with one defect (controller_options.hpp: Kp, Kf
+/// symmetric positive semi-definite, Kv symmetric positive definite, kn >= 0, all finite).
+template <int M>
+std::vector<std::pair<const char*, nsforce::ControllerGainsOf<M>>> invalid_task_gains() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<const char*, nsforce::ControllerGainsOf<M>>> cases;
+  auto add = [&cases](const char* name, auto change) {
+    nsforce::ControllerGainsOf<M> gains;
+    change(gains);
+    cases.emplace_back(name, gains);
+  };
+  add("kp NaN", [nan](auto& g) { g.kp(M - 1, M - 1) = nan; });
+  add("kp asymmetric", [](auto& g) { g.kp(0, M - 1) = 10.0; });
+  add("kp indefinite", [](auto& g) {  // symmetric, positive diagonal, a negative eigenvalue
+    g.kp(0, 1) = 5000.0;
+    g.kp(1, 0) = 5000.0;
+  });
+  add("kv only semi-definite", [](auto& g) { g.kv(M - 1, M - 1) = 0.0; });
+  add("kv +Inf", [inf](auto& g) { g.kv(1, 1) = inf; });
+  add("kf not PSD", [](auto& g) { g.kf(2, 2) = -1.0; });
+  add("kn negative", [](auto& g) { g.kn = -1.0; });
+  add("kn NaN", [nan](auto& g) { g.kn = nan; });
+  return cases;
+}
+
+/// set_gains() refuses each invalid set with Status::invalid_input and keeps the old gains: the
+/// next step's torque is bit for bit the one before; valid new gains are taken.
+template <int N, int M>
+void check_set_gains(const Robot<N>& robot) {
+  const nsforce::ControllerOptions<N> options = safe_mode_options<N>(SafeMode::zero);
+  const SpatialInputs<N, M> in = nominal_inputs<N, M>(robot);
+  nsforce::ControllerGainsOf<M> current = force_feedback_gains<M>();  // not the defaults
+  current.kp *= 0.64;
+  current.kn = 7.0;
+  for (const auto& [name, bad] : invalid_task_gains<M>()) {
+    SCOPED_CONTEXT(name);
+    SpatialController<N, M> controller = make_controller<N, M>(robot, options, current);
+    const nsforce::VectorN<N> before = step_with(controller, in).torque;
+    CHECK_EQ(controller.set_gains(bad), Status::invalid_input);
+    CHECK(controller.law().gains().kp == current.kp && controller.law().gains().kv == current.kv &&
+          controller.law().gains().kf == current.kf && controller.law().gains().kn == current.kn);
+    const auto& after = step_with(controller, in);
+    CHECK_SAME_BITS(after.torque, before);
+    CHECK_EQ(after.status, Status::ok);
+  }
+  // Control: valid new gains are taken and change the torque (the checks above can fail).
+  SpatialController<N, M> controller = make_controller<N, M>(robot, options, current);
+  const nsforce::VectorN<N> before = step_with(controller, in).torque;
+  nsforce::ControllerGainsOf<M> other = current;
+  other.kp(0, 0) *= 2.0;
+  CHECK_EQ(controller.set_gains(other), Status::ok);
+  CHECK(controller.law().gains().kp == other.kp);
+  CHECK(step_with(controller, in).torque != before);
+}
+
+TEST(spatial_controller_input, set_gains_refuses_invalid_gains_and_keeps_the_old_ones) {
+  const Robot<7> panda = Robot<7>::panda();
+  const Robot<nsforce::kRuntimeJoints> runtime_panda = Robot<nsforce::kRuntimeJoints>::panda();
+  check_set_gains<7, 6>(panda);
+  check_set_gains<nsforce::kRuntimeJoints, 6>(runtime_panda);
+  check_set_gains<7, 3>(panda);
+  check_set_gains<nsforce::kRuntimeJoints, 3>(runtime_panda);
+}
+
 /// A subnormal value in place of a zero is valid input and gives the torque with 0 there, up to
 /// round-off; returns the largest relative change of the torque. For the pose task's orientation,
 /// the four exact zeros of the nominal R_d (a subnormal keeps it a rotation to 1e-300).
