@@ -2,11 +2,10 @@
 // runtime joint count) fed by model terms of no particular model: random positive definite H,
 // random full-rank J, and their derivatives along a random quadratic path in time. References:
 // the paper's identities, dynamic-size Eigen inverses, central differences in time, the 2 x 2
-// closed forms against the general path, and no heap allocation in compute(). symmetric_eigen()
-// (the eigenvalues behind the conditioning and the damped inverse) against Eigen's
-// SelfAdjointEigenSolver and its own identities.
-// Force-includes realtime_eigen_assert.hpp (tests/cpp/CMakeLists.txt): Eigen's assertions and its
-// allocation guard are live in Release too.
+// closed forms against the general path, and no heap allocation in compute(). symmetric_eigen() and
+// symmetric_eigenvalues() (the eigenvalues behind the damped inverse and the conditioning) against
+// Eigen's SelfAdjointEigenSolver and its own identities. Force-includes realtime_eigen_assert.hpp
+// (tests/cpp/CMakeLists.txt): Eigen's assertions and its allocation guard are live in Release too.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -314,18 +313,23 @@ void check_symmetric_eigen(const MatrixX& a) {
   const nsforce::MatrixMM<M> matrix = a;
   nsforce::VectorM<M> values;
   nsforce::VectorM<M> values_only;
+  nsforce::VectorM<M> tridiagonal;  // symmetric_eigenvalues()
   nsforce::MatrixMM<M> vectors;
   Eigen::internal::set_is_malloc_allowed(false);
   const bool found = nsforce::symmetric_eigen<M>(matrix, values, &vectors);
   const bool found_values = nsforce::symmetric_eigen<M>(matrix, values_only);
+  const bool found_tridiagonal = nsforce::symmetric_eigenvalues<M>(matrix, tridiagonal);
   Eigen::internal::set_is_malloc_allowed(true);
   REQUIRE(found);
   REQUIRE(found_values);
+  REQUIRE(found_tridiagonal);
   CHECK(values == values_only);  // the same rotations with or without the vectors
   const Eigen::SelfAdjointEigenSolver<MatrixX> reference(a);
   const double norm = std::max(1e-300, a.norm());
   EXPECT_EIGEN_NEAR(VectorX(values) / norm, reference.eigenvalues() / norm, 1e-13);
+  EXPECT_EIGEN_NEAR(VectorX(tridiagonal) / norm, reference.eigenvalues() / norm, 1e-13);
   for (int i = 0; i + 1 < M; ++i) CHECK(values(i) <= values(i + 1));
+  for (int i = 0; i + 1 < M; ++i) CHECK(tridiagonal(i) <= tridiagonal(i + 1));
   EXPECT_EIGEN_NEAR(MatrixX(matrix * vectors) / norm, MatrixX(vectors * values.asDiagonal()) / norm,
                     1e-13);
   EXPECT_EIGEN_NEAR(MatrixX(vectors.transpose() * vectors), MatrixX::Identity(M, M), 1e-13);
@@ -348,14 +352,50 @@ void check_symmetric_eigen_cases(std::mt19937& generator) {
   }
   check_symmetric_eigen<M>(MatrixX::Zero(M, M));
   check_symmetric_eigen<M>(VectorX::LinSpaced(M, 3.0, -2.0).asDiagonal().toDenseMatrix());
+  // For the tridiagonal path: rank one (a repeated zero), already tridiagonal (Wilkinson's
+  // matrix: pairs of nearly equal eigenvalues), graded over twelve decades with a small coupling,
+  // and a column already reduced (a zero below the subdiagonal: the reflection is skipped).
+  check_symmetric_eigen<M>(MatrixX::Ones(M, M));
+  MatrixX wilkinson = MatrixX::Zero(M, M);
+  for (int i = 0; i < M; ++i) {
+    wilkinson(i, i) = std::abs(0.5 * (M - 1) - i);
+    if (i + 1 < M) wilkinson(i, i + 1) = wilkinson(i + 1, i) = 1.0;
+  }
+  check_symmetric_eigen<M>(wilkinson);
+  MatrixX graded = MatrixX::Constant(M, M, 1e-7);
+  for (int i = 0; i < M; ++i) graded(i, i) = std::pow(10.0, 6 - 12 * i / std::max(1, M - 1));
+  check_symmetric_eigen<M>(graded);
+  MatrixX reduced = random_symmetric(generator, M);
+  if (M > 2) reduced(M - 1, 0) = reduced(0, M - 1) = 0.0;
+  if (M > 2) reduced(2, 0) = reduced(0, 2) = 0.0;
+  check_symmetric_eigen<M>(reduced);
+  // Entries near the ends of the double range (the scaling by a power of two before the
+  // rotations): small integers times powers of two from the subnormal range to near the largest
+  // double, exact inputs, against the same integers at unit scale.
+  const MatrixX integers = (32.0 * random_symmetric(generator, M)).array().round().matrix();
+  // Results in the subnormal range keep only the digits it has: there, an absolute tolerance of
+  // a few dozen of its steps (2^-1074).
+  for (const double scale : {0x1p-1065, 0x1p-1016, 0x1p-700, 0x1p+700, 0x1p+1000}) {
+    SCOPED_CONTEXT("M = ", M, ", scale ", scale);
+    const nsforce::MatrixMM<M> scaled = scale * integers;
+    nsforce::VectorM<M> values;
+    nsforce::VectorM<M> unit_values;
+    REQUIRE(nsforce::symmetric_eigenvalues<M>(scaled, values));
+    REQUIRE(nsforce::symmetric_eigenvalues<M>(nsforce::MatrixMM<M>(integers), unit_values));
+    const double norm = std::max(1.0, integers.norm());
+    const double tolerance = 1e-13 * norm * scale + 64.0 * 0x1p-1074;
+    CHECK((VectorX(values) - scale * VectorX(unit_values)).cwiseAbs().maxCoeff() <= tolerance);
+  }
 }
 
 }  // namespace
 
-TEST(symmetric_eigen, agrees_with_eigens_solver_on_random_and_structured_matrices) {
+TEST(symmetric_eigen, both_agree_with_eigens_solver_on_random_and_structured_matrices) {
   std::mt19937 generator(97);
   check_symmetric_eigen_cases<2>(generator);
   check_symmetric_eigen_cases<3>(generator);
+  check_symmetric_eigen_cases<4>(generator);
+  check_symmetric_eigen_cases<5>(generator);
   check_symmetric_eigen_cases<6>(generator);
 }
 
@@ -369,9 +409,13 @@ TEST(symmetric_eigen, refuses_non_finite_entries_and_reads_the_lower_triangle) {
   upper_garbage(0, 5) = 123.0;  // only the lower triangle is read
   REQUIRE(nsforce::symmetric_eigen<6>(upper_garbage, mirrored_values));
   CHECK(values == mirrored_values);
+  REQUIRE(nsforce::symmetric_eigenvalues<6>(a, values));
+  REQUIRE(nsforce::symmetric_eigenvalues<6>(upper_garbage, mirrored_values));
+  CHECK(values == mirrored_values);
   for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
     nsforce::MatrixMM<6> broken = a;
     broken(4, 1) = bad;
     CHECK(!nsforce::symmetric_eigen<6>(broken, values));
+    CHECK(!nsforce::symmetric_eigenvalues<6>(broken, values));
   }
 }

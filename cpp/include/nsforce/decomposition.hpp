@@ -81,7 +81,8 @@ inline bool regularized_inverse_2x2(const Matrix2& matrix, double onset, Matrix2
 /// the largest eigenvalue of `D A D`. At or above `onset` (or with onset = 0) the result is the
 /// exact inverse (a Cholesky solve of A); below, `D V diag(l / (l^2 + mu^2)) V^T D` with `D A D = V
 /// diag(l) V^T` and the same variable damping mu. False when A is not positive definite (exact
-/// inverse) or a result is not finite. Fixed-size, no allocation (symmetric_eigen()).
+/// inverse) or a result is not finite. Fixed-size, no allocation (symmetric_eigenvalues(), and
+/// symmetric_eigen() where the damping is active).
 template <int M>
 bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, double onset,
                          MatrixMM<M>& inverse, bool& damped, double& conditioning) noexcept {
@@ -90,9 +91,10 @@ bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, dou
   MatrixMM<M> scaled = scale.asDiagonal() * matrix * scale.asDiagonal();
   scaled = (0.5 * (scaled + scaled.transpose())).eval();
   if (!scaled.allFinite()) return false;
-  // The eigenvalues first; the eigenvectors only where the damped inverse needs them.
+  // The eigenvalues first (symmetric_eigenvalues(): the cheap way); the eigenvectors only where
+  // the damped inverse needs them.
   VectorM<M> values;  // ascending
-  if (!symmetric_eigen<M>(scaled, values)) return false;
+  if (!symmetric_eigenvalues<M>(scaled, values)) return false;
   const bool regularizing = onset > 0.0;
   const double largest = values(M - 1);
   if (!(largest > 0.0) || !std::isfinite(largest)) return false;
@@ -108,7 +110,9 @@ bool regularized_inverse(const MatrixMM<M>& matrix, const VectorM<M>& scale, dou
     return inverse.allFinite();
   }
   damped = true;
-  // The same rotations again, now accumulated: the same values, and their eigenvectors.
+  // The eigenvectors, and with them the values again (equal to round-off of the norm; the
+  // conditioning and the largest value that set the damping stay those above, so that the
+  // damping is never negative).
   MatrixMM<M> vectors;
   if (!symmetric_eigen<M>(scaled, values, &vectors)) return false;
   const double relative = conditioning / onset;
