@@ -23,6 +23,7 @@
 #include "nsforce/simulation.hpp"
 #include "nsforce/simulation_log.hpp"
 #include "nsforce/spatial_algebra.hpp"
+#include "nsforce/spatial_environment.hpp"
 #include "nsforce/spatial_joint.hpp"
 #include "nsforce/spatial_robot.hpp"
 #include "nsforce/spatial_robot_data.hpp"
