@@ -233,17 +233,18 @@ Vector3 point_velocity_fd(const nsforce::SpatialRobot<N>& robot, const VectorX& 
 
 // ---- Hand computations. ------------------------------------------------------------------------
 
-// Three joints along x at q = 0: origins (0,0,0), (1,0,0), (2,0,0), TCP (2.5,0,0); axes z, y, x.
+// Three joints along x at q = 0: origins (0,0,0), (1,0,0), (2,0,0), TCP (2.5,0,0); axes z, y, y.
 // A pole along y through (1.5, 0, 0.1), radius 0.05; link 1's capsule (radius 0.08) has its
 // closest point (1.5, 0, 0) at 0.1 from the axis: pen = 0.05 + 0.08 - 0.1 = 0.03 m, normal
 // (0, 0, -1). Point velocity at dq = (0.3, 1, 5): joint 0 gives z x (1.5,0,0) 0.3 = (0, 0.45, 0),
-// joint 1 gives y x (0.5,0,0) 1 = (0, 0, -0.5), joint 2 (after link 1) nothing; n . v = 0.5 m/s.
+// joint 1 gives y x (0.5,0,0) 1 = (0, 0, -0.5), joint 2 (after link 1) nothing (it would add
+// y x (-0.5,0,0) 5 = (0, 0, 2.5)); n . v = 0.5 m/s.
 // fn = 2e4 0.03 - 20 0.5 = 590 N; f = (0, 0, -590). tau_0 = z . ((1.5,0,0) x f) = 0, tau_1 =
 // y . ((0.5,0,0) x f) = 0.5 590 = 295, tau_2 = 0.
 TEST(spatial_environment, capsule_pressed_into_a_pole_by_hand) {
   const Robot robot = chain({{Vector3::Zero(), Vector3::UnitZ()},
                              {Vector3(1, 0, 0), Vector3::UnitY()},
-                             {Vector3(1, 0, 0), Vector3::UnitX()}},
+                             {Vector3(1, 0, 0), Vector3::UnitY()}},
                             Vector3(0.5, 0, 0));
   const SpatialEnvironment environment = poles_only(
       {0.02, 0.08, 0.08}, {make_pole(Vector3(1.5, 0, 0.1), Vector3(0, 3, 0), 0.05, 2e4, 20.0)});
@@ -685,6 +686,25 @@ TEST(spatial_environment, panda_elbow_touches_a_vertical_pole) {
       "    panda: contact on link %d at (%.4f, %.4f, %.4f), tau = (%.2f, %.2f, %.2f, %.2f)\n",
       contact.link, contact.point(0), contact.point(1), contact.point(2), forces.joint_torque(0),
       forces.joint_torque(1), forces.joint_torque(2), forces.joint_torque(3));
+}
+
+TEST(spatial_environment, panda_pole_at_the_elbow_itself_gives_one_contact) {
+  // The same pose, the pole 0.08 m beside the elbow origin itself, perpendicular to the forearm
+  // there: the closest points of link 2 (its end) and link 3 (its start) are the elbow, up to
+  // round-off; one contact, pen 0.01 m, 200 N, on link 2 (equal radii: the earlier link).
+  const auto panda = nsforce::SpatialRobot<7>::panda();
+  VectorX q(7);
+  q << 0.0, 0.8, 0.0, -1.0, 0.0, 1.8, 0.785;
+  const nsforce::SpatialRobotData<7> data = state(panda, q, zeros(7));
+  const Vector3 elbow = data.origins[3];
+  const SpatialEnvironment environment(
+      false, Table{}, 0.0, std::vector<double>(7, 0.06),
+      {make_pole(elbow + Vector3(0, 0.08, 0), Vector3::UnitZ(), 0.03, 2e4, 20.0)});
+  const nsforce::SpatialContactForces<7> forces = evaluate(environment, panda, q, zeros(7));
+  REQUIRE(forces.link_contact_count == 1U);
+  CHECK_EQ(forces.link_contacts[0].link, 2);
+  EXPECT_EIGEN_NEAR(forces.link_contacts[0].point, elbow, 1e-15);
+  EXPECT_EIGEN_NEAR(forces.pole_force, Vector3(0, -200, 0), 1e-9);
 }
 
 // ---- Validation and sizes. ---------------------------------------------------------------------

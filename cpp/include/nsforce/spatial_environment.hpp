@@ -191,7 +191,8 @@ void add_link_point_torque(const SpatialRobotData<N>& data, int link, const Eige
 /// allocation-free. docs/method.md#the-spatial-environment states the laws and the rules.
 class SpatialEnvironment {
  public:
-  /// Two joint origins closer than this (m) are one point: the link between them is a sphere.
+  /// Two joint origins closer than this (m) are one point: the link between them is a sphere; a
+  /// segment's closest point this close to an end is at that end.
   static constexpr double kCoincident = 1e-9;
 
   SpatialEnvironment() = default;
@@ -342,8 +343,17 @@ class SpatialEnvironment {
       const auto k = static_cast<std::size_t>(link);
       const Eigen::Vector3d& start = data.origins[k];
       const Eigen::Vector3d& end = segment_end(data, link, joints);
-      const bool sphere = (end - start).squaredNorm() <= kCoincident * kCoincident;
-      along[k] = sphere ? 0.0 : spatial::segment_line_closest(start, end, pole.point, pole.axis);
+      const double length = (end - start).norm();
+      const bool sphere = length <= kCoincident;
+      double s = sphere ? 0.0 : spatial::segment_line_closest(start, end, pole.point, pole.axis);
+      // Within kCoincident of an end is at that end: a closest point that round-off moved off a
+      // shared origin must still meet the rule there (the distance changes by O(kCoincident^2)).
+      if (s * length <= kCoincident) {
+        s = 0.0;
+      } else if ((1.0 - s) * length <= kCoincident) {
+        s = 1.0;
+      }
+      along[k] = s;
       at_start[k] = link > 0 && (sphere || along[k] <= 0.0);
       at_end[k] = link + 1 < joints && (sphere || along[k] >= 1.0);
     }
