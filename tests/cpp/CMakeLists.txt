@@ -75,3 +75,9 @@ nsforce_check_flags(check_selftest)
 add_test(NAME check_selftest COMMAND check_selftest)
 set_tests_properties(check_selftest PROPERTIES LABELS "harness"
                      PASS_REGULAR_EXPRESSION "(^|\n)2 passed, 15 failed(\r?\n|$)")
+
+# Not a check (no test_ prefix, not registered with CTest): the model terms of SpatialRobot<8> at
+# given states, which tests/python/test_cpp_checks.py compares with Pinocchio (the Python binding
+# holds at most kMaxRuntimeJoints joints). Input and output formats: the source's first comment.
+add_executable(spatial_terms_tool spatial_terms_tool.cpp)
+nsforce_check_flags(spatial_terms_tool)
