@@ -11,7 +11,12 @@ helpers are handed out as fixtures instead:
 - ``reference``: the test's own forward kinematics and energies, computed from the parameters.
 - ``random_spatial_table(rng, n, limits=False)``: the keyword parameters of a random ``n``-joint
   ``nsforce.SpatialRobot`` (random origins, axes, masses, centres of mass, inertias and gravity;
-  joint and torque limits too with ``limits``).
+  joint and torque limits too with ``limits``); any ``n`` >= 1, also above the binding's
+  ``kMaxRuntimeJoints`` (the 8-joint chains of ``tests/cpp/spatial_terms_tool.cpp``).
+- ``spatial_pinocchio``: such a table as a URDF file (``write_urdf``), Pinocchio's model of it
+  (``model``), random states (``states``), Pinocchio's terms at a state (``terms``) and their
+  comparison with a spatial model's to a relative 1e-10 (``assert_terms``, ``assert_rel``), shared
+  by ``test_spatial_robot.py`` (the binding) and ``test_cpp_checks.py`` (the 8-joint tool).
 - ``robot_params_strategy(n)``: a Hypothesis strategy of :class:`RobotParams` in the same ranges as
   ``draw_params`` (for ``@given`` tests, drawn with ``data.draw``).
 
@@ -25,8 +30,11 @@ from __future__ import annotations
 
 import os
 import types
+import xml.etree.ElementTree as ET
 import zlib
+from collections.abc import Iterator
 from dataclasses import dataclass
+from pathlib import Path
 
 import nsforce as nf
 import numpy as np
@@ -228,6 +236,163 @@ def _random_spatial_table(rng: np.random.Generator, n: int, limits: bool = False
     return table
 
 
+# ---- Spatial chains against Pinocchio (test_spatial_robot.py, test_cpp_checks.py). ----
+SPATIAL_TOL = 1e-10
+SPATIAL_STATES = 50
+# The spatial model's terms, as a dict's keys (the names spatial_terms_tool prints), and the label
+# of each in a failure message.
+SPATIAL_TERMS = {
+    "tcp_position": "TCP position",
+    "tcp_rotation": "TCP rotation",
+    "mass_matrix": "H vs crba",
+    "coriolis_matrix": "C vs computeCoriolisMatrix",
+    "gravity_torque": "g",
+    "jacobian": "J",
+    "jacobian_dot": "Jdot",
+    "forward_dynamics": "aba",
+    "coriolis_torque": "C dq vs rnea - g",
+    "kinetic_energy": "kinetic energy",
+}
+
+
+def _inertia_six(inertia: np.ndarray) -> tuple[float, ...]:
+    """``(ixx, iyy, izz, ixy, ixz, iyz)`` of a 3 x 3 inertia (kg m^2), URDF's order."""
+    return (
+        inertia[0, 0],
+        inertia[1, 1],
+        inertia[2, 2],
+        inertia[0, 1],
+        inertia[0, 2],
+        inertia[1, 2],
+    )
+
+
+def _text(values) -> str:
+    return " ".join(repr(float(v)) for v in values)
+
+
+def _write_urdf(path: Path, table: dict, extra=None) -> Path:
+    """A URDF of the chain: links link0 (base) .. linkN, joints joint1 .. jointN, a fixed tcp."""
+    robot = ET.Element("robot", name="chain")
+    ET.SubElement(robot, "link", name="link0")
+    n = len(table["mass"])
+    for i in range(n):
+        link = ET.SubElement(robot, "link", name=f"link{i + 1}")
+        inertial = ET.SubElement(link, "inertial")
+        ET.SubElement(inertial, "origin", xyz=_text(table["com"][i]), rpy="0 0 0")
+        ET.SubElement(inertial, "mass", value=repr(float(table["mass"][i])))
+        names = ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")
+        six = _inertia_six(table["inertia"][i])
+        ET.SubElement(
+            inertial, "inertia", {k: repr(float(v)) for k, v in zip(names, six, strict=True)}
+        )
+        joint = ET.SubElement(robot, "joint", name=f"joint{i + 1}", type="revolute")
+        ET.SubElement(joint, "parent", link=f"link{i}")
+        ET.SubElement(joint, "child", link=f"link{i + 1}")
+        ET.SubElement(
+            joint, "origin", xyz=_text(table["origin_xyz"][i]), rpy=_text(table["origin_rpy"][i])
+        )
+        ET.SubElement(joint, "axis", xyz=_text(table["axis"][i]))
+        lower = table.get("lower_limits", np.full(n, -10.0))[i]
+        upper = table.get("upper_limits", np.full(n, 10.0))[i]
+        effort = table.get("torque_limits", np.full(n, 100.0))[i]
+        ET.SubElement(
+            joint, "limit", lower=repr(float(lower)), upper=repr(float(upper)),
+            effort=repr(float(effort)), velocity="2.0",
+        )  # fmt: skip
+    ET.SubElement(robot, "link", name="tcp")
+    joint = ET.SubElement(robot, "joint", name="tcp_joint", type="fixed")
+    ET.SubElement(joint, "parent", link=f"link{n}")
+    ET.SubElement(joint, "child", link="tcp")
+    ET.SubElement(joint, "origin", xyz=_text(table["tcp_xyz"]), rpy=_text(table["tcp_rpy"]))
+    if extra is not None:
+        extra(robot)
+    ET.ElementTree(robot).write(path)
+    return path
+
+
+def _pinocchio_spatial_model(path: Path, gravity) -> tuple:
+    """Pinocchio's model of the URDF file with the given gravity (m/s^2), and its tcp frame id."""
+    import pinocchio as pin
+
+    model = pin.buildModelFromUrdf(str(path))
+    model.gravity.linear = np.asarray(gravity, dtype=float)
+    return model, model.getFrameId("tcp")
+
+
+def _spatial_states(n: int, seed: int) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """SPATIAL_STATES random states ``(q (rad), dq (rad/s), tau (N m))`` of an n-joint chain."""
+    rng = np.random.default_rng(seed)
+    for _ in range(SPATIAL_STATES):
+        yield rng.uniform(-np.pi, np.pi, n), rng.uniform(-3.0, 3.0, n), rng.uniform(-20, 20, n)
+
+
+def _pinocchio_terms(model, data, frame: int, q, dq, tau) -> dict[str, np.ndarray]:
+    """Pinocchio's values of the SPATIAL_TERMS at one state (copies, not views of ``data``).
+
+    H is crba's upper triangle mirrored, J and Jdot are the TCP frame's in LOCAL_WORLD_ALIGNED,
+    C dq is ``rnea(q, dq, 0) - g`` and qdd is ``aba``.
+    """
+    import pinocchio as pin
+
+    lwa = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+    pin.forwardKinematics(model, data, q, dq)
+    pin.updateFramePlacements(model, data)
+    terms = {
+        "tcp_position": data.oMf[frame].translation.copy(),
+        "tcp_rotation": data.oMf[frame].rotation.copy(),
+    }
+    mass = pin.crba(model, data, q).copy()
+    terms["mass_matrix"] = np.triu(mass) + np.triu(mass, 1).T
+    terms["coriolis_matrix"] = pin.computeCoriolisMatrix(model, data, q, dq).copy()
+    terms["gravity_torque"] = pin.computeGeneralizedGravity(model, data, q).copy()
+    terms["jacobian"] = pin.computeFrameJacobian(model, data, q, frame, lwa).copy()
+    pin.computeJointJacobiansTimeVariation(model, data, q, dq)
+    pin.updateFramePlacements(model, data)
+    terms["jacobian_dot"] = pin.getFrameJacobianTimeVariation(model, data, frame, lwa).copy()
+    terms["forward_dynamics"] = pin.aba(model, data, q, dq, tau).copy()
+    bias = pin.rnea(model, data, q, dq, np.zeros(model.nv)).copy()
+    terms["coriolis_torque"] = bias - pin.computeGeneralizedGravity(model, data, q)
+    pin.computeAllTerms(model, data, q, dq)
+    terms["kinetic_energy"] = np.array(pin.computeKineticEnergy(model, data, q, dq))
+    return terms
+
+
+def _spatial_assert_rel(actual, expected, what: str, tol: float = SPATIAL_TOL) -> None:
+    """Norm-wise relative agreement, relative to the larger of the two norms."""
+    actual = np.asarray(actual, dtype=float)
+    expected = np.asarray(expected, dtype=float)
+    assert actual.shape == expected.shape, f"{what}: shape {actual.shape} != {expected.shape}"
+    error = np.linalg.norm(actual - expected)
+    scale = max(np.linalg.norm(expected), np.linalg.norm(actual))
+    assert error <= tol * scale, f"{what}: relative error {error / scale:.3e} > {tol:.0e}"
+
+
+def _assert_spatial_terms(
+    actual: dict[str, np.ndarray], expected: dict[str, np.ndarray], where: str = ""
+) -> None:
+    """Every one of the SPATIAL_TERMS of ``actual`` within SPATIAL_TOL of ``expected``'s.
+
+    Parameters
+    ----------
+    actual, expected
+        The terms by name (keys of SPATIAL_TERMS, all of them); vectors 1-D, matrices 2-D, the
+        kinetic energy a single number.
+    where
+        Prefixed to a failure's message (the chain and the state).
+    """
+    prefix = f"{where}: " if where else ""
+    assert sorted(actual) == sorted(SPATIAL_TERMS), f"{prefix}terms {sorted(actual)}"
+    for name, label in SPATIAL_TERMS.items():
+        if name == "kinetic_energy":
+            np.testing.assert_allclose(
+                np.asarray(actual[name]).item(), expected[name], rtol=SPATIAL_TOL,
+                err_msg=f"{prefix}{label}",
+            )  # fmt: skip
+        else:
+            _spatial_assert_rel(actual[name], expected[name], prefix + label)
+
+
 @pytest.fixture
 def rng(request: pytest.FixtureRequest) -> np.random.Generator:
     seed = zlib.crc32(f"{request.node.path.name}::{request.node.name}".encode())
@@ -272,3 +437,18 @@ def reference():
 @pytest.fixture(scope="session")
 def random_spatial_table():
     return _random_spatial_table
+
+
+@pytest.fixture(scope="session")
+def spatial_pinocchio():
+    return types.SimpleNamespace(
+        tol=SPATIAL_TOL,
+        states_per_chain=SPATIAL_STATES,
+        inertia_six=_inertia_six,
+        write_urdf=_write_urdf,
+        model=_pinocchio_spatial_model,
+        states=_spatial_states,
+        terms=_pinocchio_terms,
+        assert_terms=_assert_spatial_terms,
+        assert_rel=_spatial_assert_rel,
+    )

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import nsforce as nf
 import numpy as np
@@ -11,9 +10,6 @@ import pytest
 
 pin = pytest.importorskip("pinocchio")
 
-TOL = 1e-10
-STATES = 50
-LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 HALF_PI = np.pi / 2
 
 # The Panda's arm (example-robot-data 6.0.0's panda.urdf), written here from its table: origin
@@ -39,17 +35,6 @@ PANDA_UPPER = (2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973)
 PANDA_TORQUE = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 
 
-def _six(inertia: np.ndarray) -> tuple[float, ...]:
-    return (
-        inertia[0, 0],
-        inertia[1, 1],
-        inertia[2, 2],
-        inertia[0, 1],
-        inertia[0, 2],
-        inertia[1, 2],
-    )
-
-
 def _matrix(six) -> np.ndarray:
     ixx, iyy, izz, ixy, ixz, iyz = six
     return np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]], dtype=float)
@@ -72,67 +57,8 @@ def panda_table() -> dict:
     }
 
 
-def _text(values) -> str:
-    return " ".join(repr(float(v)) for v in values)
-
-
-def write_urdf(path: Path, table: dict, extra=None) -> Path:
-    """A URDF of the chain: links link0 (base) .. linkN, joints joint1 .. jointN, a fixed tcp."""
-    robot = ET.Element("robot", name="chain")
-    ET.SubElement(robot, "link", name="link0")
-    n = len(table["mass"])
-    for i in range(n):
-        link = ET.SubElement(robot, "link", name=f"link{i + 1}")
-        inertial = ET.SubElement(link, "inertial")
-        ET.SubElement(inertial, "origin", xyz=_text(table["com"][i]), rpy="0 0 0")
-        ET.SubElement(inertial, "mass", value=repr(float(table["mass"][i])))
-        names = ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")
-        six = _six(table["inertia"][i])
-        ET.SubElement(
-            inertial, "inertia", {k: repr(float(v)) for k, v in zip(names, six, strict=True)}
-        )
-        joint = ET.SubElement(robot, "joint", name=f"joint{i + 1}", type="revolute")
-        ET.SubElement(joint, "parent", link=f"link{i}")
-        ET.SubElement(joint, "child", link=f"link{i + 1}")
-        ET.SubElement(
-            joint, "origin", xyz=_text(table["origin_xyz"][i]), rpy=_text(table["origin_rpy"][i])
-        )
-        ET.SubElement(joint, "axis", xyz=_text(table["axis"][i]))
-        lower = table.get("lower_limits", np.full(n, -10.0))[i]
-        upper = table.get("upper_limits", np.full(n, 10.0))[i]
-        effort = table.get("torque_limits", np.full(n, 100.0))[i]
-        ET.SubElement(
-            joint, "limit", lower=repr(float(lower)), upper=repr(float(upper)),
-            effort=repr(float(effort)), velocity="2.0",
-        )  # fmt: skip
-    ET.SubElement(robot, "link", name="tcp")
-    joint = ET.SubElement(robot, "joint", name="tcp_joint", type="fixed")
-    ET.SubElement(joint, "parent", link=f"link{n}")
-    ET.SubElement(joint, "child", link="tcp")
-    ET.SubElement(joint, "origin", xyz=_text(table["tcp_xyz"]), rpy=_text(table["tcp_rpy"]))
-    if extra is not None:
-        extra(robot)
-    ET.ElementTree(robot).write(path)
-    return path
-
-
-def pinocchio_model(path: Path, gravity) -> tuple:
-    model = pin.buildModelFromUrdf(str(path))
-    model.gravity.linear = np.asarray(gravity, dtype=float)
-    return model, model.getFrameId("tcp")
-
-
 def make_robot(table: dict) -> nf.SpatialRobot:
     return nf.SpatialRobot(**table)
-
-
-def assert_rel(actual, expected, what: str, tol: float = TOL) -> None:
-    actual = np.asarray(actual, dtype=float)
-    expected = np.asarray(expected, dtype=float)
-    assert actual.shape == expected.shape, f"{what}: shape {actual.shape} != {expected.shape}"
-    error = np.linalg.norm(actual - expected)
-    scale = max(np.linalg.norm(expected), np.linalg.norm(actual))
-    assert error <= tol * scale, f"{what}: relative error {error / scale:.3e} > {tol:.0e}"
 
 
 CASES = {
@@ -145,17 +71,28 @@ CASES = {
 
 
 @pytest.fixture(params=sorted(CASES))
-def case(request, tmp_path, random_spatial_table):
+def case(request, tmp_path, random_spatial_table, spatial_pinocchio):
     table = CASES[request.param](random_spatial_table)
-    path = write_urdf(tmp_path / f"{request.param}.urdf", table)
-    model, frame = pinocchio_model(path, table["gravity"])
+    path = spatial_pinocchio.write_urdf(tmp_path / f"{request.param}.urdf", table)
+    model, frame = spatial_pinocchio.model(path, table["gravity"])
     return request.param, table, path, model, frame
 
 
-def _states(n: int, seed: int):
-    rng = np.random.default_rng(seed)
-    for _ in range(STATES):
-        yield rng.uniform(-np.pi, np.pi, n), rng.uniform(-3.0, 3.0, n), rng.uniform(-20, 20, n)
+def robot_terms(robot: nf.SpatialRobot, q, dq, tau) -> dict[str, np.ndarray]:
+    """The robot's terms at one state, named as spatial_pinocchio.terms names Pinocchio's."""
+    position, rotation = robot.tcp_pose(q)
+    return {
+        "tcp_position": position,
+        "tcp_rotation": rotation,
+        "mass_matrix": robot.mass_matrix(q),
+        "coriolis_matrix": robot.coriolis_matrix(q, dq),
+        "gravity_torque": robot.gravity_torque(q),
+        "jacobian": robot.jacobian(q),
+        "jacobian_dot": robot.jacobian_dot(q, dq),
+        "forward_dynamics": robot.forward_dynamics(q, dq, tau),
+        "coriolis_torque": robot.coriolis_torque(q, dq),
+        "kinetic_energy": robot.kinetic_energy(q, dq),
+    }
 
 
 def test_pinocchio_reads_the_urdf_as_the_intended_chain(case):
@@ -165,70 +102,50 @@ def test_pinocchio_reads_the_urdf_as_the_intended_chain(case):
         np.testing.assert_allclose(model.inertias[i + 1].mass, table["mass"][i], rtol=1e-15)
 
 
-def test_every_term_matches_pinocchio(case):
-    _, table, _, model, frame = case
+def test_every_term_matches_pinocchio(case, spatial_pinocchio):
+    name, table, _, model, frame = case
     robot = make_robot(table)
     data = model.createData()
-    n = robot.dof
-    for q, dq, tau in _states(n, seed=n):
-        pin.forwardKinematics(model, data, q, dq)
-        pin.updateFramePlacements(model, data)
-        position, rotation = robot.tcp_pose(q)
-        assert_rel(position, data.oMf[frame].translation, "TCP position")
-        assert_rel(rotation, data.oMf[frame].rotation, "TCP rotation")
-        mass = pin.crba(model, data, q).copy()
-        assert_rel(robot.mass_matrix(q), np.triu(mass) + np.triu(mass, 1).T, "H vs crba")
-        assert_rel(
-            robot.coriolis_matrix(q, dq),
-            pin.computeCoriolisMatrix(model, data, q, dq),
-            "C vs computeCoriolisMatrix",
+    for k, (q, dq, tau) in enumerate(spatial_pinocchio.states(robot.dof, seed=robot.dof)):
+        spatial_pinocchio.assert_terms(
+            robot_terms(robot, q, dq, tau),
+            spatial_pinocchio.terms(model, data, frame, q, dq, tau),
+            f"{name}, state {k}",
         )
-        assert_rel(robot.gravity_torque(q), pin.computeGeneralizedGravity(model, data, q), "g")
-        assert_rel(robot.jacobian(q), pin.computeFrameJacobian(model, data, q, frame, LWA), "J")
-        pin.computeJointJacobiansTimeVariation(model, data, q, dq)
-        pin.updateFramePlacements(model, data)
-        assert_rel(
-            robot.jacobian_dot(q, dq),
-            pin.getFrameJacobianTimeVariation(model, data, frame, LWA),
-            "Jdot",
-        )
-        assert_rel(robot.forward_dynamics(q, dq, tau), pin.aba(model, data, q, dq, tau), "aba")
-        bias = pin.rnea(model, data, q, dq, np.zeros(n)) - pin.computeGeneralizedGravity(
-            model, data, q
-        )
-        assert_rel(robot.coriolis_torque(q, dq), bias, "C dq vs rnea - g")
-        pin.computeAllTerms(model, data, q, dq)
-        kinetic = pin.computeKineticEnergy(model, data, q, dq)
-        np.testing.assert_allclose(robot.kinetic_energy(q, dq), kinetic, rtol=TOL)
 
 
-def test_from_urdf_gives_the_constructors_robot(case):
+def test_from_urdf_gives_the_constructors_robot(case, spatial_pinocchio):
     _, table, path, _, _ = case
     robot = make_robot(table)
     loaded = nf.SpatialRobot.from_urdf(path, tip="tcp", gravity=table["gravity"])
     assert loaded.dof == robot.dof
     np.testing.assert_allclose(loaded.mass, robot.mass, rtol=1e-15)
     np.testing.assert_allclose(loaded.axis, robot.axis, rtol=0, atol=1e-15)
-    for q, dq, tau in _states(robot.dof, seed=5):
-        assert_rel(loaded.mass_matrix(q), robot.mass_matrix(q), "H", 1e-12)
-        assert_rel(loaded.coriolis_matrix(q, dq), robot.coriolis_matrix(q, dq), "C", 1e-12)
-        assert_rel(loaded.gravity_torque(q), robot.gravity_torque(q), "g", 1e-12)
-        assert_rel(loaded.jacobian(q), robot.jacobian(q), "J", 1e-12)
-        assert_rel(loaded.forward_dynamics(q, dq, tau), robot.forward_dynamics(q, dq, tau),
-                   "qdd", 1e-12)  # fmt: skip
+    for q, dq, tau in spatial_pinocchio.states(robot.dof, seed=5):
+        spatial_pinocchio.assert_rel(loaded.mass_matrix(q), robot.mass_matrix(q), "H", 1e-12)
+        spatial_pinocchio.assert_rel(
+            loaded.coriolis_matrix(q, dq), robot.coriolis_matrix(q, dq), "C", 1e-12
+        )
+        spatial_pinocchio.assert_rel(loaded.gravity_torque(q), robot.gravity_torque(q), "g", 1e-12)
+        spatial_pinocchio.assert_rel(loaded.jacobian(q), robot.jacobian(q), "J", 1e-12)
+        spatial_pinocchio.assert_rel(
+            loaded.forward_dynamics(q, dq, tau), robot.forward_dynamics(q, dq, tau), "qdd", 1e-12
+        )
 
 
-def test_the_builtin_panda_is_the_table(tmp_path):
+def test_the_builtin_panda_is_the_table(tmp_path, spatial_pinocchio):
     panda = nf.SpatialRobot.panda()
     table = make_robot(panda_table())
-    for q, dq, _ in _states(7, seed=3):
+    for q, dq, _ in spatial_pinocchio.states(7, seed=3):
         np.testing.assert_array_equal(panda.mass_matrix(q), table.mass_matrix(q))
         np.testing.assert_array_equal(panda.coriolis_matrix(q, dq), table.coriolis_matrix(q, dq))
         np.testing.assert_array_equal(panda.jacobian(q), table.jacobian(q))
     np.testing.assert_array_equal(panda.lower_limits, PANDA_LOWER)
     np.testing.assert_array_equal(panda.upper_limits, PANDA_UPPER)
     np.testing.assert_array_equal(panda.torque_limits, PANDA_TORQUE)
-    loaded = nf.SpatialRobot.from_urdf(write_urdf(tmp_path / "p.urdf", panda_table()), "tcp")
+    loaded = nf.SpatialRobot.from_urdf(
+        spatial_pinocchio.write_urdf(tmp_path / "p.urdf", panda_table()), "tcp"
+    )
     np.testing.assert_allclose(loaded.lower_limits, PANDA_LOWER, rtol=1e-15)
     np.testing.assert_allclose(loaded.torque_limits, PANDA_TORQUE, rtol=1e-15)
     position, rotation = panda.tcp_pose(np.zeros(7))
@@ -270,26 +187,36 @@ def _add_branch(robot_element):
     ET.SubElement(joint, "limit", lower="-1", upper="1", effort="1", velocity="1")
 
 
-def test_from_urdf_lumps_fixed_links_and_ignores_branches(tmp_path, random_spatial_table):
+def test_from_urdf_lumps_fixed_links_and_ignores_branches(
+    tmp_path, random_spatial_table, spatial_pinocchio
+):
     table = random_spatial_table(np.random.default_rng(9), 6)
-    plain = nf.SpatialRobot.from_urdf(write_urdf(tmp_path / "a.urdf", table), "tcp")
-    lumped_path = write_urdf(tmp_path / "b.urdf", table, _add_fixed_mass)
+    plain = nf.SpatialRobot.from_urdf(
+        spatial_pinocchio.write_urdf(tmp_path / "a.urdf", table), "tcp"
+    )
+    lumped_path = spatial_pinocchio.write_urdf(tmp_path / "b.urdf", table, _add_fixed_mass)
     lumped = nf.SpatialRobot.from_urdf(lumped_path, "tcp", gravity=table["gravity"])
-    branched = nf.SpatialRobot.from_urdf(write_urdf(tmp_path / "c.urdf", table, _add_branch), "tcp")
+    branched = nf.SpatialRobot.from_urdf(
+        spatial_pinocchio.write_urdf(tmp_path / "c.urdf", table, _add_branch), "tcp"
+    )
     np.testing.assert_allclose(lumped.mass[2], table["mass"][2] + 0.7, rtol=1e-15)
-    model, _ = pinocchio_model(lumped_path, table["gravity"])
+    model, _ = spatial_pinocchio.model(lumped_path, table["gravity"])
     data = model.createData()
-    for q, _, _ in _states(6, seed=11):
+    for q, _, _ in spatial_pinocchio.states(6, seed=11):
         mass = pin.crba(model, data, q).copy()
-        assert_rel(lumped.mass_matrix(q), np.triu(mass) + np.triu(mass, 1).T, "lumped H")
-        assert_rel(lumped.gravity_torque(q), pin.computeGeneralizedGravity(model, data, q), "g")
+        spatial_pinocchio.assert_rel(
+            lumped.mass_matrix(q), np.triu(mass) + np.triu(mass, 1).T, "lumped H"
+        )
+        spatial_pinocchio.assert_rel(
+            lumped.gravity_torque(q), pin.computeGeneralizedGravity(model, data, q), "g"
+        )
         np.testing.assert_array_equal(branched.mass_matrix(q), plain.mass_matrix(q))
         np.testing.assert_array_equal(branched.jacobian(q), plain.jacobian(q))
 
 
-def test_from_urdf_refuses_what_it_cannot_model(tmp_path, random_spatial_table):
+def test_from_urdf_refuses_what_it_cannot_model(tmp_path, random_spatial_table, spatial_pinocchio):
     table = random_spatial_table(np.random.default_rng(10), 6)
-    path = write_urdf(tmp_path / "a.urdf", table)
+    path = spatial_pinocchio.write_urdf(tmp_path / "a.urdf", table)
     with pytest.raises(ValueError, match="tip 'nowhere' is not a link or frame"):
         nf.SpatialRobot.from_urdf(path, "nowhere")
 
@@ -298,21 +225,21 @@ def test_from_urdf_refuses_what_it_cannot_model(tmp_path, random_spatial_table):
             if joint.get("name") == "joint4":
                 joint.set("type", "prismatic")
 
-    path = write_urdf(tmp_path / "b.urdf", table, prismatic)
+    path = spatial_pinocchio.write_urdf(tmp_path / "b.urdf", table, prismatic)
     with pytest.raises(ValueError, match="joint 'joint4' on the chain to 'tcp' is not revolute"):
         nf.SpatialRobot.from_urdf(path, "tcp")
     # A base below the root: the chain starts after it, its joint's frame as the world.
-    path = write_urdf(tmp_path / "c.urdf", table)
+    path = spatial_pinocchio.write_urdf(tmp_path / "c.urdf", table)
     sub = nf.SpatialRobot.from_urdf(path, "tcp", base="link2")
     assert sub.dof == 4
-    model, frame = pinocchio_model(path, table["gravity"])
+    model, frame = spatial_pinocchio.model(path, table["gravity"])
     data = model.createData()
-    for q, _, _ in _states(6, seed=13):
+    for q, _, _ in spatial_pinocchio.states(6, seed=13):
         pin.framesForwardKinematics(model, data, q)
         relative = data.oMf[model.getFrameId("link2")].inverse() * data.oMf[frame]
         position, rotation = sub.tcp_pose(q[2:])
-        assert_rel(position, relative.translation, "TCP position from link2")
-        assert_rel(rotation, relative.rotation, "TCP rotation from link2")
+        spatial_pinocchio.assert_rel(position, relative.translation, "TCP position from link2")
+        spatial_pinocchio.assert_rel(rotation, relative.rotation, "TCP rotation from link2")
 
 
 @pytest.mark.parametrize(
