@@ -16,6 +16,10 @@ The single ``pytest`` command covers the C++ side too:
 - the harness self-test (``tests/cpp/check_selftest.cpp``) must fail exactly as designed;
 - ``examples/realtime_loop.cpp`` and ``examples/realtime_loop_spatial.cpp`` (built with the
   checks) run 1000 cycles at 1 ms against a simulated arm and report every status they checked;
+- ``tests/cpp/spatial_terms_tool.cpp`` (built with the checks, not a check) prints
+  ``SpatialRobot<8>``'s model terms at given states; two random 8-joint chains (more joints than
+  the Python binding holds) are compared with Pinocchio loading the same chains from URDF files,
+  every term at 50 states within 1e-10 relative, and malformed inputs are refused by name;
 - ``cmake --install`` of the top-level project into a temporary prefix, then ``tests/consumer``
   built against it with ``find_package(nsforce)``, checking the paper robot's mass matrix against
   one computed here from the kinetic energy of the links.
@@ -37,6 +41,7 @@ import shutil
 import subprocess
 import sys
 import time
+import types
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -447,6 +452,173 @@ def test_realtime_loop_spatial_example(check_build: Callable[[str], CheckBuild])
     # It controlled the arm: the TCP followed the 3.6 cm move within 0.1 mm and 1 mrad throughout.
     assert float(summary["position_mm"]) < 0.1, summary.string
     assert float(summary["orientation_mrad"]) < 1.0, summary.string
+
+
+# ---- SpatialRobot<8> against Pinocchio, through tests/cpp/spatial_terms_tool.cpp. -------------
+# The binding holds at most kMaxRuntimeJoints (7) joints: the 8-joint chains are checked in C++.
+SPATIAL_TOOL = "spatial_terms_tool"
+SPATIAL_TOOL_JOINTS = 8
+SPATIAL_TOOL_CASES = {"random8a": 81, "random8b": 82}  # seeds of random_spatial_table
+
+
+def _spatial_tool(check_build: Callable[[str], CheckBuild], configuration: str) -> Path:
+    """The tool's executable in the check build of `configuration` (a failure if not built)."""
+    build = check_build(configuration)
+    build.require_configured()
+    executable = build.directory / "tests" / "cpp" / SPATIAL_TOOL
+    if not executable.is_file():
+        pytest.fail(
+            f"{SPATIAL_TOOL} was not built ({configuration}):\n{build.errors_of(SPATIAL_TOOL)}",
+            pytrace=False,
+        )
+    return executable
+
+
+def _numbers(*groups) -> str:
+    """The numbers of `groups` on one line, each exactly (repr round-trips a double)."""
+    return " ".join(repr(float(value)) for group in groups for value in np.ravel(group))
+
+
+def _spatial_tool_input(table: dict, states: Sequence[tuple], inertia_six: Callable) -> str:
+    """The tool's input (format: tests/cpp/spatial_terms_tool.cpp) for a joint table and states."""
+    n = len(table["mass"])
+    lines = [str(n)]
+    for i in range(n):
+        lines.append(
+            _numbers(
+                table["origin_xyz"][i], table["origin_rpy"][i], table["axis"][i],
+                table["mass"][i], table["com"][i], inertia_six(table["inertia"][i]),
+            )
+        )  # fmt: skip
+    lines += [_numbers(table["tcp_xyz"], table["tcp_rpy"]), _numbers(table["gravity"])]
+    lines.append(str(len(states)))
+    lines += [_numbers(q, dq, tau) for q, dq, tau in states]
+    return "\n".join(lines) + "\n"
+
+
+def _spatial_tool_terms(ran: Ran) -> list[dict[str, np.ndarray]]:
+    """The terms the tool printed, one dict per state: vectors 1-D, matrices 2-D."""
+    states: list[dict[str, np.ndarray]] = []
+    ended = False
+    for line in ran.stdout.splitlines():
+        fields = line.split()
+        assert not ended, f"a line after 'end': {line!r}:\n{ran.describe()}"
+        assert fields, f"an empty line:\n{ran.describe()}"
+        if fields[0] in ("state", "end"):
+            assert fields[1:] == [str(len(states))], f"line {line!r}:\n{ran.describe()}"
+            ended = fields[0] == "end"
+            if not ended:
+                states.append({})
+            continue
+        name, rows, cols = fields[0], int(fields[1]), int(fields[2])
+        values = np.array([float(value) for value in fields[3:]])
+        assert states, f"a term before 'state 0': {line!r}:\n{ran.describe()}"
+        assert values.size == rows * cols, f"line {line!r}:\n{ran.describe()}"
+        states[-1][name] = values if cols == 1 else values.reshape(rows, cols)
+    assert ended, f"no closing line 'end N':\n{ran.describe()}"
+    return states
+
+
+@pytest.mark.parametrize("case", sorted(SPATIAL_TOOL_CASES))
+@pytest.mark.parametrize("configuration", CONFIGURATIONS)
+def test_spatial_robot_8_joints_matches_pinocchio(
+    check_build: Callable[[str], CheckBuild],
+    configuration: str,
+    case: str,
+    tmp_path: Path,
+    random_spatial_table: Callable[..., dict],
+    spatial_pinocchio: types.SimpleNamespace,
+):
+    """SpatialRobot<8> (plain constructor, in spatial_terms_tool) against Pinocchio loading the same
+    random chain from a URDF file: the TCP pose, H, C, g, J, Jdot, forward dynamics, C dq and the
+    kinetic energy at 50 random states, each within 1e-10 relative (the comparison of
+    test_spatial_robot.py's test_every_term_matches_pinocchio)."""
+    pytest.importorskip("pinocchio")
+    tool = _spatial_tool(check_build, configuration)
+    table = random_spatial_table(
+        np.random.default_rng(SPATIAL_TOOL_CASES[case]), SPATIAL_TOOL_JOINTS
+    )
+    urdf = spatial_pinocchio.write_urdf(tmp_path / f"{case}.urdf", table)
+    model, frame = spatial_pinocchio.model(urdf, table["gravity"])
+    assert model.nq == model.nv == SPATIAL_TOOL_JOINTS
+    np.testing.assert_allclose([inertia.mass for inertia in model.inertias[1:]], table["mass"],
+                               rtol=1e-15)  # fmt: skip
+    states = list(spatial_pinocchio.states(SPATIAL_TOOL_JOINTS, seed=SPATIAL_TOOL_JOINTS))
+    assert len(states) == spatial_pinocchio.states_per_chain
+    tool_input = tmp_path / f"{case}.txt"
+    tool_input.write_text(_spatial_tool_input(table, states, spatial_pinocchio.inertia_six))
+    ran = _run([tool, tool_input], timeout=RUN_TIMEOUT_S)
+    assert ran.returncode == 0, ran.describe()
+    printed = _spatial_tool_terms(ran)
+    assert len(printed) == len(states), ran.describe()
+    data = model.createData()
+    for k, ((q, dq, tau), terms) in enumerate(zip(states, printed, strict=True)):
+        expected = spatial_pinocchio.terms(model, data, frame, q, dq, tau)
+        spatial_pinocchio.assert_terms(terms, expected, f"{case} ({configuration}), state {k}")
+
+
+def _seven_joints(lines: list[str]) -> list[str]:
+    """The input of a 7-joint chain: the count and one joint row fewer."""
+    return ["7", *lines[1:8], *lines[9:]]
+
+
+def _mass_not_a_number(lines: list[str]) -> list[str]:
+    row = lines[1].split()
+    row[9] = "heavy"  # joints[0].mass
+    return [lines[0], " ".join(row), *lines[2:]]
+
+
+def _negative_mass(lines: list[str]) -> list[str]:
+    row = lines[3].split()
+    row[9] = "-1.0"  # joints[2].mass
+    return [*lines[:3], " ".join(row), *lines[4:]]
+
+
+# Changes to a valid input (two states) and what the tool must say about each, exit code 2.
+SPATIAL_TOOL_REFUSALS = {
+    "seven joints": (_seven_joints, "joints must have 8 entries (one per joint), got 7"),
+    "not a number": (_mass_not_a_number, "'heavy' is not a number (joints[0].mass)"),
+    "refused mass": (_negative_mass, "joints[2].mass must be positive"),
+    "truncated": (lambda lines: [*lines[:-1], *lines[-1].split()[:-1]],
+                  "the file ends before state 1: tau[7]"),
+    "trailing number": (lambda lines: [*lines, "0"], "unexpected '0' after the last state"),
+    "state count": (lambda lines: [*lines[:-3], "2.5", *lines[-2:]],
+                    "the state count must be a whole number"),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("refusal", sorted(SPATIAL_TOOL_REFUSALS))
+@pytest.mark.parametrize("configuration", CONFIGURATIONS)
+def test_spatial_terms_tool_refuses_malformed_input(
+    check_build: Callable[[str], CheckBuild],
+    configuration: str,
+    refusal: str,
+    tmp_path: Path,
+    random_spatial_table: Callable[..., dict],
+    spatial_pinocchio: types.SimpleNamespace,
+):
+    """A wrong joint count, a malformed or refused number, a short or long file: the tool names
+    the problem on stderr, prints nothing, and exits with 2; the unchanged input is accepted."""
+    tool = _spatial_tool(check_build, configuration)
+    table = random_spatial_table(np.random.default_rng(80), SPATIAL_TOOL_JOINTS)
+    states = list(spatial_pinocchio.states(SPATIAL_TOOL_JOINTS, seed=80))[:2]
+    lines = _spatial_tool_input(table, states, spatial_pinocchio.inertia_six).splitlines()
+    valid = tmp_path / "valid.txt"
+    valid.write_text("\n".join(lines) + "\n")
+    accepted = _run([tool, valid], timeout=RUN_TIMEOUT_S)
+    assert accepted.returncode == 0, accepted.describe()
+    assert len(_spatial_tool_terms(accepted)) == 2, accepted.describe()
+    change, message = SPATIAL_TOOL_REFUSALS[refusal]
+    refused = tmp_path / "refused.txt"
+    refused.write_text("\n".join(change(lines)) + "\n")
+    ran = _run([tool, refused], timeout=RUN_TIMEOUT_S)
+    assert ran.returncode == 2, ran.describe()
+    assert ran.stdout == "", ran.describe()
+    assert f"{SPATIAL_TOOL}: {refused}: " in ran.stderr, ran.describe()
+    assert message in ran.stderr, ran.describe()
+    usage = _run([tool], timeout=RUN_TIMEOUT_S)
+    assert usage.returncode == 1, usage.describe()
+    assert "usage: spatial_terms_tool <input file>" in usage.stderr, usage.describe()
 
 
 # The harness self-test: 2 tests pass, the others fail in the ways listed here.
