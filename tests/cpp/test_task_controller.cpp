@@ -223,6 +223,40 @@ TEST(task_controller, null_space_laws_differ_only_in_the_null_space) {
   }
 }
 
+TEST(task_controller, the_reported_manipulability_is_that_of_the_state_for_every_law) {
+  // The command's w = sqrt(det(D J J^T D)) (the secondary task's, where it ran; computed afresh
+  // otherwise): against a dynamic-size determinant, for the three laws and an inactive secondary
+  // task, on the Panda's pose task (D = diag(1, 1, 1, L, L, L)).
+  const Panda robot = Panda::panda();
+  std::mt19937 generator(6);
+  const double length = nsforce::kDefaultCharacteristicLength;
+  for (int s = 0; s < kStates; ++s) {
+    nsforce::VectorN<7> q;
+    nsforce::VectorN<7> dq;
+    panda_state(generator, q, dq);
+    const auto reference = reference_near<6>(robot, q, generator);
+    const nsforce_test::MatrixX jac = robot.jacobian(q);
+    nsforce_test::VectorX scale(6);
+    scale << 1.0, 1.0, 1.0, length, length, length;
+    const nsforce_test::MatrixX gram =
+        scale.asDiagonal() * jac * jac.transpose() * scale.asDiagonal();
+    const double expected = std::sqrt(gram.determinant());
+    for (int variant = 0; variant < 4; ++variant) {
+      nsforce::ControllerOptions<7> options = nsforce::pose_task_options<7>();
+      options.null_space_law = variant == 1   ? NullSpaceLaw::posture
+                               : variant == 2 ? NullSpaceLaw::none
+                                              : NullSpaceLaw::velocity;
+      auto secondary = spatial_secondary<6>();
+      if (variant == 3) secondary.step = 0.0;  // inactive: nothing computed w
+      PandaController<6> controller(robot, spatial_gains<6>(), secondary, options);
+      const auto& command = controller.step(q, dq, reference, Vector6::Zero());
+      SCOPED_CONTEXT("state ", s, ", variant ", variant);
+      CHECK(command.manipulability > 0.0);
+      CHECK_NEAR(command.manipulability / expected, 1.0, 1e-12);
+    }
+  }
+}
+
 TEST(task_controller, jacobian_derivatives_match_central_differences) {
   const Panda robot = Panda::panda();
   std::mt19937 generator(7);

@@ -88,14 +88,19 @@ VectorM<M> law_task_error(const TaskModel<N, M>& model,
   return task_error(model, reference);
 }
 
-/// The manipulability reported by the command.
+/// The manipulability reported by the command. For a TaskModel, the secondary task's w where
+/// `terms` hold it for this state (`computed`): the same operations on the same J, so the same
+/// bits, without a second J J^T and its factor.
 template <int N>
-double law_manipulability(const RobotData<N>& data) noexcept {
+double law_manipulability(const RobotData<N>& data, const SecondaryTaskTerms<N>& /*terms*/,
+                          bool /*computed*/) noexcept {
   const Matrix2 gram = data.jacobian * data.jacobian.transpose();
   return std::sqrt(std::max(0.0, gram.determinant()));
 }
 template <int N, int M>
-double law_manipulability(const TaskModel<N, M>& model) noexcept {
+double law_manipulability(const TaskModel<N, M>& model, const SecondaryTaskTerms<N>& terms,
+                          bool computed) noexcept {
+  if (computed) return terms.manipulability;
   return task_manipulability<M, N>(model.jacobian, model.task_scale);
 }
 
@@ -145,7 +150,6 @@ Status control_law(const Data& data, const VectorN<N>& q, const VectorN<N>& dq,
   const Decomposition<N, M>& proj = moore_penrose ? work.projection : consistent;
   out.task_conditioning = consistent.task_conditioning();
   if (out.task_conditioning < options.singularity_warning) status |= Status::near_singular;
-  out.manipulability = detail::law_manipulability(data);
 
   // Task space, eq. (16).
   const TaskVector velocity = data.jacobian * dq;
@@ -165,11 +169,13 @@ Status control_law(const Data& data, const VectorN<N>& q, const VectorN<N>& dq,
   // Null space.
   Vector null_acceleration(joints);  // phi + Jbar_dot J dq
   null_acceleration.noalias() = proj.jbar_dot() * velocity;
+  bool terms_computed = false;  // work.terms hold this state's secondary task
   switch (options.null_space_law) {
     case NullSpaceLaw::velocity: {
-      null_space_reference(data, consistent, secondary, secondary_fade(consistent, onset), true,
-                           gram_onset, work.terms, out.null_space_velocity,
-                           out.null_space_acceleration);
+      terms_computed =
+          null_space_reference(data, consistent, secondary, secondary_fade(consistent, onset), true,
+                               gram_onset, work.terms, out.null_space_velocity,
+                               out.null_space_acceleration);
       out.null_space_error.noalias() = proj.nbar() * (out.null_space_velocity - dq);
       null_acceleration.noalias() += proj.nbar() * out.null_space_acceleration;
       null_acceleration.noalias() += proj.nbar_dot() * out.null_space_velocity;
@@ -198,6 +204,7 @@ Status control_law(const Data& data, const VectorN<N>& q, const VectorN<N>& dq,
       break;
     }
   }
+  out.manipulability = detail::law_manipulability(data, work.terms, terms_computed);
   if (!tau.allFinite()) status |= Status::factorization_failed;
   return status;
 }

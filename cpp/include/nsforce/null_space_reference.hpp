@@ -19,9 +19,10 @@ namespace nsforce {
 /// secondary_task_terms() of that workspace's kind; `terms` receives psi and its rate;
 /// `gram_onset` is the regularisation onset of `J J^T` in the manipulability gradient (0: exact).
 /// Both outputs are zero when the secondary task is inactive or psi does not exist (w = 0); without
-/// `with_rate`, `acceleration` is left as it was. noexcept, no allocation.
+/// `with_rate`, `acceleration` is left as it was. True when `terms` were computed at this state
+/// (the controller then reuses their manipulability). noexcept, no allocation.
 template <int N, int M, typename Data>
-void null_space_reference(const Data& data, const Decomposition<N, M>& consistent,
+bool null_space_reference(const Data& data, const Decomposition<N, M>& consistent,
                           const SecondaryTaskOf<M>& secondary, double fade, bool with_rate,
                           double gram_onset, SecondaryTaskTerms<N>& terms, VectorN<N>& velocity,
                           VectorN<N>& acceleration) noexcept {
@@ -29,12 +30,12 @@ void null_space_reference(const Data& data, const Decomposition<N, M>& consisten
       !secondary_task_terms(data, secondary.force, secondary, with_rate, terms, gram_onset)) {
     velocity.setZero(data.joints());
     acceleration.setZero(data.joints());
-    return;
+    return false;
   }
   const MatrixNN<N>& projected_inverse = consistent.null_space_inertia_inverse();  // Nbar H^-1
   const double k_o = secondary.step * fade;
   velocity.noalias() = k_o * (projected_inverse * terms.gradient);
-  if (!with_rate) return;
+  if (!with_rate) return true;
   const VectorN<N> weighted = consistent.mass_inverse() * terms.gradient;  // y = H^-1 psi
   VectorN<N> rate = terms.gradient_rate;
   rate.noalias() -= consistent.mass_dot() * weighted;
@@ -42,6 +43,7 @@ void null_space_reference(const Data& data, const Decomposition<N, M>& consisten
   rate_term.noalias() = consistent.nbar_dot() * weighted;
   rate_term.noalias() += projected_inverse * rate;
   acceleration = k_o * rate_term;
+  return true;
 }
 
 /// phid(q) = k_o Nbar H^-1 psi(q) at rest (dq = 0), from the exact dynamically consistent
