@@ -462,6 +462,9 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
 using Panda = nsforce::SpatialRobot<kPandaJoints>;
 using PandaRuntime = nsforce::SpatialRobot<nsforce::kRuntimeJoints>;
 using PoseController = nsforce::RobotTaskController<nsforce::SpatialRobot, kPandaJoints, 6>;
+/// The same controller at the runtime joint count: the one the Python package's Controller runs.
+using RuntimePoseController =
+    nsforce::RobotTaskController<nsforce::SpatialRobot, nsforce::kRuntimeJoints, 6>;
 constexpr std::uint64_t kPandaSeed = kSeed + 7;
 constexpr std::uint64_t kPandaPoseSeed = kSeed + 8;
 
@@ -479,6 +482,9 @@ struct PandaBench {
   std::vector<Vec6> pose_wrenches;
   PoseLawSettings pose_settings{};
   std::unique_ptr<PoseController> pose_controller;
+  std::vector<PandaRuntime::Vector> pose_runtime_q;
+  std::vector<PandaRuntime::Vector> pose_runtime_dq;
+  std::unique_ptr<RuntimePoseController> runtime_pose_controller;
 };
 
 /// kStateCount seeded states: q uniform within the Panda's joint limits, dq uniform in [-2, 2].
@@ -535,24 +541,43 @@ std::vector<PoseLawInput> make_pose_inputs(const Panda& robot,
   return inputs;
 }
 
-/// RobotTaskController<SpatialRobot, 7, 6> with the pose law's settings: gains kp, kv, kf (6 x 6)
-/// and kn, the secondary task (w_tau, w_man, k_o, F), pose_task_options() (the velocity null-space
-/// law, the dynamically consistent inverse, the pose thresholds) and the characteristic length.
-std::unique_ptr<PoseController> make_pose_controller(const Panda& robot,
-                                                     const PoseLawSettings& settings) {
+/// The pose law's gains kp, kv, kf (6 x 6) and kn.
+nsforce::ControllerGainsOf<6> pose_gains(const PoseLawSettings& settings) {
   nsforce::ControllerGainsOf<6> gains;
   gains.kp = settings.kp;
   gains.kv = settings.kv;
   gains.kf = settings.kf;
   gains.kn = settings.kn;
+  return gains;
+}
+
+/// The pose law's secondary task (w_tau, w_man, k_o, F).
+nsforce::SecondaryTaskOf<6> pose_secondary(const PoseLawSettings& settings) {
   nsforce::SecondaryTaskOf<6> secondary;
   secondary.torque_weight = settings.torque_weight;
   secondary.manipulability_weight = settings.manipulability_weight;
   secondary.step = settings.step;
   secondary.force = settings.secondary_force;
-  return std::make_unique<PoseController>(robot, gains, secondary,
+  return secondary;
+}
+
+/// RobotTaskController<SpatialRobot, 7, 6> with the pose law's settings: pose_gains(),
+/// pose_secondary(), pose_task_options() (the velocity null-space law, the dynamically consistent
+/// inverse, the pose thresholds) and the characteristic length.
+std::unique_ptr<PoseController> make_pose_controller(const Panda& robot,
+                                                     const PoseLawSettings& settings) {
+  return std::make_unique<PoseController>(robot, pose_gains(settings), pose_secondary(settings),
                                           nsforce::pose_task_options<kPandaJoints>(kPandaJoints),
                                           settings.characteristic_length);
+}
+
+/// The same at the runtime joint count (RuntimePoseController).
+std::unique_ptr<RuntimePoseController> make_runtime_pose_controller(
+    const PandaRuntime& robot, const PoseLawSettings& settings) {
+  return std::make_unique<RuntimePoseController>(
+      robot, pose_gains(settings), pose_secondary(settings),
+      nsforce::pose_task_options<nsforce::kRuntimeJoints>(kPandaJoints),
+      settings.characteristic_length);
 }
 
 nsforce::TaskReferenceOf<6> pose_reference(const PoseLawInput& in) {
@@ -649,6 +674,13 @@ void check_pose_law(const PandaBench& b, const SpatialPeerContext& context, Agre
                 smallest, nsforce::kPoseSingularityWarning, nsforce::kPoseRegularizationOnset);
   agreement.record("pose_law conditioning above the warning", "nsforce", context.label, 0,
                    smallest > nsforce::kPoseSingularityWarning ? 0.0 : 1.0, true, note);
+  for (std::size_t i = 0; i < b.pose_states.size(); ++i) {
+    const auto& command = b.runtime_pose_controller->step(b.pose_runtime_q[i], b.pose_runtime_dq[i],
+                                                          b.pose_references[i], b.pose_wrenches[i]);
+    agreement.record("pose_law_runtime torque vs pose_law's expected", "nsforce", context.label,
+                     static_cast<int>(i),
+                     relative_difference(Vec7(command.torque), context.pose_expected[i].torque));
+  }
 }
 
 /// SpatialRobot<kRuntimeJoints>::panda() against SpatialRobot<7>::panda(): the same terms.
@@ -732,6 +764,15 @@ void register_nsforce_panda(Runner& runner, const std::shared_ptr<PandaBench>& b
                const SpatialState& s = b->pose_states[k];
                do_not_optimize(
                    b->pose_controller->step(s.q, s.dq, b->pose_references[k], b->pose_wrenches[k]));
+             });
+  runner.add(group, "pose_law_runtime", side,
+             "RobotTaskController<SpatialRobot, kRuntimeJoints, 6>::step, 7 joints: the same law "
+             "at the runtime joint count (what the Python package's Controller.step calls)",
+             [b, mask](std::size_t i) {
+               const std::size_t k = i & mask;
+               do_not_optimize(
+                   b->runtime_pose_controller->step(b->pose_runtime_q[k], b->pose_runtime_dq[k],
+                                                    b->pose_references[k], b->pose_wrenches[k]));
              });
 }
 
@@ -983,6 +1024,12 @@ int run(int argc, char** argv) {
   }
   panda->pose_states = make_pose_states();
   panda->pose_controller = make_pose_controller(panda->robot, panda->pose_settings);
+  panda->runtime_pose_controller =
+      make_runtime_pose_controller(panda->runtime_robot, panda->pose_settings);
+  for (const SpatialState& s : panda->pose_states) {
+    panda->pose_runtime_q.emplace_back(s.q);
+    panda->pose_runtime_dq.emplace_back(s.dq);
+  }
   const SpatialPeerContext panda_peer = panda_context(*panda);
   for (const PoseLawInput& in : panda_peer.pose_inputs) {
     panda->pose_references.push_back(pose_reference(in));
