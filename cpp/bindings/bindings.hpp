@@ -6,6 +6,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -27,6 +29,16 @@ inline constexpr int kMinJoints = 3;
 inline constexpr int kMaxJoints = kMaxRuntimeJoints;
 
 inline std::uint32_t to_int(Status status) { return static_cast<std::uint32_t>(status); }
+
+/// Runs `call` `count` times and returns the seconds they took (steady clock): a step's own C++
+/// cost, timed inside the extension, for the benchmarks that compare it with the binding's.
+template <typename Call>
+double timed_calls(std::size_t count, const Call& call) {
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < count; ++i) call();
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  return elapsed.count();
+}
 
 // The bindings that do not depend on the joint count, one source per area (module.cpp calls them
 // first: the joint-count classes refer to these types).

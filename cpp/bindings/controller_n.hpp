@@ -98,6 +98,21 @@ void bind_controller_n(py::module_& module) {
           "Does nothing, with step's signature and return type: the binding's own cost, for "
           "benchmarks.")
       .def(
+          "timed_steps",
+          [](Ctrl& c, py::handle q, py::handle dq, const TaskReference& reference,
+             py::handle measured_force, std::size_t count) {
+            const Vector q_in = vector_argument<Vector>(q, "q", Finite::allowed, c.joint_count());
+            const Vector dq_in =
+                vector_argument<Vector>(dq, "dq", Finite::allowed, c.joint_count());
+            const Vector2 force_in =
+                vector_argument<Vector2>(measured_force, "measured_force", Finite::allowed);
+            return timed_calls(count, [&] { c.step(q_in, dq_in, reference, force_in); });
+          },
+          py::arg("q"), py::arg("dq"), py::arg("reference"), py::arg("measured_force"),
+          py::arg("count"),
+          "step() `count` times in C++ on the same input (converted once, outside the timed "
+          "loop); returns the seconds they took: the C++ step's own cost, for benchmarks.")
+      .def(
           "set_gains",
           [](Ctrl& c, const ControllerGains& gains) {
             return static_cast<std::uint32_t>(c.set_gains(gains));

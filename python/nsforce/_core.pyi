@@ -1066,6 +1066,10 @@ class Controller:
         """
         Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
         """
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike, count: typing.SupportsInt) -> float:
+        """
+        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
+        """
     def reset(self, applied_torque: numpy.typing.ArrayLike) -> None:
         ...
     def set_gains(self, gains: ControllerGains) -> int:
@@ -1495,6 +1499,10 @@ class PlanarPoseController:
         """
         Does nothing, with step's signature and return type: the binding's own cost.
         """
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike, count: typing.SupportsInt) -> float:
+        """
+        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
+        """
     def reset(self, applied_torque: typing.Any) -> None:
         ...
     def set_gains(self, gains: ControllerGains3) -> int:
@@ -1525,6 +1533,10 @@ class SpatialPositionController:
         """
         Does nothing, with step's signature and return type: the binding's own cost.
         """
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike, count: typing.SupportsInt) -> float:
+        """
+        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
+        """
     def reset(self, applied_torque: typing.Any) -> None:
         ...
     def set_gains(self, gains: ControllerGains3) -> int:
@@ -1554,6 +1566,10 @@ class SpatialPoseController:
     def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference6, measured_force: numpy.typing.ArrayLike) -> ControlCommand6:
         """
         Does nothing, with step's signature and return type: the binding's own cost.
+        """
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference6, measured_force: numpy.typing.ArrayLike, count: typing.SupportsInt) -> float:
+        """
+        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
         """
     def reset(self, applied_torque: typing.Any) -> None:
         ...

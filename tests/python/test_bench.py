@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 
 import nsforce as nf
+import numpy as np
 import pytest
 from nsforce import bench, cli
 
@@ -130,10 +131,17 @@ def test_quick_run_metadata_and_derived_figures(quick_run):
     assert meta["date"]
     assert set(meta["peers"]) == set(available_peers())
     derived = data["derived"]
-    for key in ("controller_step_above_noop_ns", "simulate_ms", "real_time_factor"):
+    for key in (
+        "controller_step_above_noop_ns",
+        "controller_step_binding_cost_ns",
+        "panda_pose_step_binding_cost_ns",
+        "simulate_ms",
+        "real_time_factor",
+    ):
         assert math.isfinite(derived[key])
     assert derived["simulated_s"] == pytest.approx(nf.paper_scenario().duration)
     assert "Controller.step above do-nothing" in stdout
+    assert "above do-nothing plus the C++ step timed inside the extension" in stdout
     assert "real-time factor" in stdout
     assert f"wrote {out}" in stdout
 
@@ -314,3 +322,36 @@ def test_source_tree_script_runs():
     )
     assert done.returncode == 0, done.stderr
     assert "usage: nsforce bench" in done.stdout
+
+
+def test_timed_steps_runs_the_step_in_cpp_and_checks_its_input():
+    panda = nf.SpatialRobot.panda()
+    controllers = (
+        (nf.Controller(nf.PlanarRobot.paper(), nf.ControllerGains(), nf.SecondaryTask()), 4, 2),
+        (nf.Controller(panda), 7, 6),
+    )
+    for controller, joints, dim in controllers:
+        q = np.full(joints, 0.3)
+        command = controller.step(q, np.zeros(joints), _a_reference(controller), np.zeros(dim))
+        assert command.status == nf.Status.OK
+        core_reference = _a_reference(controller)._core
+        seconds = controller._core.timed_steps(
+            q, np.zeros(joints), core_reference, np.zeros(dim), 50
+        )
+        assert isinstance(seconds, float)
+        assert 0.0 < seconds < 1.0
+        assert (
+            controller._core.timed_steps(q, np.zeros(joints), core_reference, np.zeros(dim), 0)
+            < 1e-3
+        )
+        with pytest.raises(ValueError, match="q"):
+            controller._core.timed_steps(q[:-1], np.zeros(joints), core_reference, np.zeros(dim), 1)
+
+
+def _a_reference(controller: nf.Controller) -> nf.TaskReference:
+    dim = controller.task_dim
+    if dim == 2:
+        return nf.TaskReference(np.array([0.3, 0.4]), np.zeros(2), np.zeros(2), np.zeros(2))
+    return nf.TaskReference(
+        np.array([0.4, 0.0, 0.5]), np.zeros(6), np.zeros(6), np.zeros(6), orientation=np.eye(3)
+    )

@@ -20,6 +20,9 @@ SCHEMA = "nsforce-bench-python/1"
 """The ``schema`` field of the JSON written by :func:`write_json`."""
 CONTROLLER_STEP_TARGET_NS = 1500.0
 """Target of ``Controller.step`` above the do-nothing binding (ns)."""
+BINDING_COST_TARGET_NS = 1000.0
+"""Target of ``Controller.step`` above the do-nothing binding plus the C++ step timed inside the
+extension, on the same states (ns): what Python adds to the step."""
 SIMULATE_TARGET_MS = 25.0
 """Target of ``simulate`` of the paper scenario (ms)."""
 REAL_TIME_FACTOR_TARGET = 85.0
@@ -192,6 +195,19 @@ def derived_lines(derived: Mapping[str, Any]) -> list[str]:
             f"Controller.step (Panda, pose task) above do-nothing (difference of medians): "
             f"{format_ns(panda)}, of mins {format_ns(derived['panda_pose_step_above_noop_min_ns'])}"
         )
+    for key, name in (
+        ("controller_step_binding_cost_ns", "Controller.step"),
+        ("panda_pose_step_binding_cost_ns", "Controller.step (Panda, pose task)"),
+    ):
+        cost = derived.get(key)
+        if cost is None:
+            continue
+        verdict = "met" if cost <= BINDING_COST_TARGET_NS else "missed"
+        lines.append(
+            f"{name} above do-nothing plus the C++ step timed inside the extension "
+            f"(medians): {format_ns(cost)} (target <= {format_ns(BINDING_COST_TARGET_NS)}: "
+            f"{verdict})"
+        )
     sim = derived.get("simulate_ms")
     if sim is not None:
         met = sim <= SIMULATE_TARGET_MS and derived["real_time_factor"] >= REAL_TIME_FACTOR_TARGET
@@ -212,6 +228,7 @@ def write_json(report: BenchReport, path: str | os.PathLike[str]) -> None:
 
 
 __all__ = [
+    "BINDING_COST_TARGET_NS",
     "CONTROLLER_STEP_TARGET_NS",
     "REAL_TIME_FACTOR_TARGET",
     "SCHEMA",

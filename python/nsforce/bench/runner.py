@@ -26,6 +26,7 @@ from nsforce.bench.peers import (
     pinocchio_benchmarks,
 )
 from nsforce.bench.report import (
+    BINDING_COST_TARGET_NS,
     CONTROLLER_STEP_TARGET_NS,
     REAL_TIME_FACTOR_TARGET,
     SIMULATE_TARGET_MS,
@@ -56,6 +57,8 @@ NSFORCE_BENCHMARKS: tuple[str, ...] = (
     "controller/basic_osc_step/nsforce",
     "controller/panda_pose_step/nsforce",
     "controller/panda_pose_noop_step/nsforce",
+    "controller/cpp_step/nsforce",
+    "controller/panda_pose_cpp_step/nsforce",
     "dynamics/mass_matrix/nsforce",
     "dynamics/coriolis_matrix/nsforce",
     "dynamics/forward_dynamics/nsforce",
@@ -90,6 +93,31 @@ _COMPARISONS: tuple[tuple[str, str, bool, str], ...] = (
         "MuJoCo's state stays in MjData: no arrays in or out",
     ),
 )
+
+
+class _TimedInCpp:
+    """A ``timeit.Timer`` look-alike for :class:`Benchmark`: the C++ step alone.
+
+    ``timeit(number)`` runs the controller's C++ step ``number`` times inside the extension on one
+    state and returns the seconds (``Controller._core.timed_steps``): the step without the
+    binding's call.
+    """
+
+    def __init__(self, controller: Controller, state: State) -> None:
+        self._timed = controller._core.timed_steps
+        self._arguments = (state.q, state.dq, state.reference._core, state.measured_force)
+
+    def timeit(self, number: int) -> float:
+        """Seconds for ``number`` C++ steps."""
+        return float(self._timed(*self._arguments, number))
+
+
+def _timed_in_cpp(
+    benchmark_id: str, label: str, description: str, controller: Controller, states: list[State]
+) -> Benchmark:
+    group, quantity, side = benchmark_id.split("/")
+    timers: list[Any] = [_TimedInCpp(controller, s) for s in states]
+    return Benchmark(group, quantity, side, label, description, timers)
 
 
 def nsforce_benchmarks(
@@ -165,6 +193,23 @@ def nsforce_benchmarks(
             "binding's call with step's signature and return type, no work",
             "controller._core.noop_step(q, dq, reference._core, force)",
             each(panda_states_, controller=panda_controller),
+        ),
+        _timed_in_cpp(
+            "controller/cpp_step/nsforce",
+            "C++ step in the extension",
+            "controller._core.timed_steps(q, dq, reference._core, measured_force, k) / k: the "
+            "paper controller's C++ step timed inside the extension (input converted once), the "
+            "same states as Controller.step",
+            controller,
+            states,
+        ),
+        _timed_in_cpp(
+            "controller/panda_pose_cpp_step/nsforce",
+            "C++ step in the extension (Panda)",
+            "panda_controller._core.timed_steps(...) / k: the Panda pose controller's C++ step "
+            "timed inside the extension, the same states as its Controller.step",
+            panda_controller,
+            panda_states_,
         ),
         make_benchmark(
             "dynamics/mass_matrix/nsforce",
@@ -306,6 +351,8 @@ def run_benchmarks(
     step, noop = by_id["controller/step/nsforce"], by_id["controller/noop_step/nsforce"]
     panda_step = by_id["controller/panda_pose_step/nsforce"]
     panda_noop = by_id["controller/panda_pose_noop_step/nsforce"]
+    cpp_step = by_id["controller/cpp_step/nsforce"]
+    panda_cpp = by_id["controller/panda_pose_cpp_step/nsforce"]
     sim = by_id["simulation/paper_scenario/nsforce"]
     derived = {
         "controller_step_above_noop_ns": step.median - noop.median,
@@ -313,6 +360,9 @@ def run_benchmarks(
         "controller_step_above_noop_target_ns": CONTROLLER_STEP_TARGET_NS,
         "panda_pose_step_above_noop_ns": panda_step.median - panda_noop.median,
         "panda_pose_step_above_noop_min_ns": panda_step.minimum - panda_noop.minimum,
+        "controller_step_binding_cost_ns": step.median - noop.median - cpp_step.median,
+        "panda_pose_step_binding_cost_ns": panda_step.median - panda_noop.median - panda_cpp.median,
+        "binding_cost_target_ns": BINDING_COST_TARGET_NS,
         "simulated_s": scenario.duration,
         "simulate_ms": sim.median / 1e6,
         "simulate_best_ms": sim.minimum / 1e6,
