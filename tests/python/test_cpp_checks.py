@@ -350,10 +350,10 @@ REALTIME_ASSERT_HEADER = "realtime_eigen_assert.hpp"
 def test_check_build_modes(check_build: Callable[[str], CheckBuild], configuration: str):
     """Debug is NaN-initialised and Release is not, in every translation unit of the checks;
     test_realtime_alloc (and its runtime-joint-count twin), test_spatial_robot_alloc,
-    test_spatial_environment and test_task_decomposition force-include the aborting eigen_assert
-    (with EIGEN_RUNTIME_NO_MALLOC) in each of their translation units, the harness main included,
-    in both configurations, and no other target does (Eigen's inline functions must see the same
-    macros in a whole executable)."""
+    test_spatial_environment, test_spatial_plant and test_task_decomposition force-include the
+    aborting eigen_assert (with EIGEN_RUNTIME_NO_MALLOC) in each of their translation units, the
+    harness main included, in both configurations, and no other target does (Eigen's inline
+    functions must see the same macros in a whole executable)."""
     build = check_build(configuration)
     build.require_configured()
     cpp_checks = str(CHECK_SOURCES) + os.sep
@@ -369,6 +369,7 @@ def test_check_build_modes(check_build: Callable[[str], CheckBuild], configurati
         "test_realtime_alloc_runtime_joints",
         "test_spatial_robot_alloc",
         "test_spatial_environment",
+        "test_spatial_plant",
         "test_task_decomposition",
     ):
         units = [entry for entry in commands if f"/{target}.dir/" in entry["command"]]
