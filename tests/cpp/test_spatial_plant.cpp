@@ -5,7 +5,8 @@
 // forward dynamics plus H^-1 tau_E (the environment's torque, a dynamic-size solve here); a static
 // press into the table whose penetration is F / k whatever the contact damping; a pole's force
 // applied as H^-1 J_c^T f (J_c by central differences of the material point); the elastic energy
-// of an undamped contact; every refused field; non-finite inputs and wrong sizes refused with the
+// of an undamped contact; the stable step of the default table (docs' figure: bounded below it,
+// bouncing off above it); every refused field; non-finite inputs and wrong sizes refused with the
 // state unchanged; and no allocation in step(), acceleration() and contacts() for N = 7 and
 // kRuntimeJoints, in contact.
 //
@@ -557,6 +558,65 @@ TEST(spatial_plant, a_static_press_settles_at_force_over_stiffness) {
 }  // namespace
 
 namespace {
+
+// ---- The stable step of a stiff contact. -------------------------------------------------------
+
+/// The Panda at its ready pose on the default table (1e4 N/m, undamped here), pressed 1 mm in by
+/// tau = g(q0) + J(q0)^T (0, 0, -10 N, 0, 0, 0) held constant, moving down at 1 cm/s (the joint
+/// rates of that TCP velocity of least kinetic energy): for 1 s at dt, returns the smallest and the
+/// largest penetration (m). Sets `stable_step` to 2.8 / sqrt(k / m), m the TCP's effective mass
+/// along the table's normal, 1 / (n^T J H^-1 J^T n) (docs/method.md#the-spatial-plant).
+Vector3 oscillation_at(double dt_fraction, double& mass, double& stable_step) {
+  const auto panda = Robot<7>::panda();
+  const nsforce::VectorN<7> q0 = ready_pose<7>();
+  nsforce::SpatialRobotData<7> data;
+  panda.compute_forward_terms(q0, nsforce::VectorN<7>::Zero(), data);
+  const VectorX jz = data.jacobian.row(2).transpose();
+  const VectorX h_inverse_jz = MatrixX(data.mass_matrix).partialPivLu().solve(jz);
+  mass = 1.0 / jz.dot(h_inverse_jz);
+  const double k = 1e4;
+  const double force = 10.0;
+  stable_step = 2.8 / std::sqrt(k / mass);
+  const Vector3 top = data.tcp_position + Vector3(0, 0, force / k);
+  const SpatialEnvironment environment(true, table_at(top, k, 0.0), 0.0, {}, {});
+  Eigen::Matrix<double, 6, 1> push = Eigen::Matrix<double, 6, 1>::Zero();
+  push(2) = -force;
+  const nsforce::VectorN<7> tau = data.gravity_torque + data.jacobian.transpose() * push;
+  Plant<7> plant(panda, environment, dt_fraction * stable_step);
+  nsforce::VectorN<7> q = q0;
+  nsforce::VectorN<7> dq = nsforce::VectorN<7>(-0.01 * mass * h_inverse_jz);
+  Vector3 range(std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                0.0);
+  const int steps = static_cast<int>(1.0 / plant.dt());
+  for (int step = 0; step < steps; ++step) {
+    if (plant.step(q, dq, tau) != Status::ok) return Vector3::Constant(std::nan(""));
+    const double penetration = top.z() - plant.robot().tcp_position(q).z();
+    range(0) = std::min(range(0), penetration);
+    range(1) = std::max(range(1), penetration);
+  }
+  range(2) = steps;
+  return range;
+}
+
+TEST(spatial_plant, the_stable_step_of_the_default_table_is_as_documented) {
+  // The docs' figures for the Panda at its ready pose: m = 2.97 kg, dt < 2.8 / sqrt(1e4 / m) = 48
+  // ms. At 0.9 of that step the contact's oscillation (0.17 mm about 1 mm) stays bounded (RK4 damps
+  // it); at 1.2 it grows until the TCP bounces off the table (the growth stops there: the contact
+  // cannot pull). Between the two, at 1.02 to 1.05 of 2.83 / sqrt(k / m), it grew to 0.6 mm.
+  double mass = 0.0;
+  double stable_step = 0.0;
+  const Vector3 below = oscillation_at(0.9, mass, stable_step);
+  const Vector3 above = oscillation_at(1.2, mass, stable_step);
+  std::printf(
+      "    m = %.4f kg, stable step %.4g s; at 0.9 of it the penetration stays within "
+      "%.4g..%.4g mm, at 1.2 it reaches %.4g..%.4g mm\n",
+      mass, stable_step, 1e3 * below(0), 1e3 * below(1), 1e3 * above(0), 1e3 * above(1));
+  CHECK_NEAR(mass, 2.97, 0.005);
+  CHECK_NEAR(stable_step, 0.048, 0.0005);
+  CHECK(below(2) > 20.0);  // steps
+  CHECK(below(0) > 0.8e-3 && below(1) < 1.2e-3);
+  CHECK(above(0) < 0.0);  // the TCP bounced off the table
+}
 
 // ---- The elastic energy. -----------------------------------------------------------------------
 

@@ -25,6 +25,7 @@
 #include "nsforce/spatial_algebra.hpp"
 #include "nsforce/spatial_environment.hpp"
 #include "nsforce/spatial_joint.hpp"
+#include "nsforce/spatial_plant.hpp"
 #include "nsforce/spatial_robot.hpp"
 #include "nsforce/spatial_robot_data.hpp"
 #include "nsforce/task_controller.hpp"
