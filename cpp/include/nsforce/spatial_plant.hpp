@@ -62,7 +62,8 @@ class SpatialPlant {
 
   /// The contact forces at (q, dq): `tcp_wrench` is what a force/torque sensor at the TCP reads,
   /// `pole_forces` each pole's force on the robot. The kinematics only (no dynamics terms). A
-  /// kRuntimeJoints vector of another size gives zero forces with `size_mismatch` set.
+  /// kRuntimeJoints vector of another size gives zero forces with `size_mismatch` set. The forces
+  /// are the plant's own: the next acceleration(), step() or contacts() overwrites them.
   const Forces& contacts(const Vector& q, const Vector& dq) noexcept {
     if (!fits(q) || !fits(dq)) {
       environment_.evaluate(robot_, SpatialRobotData<N>{}, forces_);  // zeros, size_mismatch
