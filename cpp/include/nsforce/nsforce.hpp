@@ -28,6 +28,7 @@
 #include "nsforce/spatial_plant.hpp"
 #include "nsforce/spatial_robot.hpp"
 #include "nsforce/spatial_robot_data.hpp"
+#include "nsforce/spatial_simulation.hpp"
 #include "nsforce/task_controller.hpp"
 #include "nsforce/task_model.hpp"
 #include "nsforce/task_objectives.hpp"
