@@ -61,6 +61,7 @@ set(NSFORCE_CHECK_OPTIONS_test_realtime_alloc_runtime_joints FORCE_INCLUDE realt
 set(NSFORCE_CHECK_OPTIONS_test_task_decomposition FORCE_INCLUDE realtime_eigen_assert.hpp)
 set(NSFORCE_CHECK_OPTIONS_test_spatial_robot_alloc FORCE_INCLUDE realtime_eigen_assert.hpp)
 set(NSFORCE_CHECK_OPTIONS_test_spatial_environment FORCE_INCLUDE realtime_eigen_assert.hpp)
+set(NSFORCE_CHECK_OPTIONS_test_pose_trajectory FORCE_INCLUDE realtime_eigen_assert.hpp)
 
 file(GLOB NSFORCE_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(SORT NSFORCE_CHECK_SOURCES)

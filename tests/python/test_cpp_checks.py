@@ -350,10 +350,10 @@ REALTIME_ASSERT_HEADER = "realtime_eigen_assert.hpp"
 def test_check_build_modes(check_build: Callable[[str], CheckBuild], configuration: str):
     """Debug is NaN-initialised and Release is not, in every translation unit of the checks;
     test_realtime_alloc (and its runtime-joint-count twin), test_spatial_robot_alloc,
-    test_spatial_environment and test_task_decomposition force-include the aborting eigen_assert
-    (with EIGEN_RUNTIME_NO_MALLOC) in each of their translation units, the harness main included,
-    in both configurations, and no other target does (Eigen's inline functions must see the same
-    macros in a whole executable)."""
+    test_spatial_environment, test_task_decomposition and test_pose_trajectory force-include the
+    aborting eigen_assert (with EIGEN_RUNTIME_NO_MALLOC) in each of their translation units, the
+    harness main included, in both configurations, and no other target does (Eigen's inline
+    functions must see the same macros in a whole executable)."""
     build = check_build(configuration)
     build.require_configured()
     cpp_checks = str(CHECK_SOURCES) + os.sep
@@ -370,6 +370,7 @@ def test_check_build_modes(check_build: Callable[[str], CheckBuild], configurati
         "test_spatial_robot_alloc",
         "test_spatial_environment",
         "test_task_decomposition",
+        "test_pose_trajectory",
     ):
         units = [entry for entry in commands if f"/{target}.dir/" in entry["command"]]
         assert sorted(Path(entry["file"]).name for entry in units) == [
