@@ -18,6 +18,7 @@
 #include "nsforce/panda.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/plant.hpp"
+#include "nsforce/pose_trajectory.hpp"
 #include "nsforce/robot_task_controller.hpp"
 #include "nsforce/robot_task_model.hpp"
 #include "nsforce/simulation.hpp"
