@@ -4,7 +4,11 @@
 // hold boundaries, with the limits respected; the orientation on the geodesic, sharing the
 // position's progress, reaching each waypoint's at the segment's end (slerp as the independent
 // formula); the durations (the slower quantity decides, a pure rotation, a pure translation);
-// every refused field; and no allocation in reference().
+// every refused field. SampledPoseTrajectory: through every sample, omega against central
+// differences of the orientation and omegadot against those of omega (at small angles too, across
+// the switch of the Jacobian's series), omega continuous across the samples (C1), at rest at the
+// ends, two samples on the geodesic (slerp), the positions SampledTrajectory<3>'s to the bit,
+// every refused field. No allocation in either reference().
 //
 // Built with EIGEN_RUNTIME_NO_MALLOC and an aborting eigen_assert (realtime_eigen_assert.hpp,
 // force-included: see tests/cpp/CMakeLists.txt), and with a counter of operator new.
@@ -52,6 +56,7 @@ namespace {
 using nsforce::PoseWaypoints;
 using nsforce::rotation_exp;
 using nsforce::rotation_log;
+using nsforce::SampledPoseTrajectory;
 using nsforce::Waypoints;
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
@@ -60,6 +65,8 @@ using Pose = nsforce::TaskReferenceOf<6>;
 
 static_assert(noexcept(std::declval<const PoseWaypoints&>().reference(0.0)));
 static_assert(noexcept(std::declval<const PoseWaypoints&>().position_reference(0.0)));
+static_assert(noexcept(std::declval<const SampledPoseTrajectory&>().reference(0.0)));
+static_assert(noexcept(std::declval<const SampledPoseTrajectory&>().position_reference(0.0)));
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -453,9 +460,217 @@ TEST(pose_trajectory, validate_names_the_field) {
   CHECK_THROWS_WITH(rotation.validate(), std::invalid_argument, rotation_too_long.c_str());
 }
 
+// ---- SampledPoseTrajectory.
+// ----------------------------------------------------------------------
+
+/// Samples whose orientations turn by `angles` (rad) about changing axes, at uneven times.
+SampledPoseTrajectory sampled_path(const std::vector<double>& angles = {0.6, 1.1, 0.4, 1.3}) {
+  const std::vector<Vector3> axes = {Vector3(0.0, 0.6, 0.8), Vector3(1.0, 0.0, 0.0),
+                                     Vector3(0.48, -0.6, 0.64), Vector3(0.0, 0.8, -0.6)};
+  std::vector<double> times = {0.0};
+  std::vector<Vector3> positions = {Vector3(0.4, 0.0, 0.3)};
+  std::vector<Matrix3> orientations = {rotation_exp(Vector3(0.1, -0.2, 0.3))};
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    times.push_back(times.back() + 0.35 + 0.15 * static_cast<double>(k % 3));
+    positions.push_back(positions.back() + 0.05 * axes[k % axes.size()]);
+    orientations.push_back(rotation_exp(angles[k] * axes[k % axes.size()]) * orientations.back());
+  }
+  return SampledPoseTrajectory(times, positions, orientations);
+}
+
+/// The central-difference checks of a sampled path: omega against log(R(t + h) R(t - h)^T) / 2h
+/// everywhere, omegadot against differences of omega away from the samples (it jumps at them),
+/// omega continuous across the samples, at rest at both ends. Returns the worst omegadot error.
+double check_sampled_derivatives(const SampledPoseTrajectory& path) {
+  const std::vector<double>& times = path.times();
+  std::vector<double> samples;
+  for (double t = -0.05; t < path.duration() + 0.05; t += 1.37e-3) samples.push_back(t);
+  for (const double b : times) {
+    for (const double d : {0.0, 1e-9, 1e-7, 3e-6, 1e-4, 1e-2}) {
+      samples.push_back(b - d);
+      samples.push_back(b + d);
+    }
+  }
+  const double h = 1e-6;
+  Worst omega_error, omegadot_error, linear_error, omega_across, linear_across;
+  for (const double t : samples) {
+    const Pose before = path.reference(t - h);
+    const Pose here = path.reference(t);
+    const Pose after = path.reference(t + h);
+    const Vector3 omega =
+        rotation_log(after.orientation * before.orientation.transpose()) / (2.0 * h);
+    const Vector3 v = (after.position - before.position) / (2.0 * h);
+    // At a sample the angular acceleration jumps (the orientation is C1, not C2), and at the first
+    // and the last one the acceleration too (from rest to the spline's): across a sample the
+    // velocity's difference is within h max |acceleration| of it (O(h^2) elsewhere).
+    const auto sample = std::find_if(times.begin(), times.end(),
+                                     [&](double b) { return std::abs(b - t) < 1.5 * h; });
+    if (sample != times.end()) {
+      const Pose left = path.reference(*sample - 1e-12);
+      const Pose right = path.reference(*sample + 1e-12);
+      const double angular =
+          std::max(left.acceleration.tail<3>().norm(), right.acceleration.tail<3>().norm());
+      const double linear =
+          std::max(left.acceleration.head<3>().norm(), right.acceleration.head<3>().norm());
+      omega_across.update((here.velocity.tail<3>() - omega).norm() / (h * angular), t);
+      linear_across.update((here.velocity.head<3>() - v).norm() / (h * linear), t);
+    } else {
+      omega_error.update((here.velocity.tail<3>() - omega).norm(), t);
+      linear_error.update((here.velocity.head<3>() - v).norm(), t);
+    }
+    if (sample == times.end()) {
+      const Vector3 omegadot = (after.velocity.tail<3>() - before.velocity.tail<3>()) / (2.0 * h);
+      omegadot_error.update((here.acceleration.tail<3>() - omegadot).norm(), t);
+    }
+  }
+  SCOPED_CONTEXT("worst omega at t = ", omega_error.t, ", omegadot at t = ", omegadot_error.t);
+  CHECK(omega_error.value < 1e-9);
+  CHECK(linear_error.value < 1e-9);
+  CHECK(omegadot_error.value < 1e-7);
+  CHECK(omega_across.value < 1.0);
+  CHECK(linear_across.value < 1.0);
+  // C1: omega continuous across every sample, equal to the knot velocity there.
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    SCOPED_CONTEXT("sample ", k);
+    const Pose left = path.reference(times[k] - 1e-9);
+    const Pose right = path.reference(times[k] + 1e-9);
+    const Pose at = path.reference(times[k]);
+    CHECK(nsforce::orientation_error(at.orientation, path.orientations()[k]).norm() < 1e-12);
+    CHECK(nsforce::orientation_error(left.orientation, path.orientations()[k]).norm() < 1e-8);
+    EXPECT_EIGEN_NEAR_FLOOR(left.velocity.tail<3>(), path.knot_rates()[k], 1e-7, 1.0);
+    EXPECT_EIGEN_NEAR_FLOOR(right.velocity.tail<3>(), path.knot_rates()[k], 1e-7, 1.0);
+  }
+  CHECK(path.knot_rates().front().isZero(0.0));
+  CHECK(path.knot_rates().back().isZero(0.0));
+  CHECK(path.reference(times.front()).velocity.isZero(0.0));
+  CHECK(path.reference(times.back()).velocity.isZero(0.0));
+  CHECK(path.reference(times.back() + 1.0).orientation == path.orientations().back());
+  CHECK(path.reference(-1.0).orientation == path.orientations().front());
+  return omegadot_error.value;
+}
+
+TEST(sampled_pose_trajectory, c1_through_the_samples) {
+  const SampledPoseTrajectory path = sampled_path();
+  CHECK_NOTHROW(path.validate());
+  check_sampled_derivatives(path);
+  // The knot velocities are non-zero inside (the path does not stop at the samples).
+  for (std::size_t k = 1; k + 1 < path.times().size(); ++k) {
+    CHECK(path.knot_rates()[k].norm() > 0.5);
+  }
+  // The positions are SampledTrajectory<3>'s spline, to the bit.
+  const nsforce::SampledTrajectory<3> spline(path.times(), path.positions());
+  for (int k = -10; k < 2200; ++k) {
+    const double t = k * 1e-3 + 1.7e-5;
+    const nsforce::TaskSample<3> expected = spline.reference(t);
+    const Pose got = path.reference(t);
+    const nsforce::TaskReferenceOf<3> position = path.position_reference(t);
+    SCOPED_CONTEXT("t = ", t);
+    CHECK(got.position == expected.position);
+    CHECK(got.velocity.head<3>() == expected.velocity);
+    CHECK(got.acceleration.head<3>() == expected.acceleration);
+    CHECK(position.position == expected.position);
+    CHECK(position.velocity == expected.velocity);
+    CHECK(position.acceleration == expected.acceleration);
+    CHECK(position.force == got.force.head<3>());
+  }
+}
+
+TEST(sampled_pose_trajectory, small_angles_and_the_series) {
+  // Rotations below, across and above the 0.5 rad switch of the Jacobian's coefficients.
+  const SampledPoseTrajectory path = sampled_path({0.03, 0.6, 0.45, 0.3});
+  CHECK_NOTHROW(path.validate());
+  check_sampled_derivatives(path);
+  // The coefficients agree across the switch, and J_l is J_l^-1's inverse at every angle.
+  const auto below = nsforce::detail::left_jacobian_coefficients(0.5 - 1e-15);
+  const auto above = nsforce::detail::left_jacobian_coefficients(0.5);
+  CHECK_NEAR(below.a, above.a, 1e-15);
+  CHECK_NEAR(below.b, above.b, 1e-15);
+  CHECK_NEAR(below.a_x, above.a_x, 1e-13);
+  CHECK_NEAR(below.b_x, above.b_x, 1e-13);
+  for (const double theta : {0.0, 1e-8, 1e-3, 0.05, 0.3, 0.4999, 0.5, 1.5, 3.0}) {
+    SCOPED_CONTEXT("theta = ", theta);
+    const Vector3 r = theta * Vector3(0.48, -0.6, 0.64);
+    const auto c = nsforce::detail::left_jacobian_coefficients(theta);
+    const Matrix3 k = nsforce::skew(r);
+    const Matrix3 jacobian = Matrix3::Identity() + c.a * k + c.b * k * k;
+    EXPECT_EIGEN_NEAR(Matrix3(jacobian * nsforce::so3_left_jacobian_inverse(r)),
+                      Matrix3::Identity(), 1e-14);
+    // a_x and b_x: the derivatives of a and b in theta^2 (central differences).
+    if (theta > 1e-3) {
+      const double dx = 1e-6 * theta * theta;
+      const double t1 = std::sqrt(theta * theta + dx);
+      const double t0 = std::sqrt(theta * theta - dx);
+      const auto c1 = nsforce::detail::left_jacobian_coefficients(t1);
+      const auto c0 = nsforce::detail::left_jacobian_coefficients(t0);
+      CHECK_NEAR(c.a_x, (c1.a - c0.a) / (2.0 * dx), 1e-6);
+      CHECK_NEAR(c.b_x, (c1.b - c0.b) / (2.0 * dx), 1e-6);
+    }
+  }
+}
+
+TEST(sampled_pose_trajectory, two_samples_are_the_geodesic) {
+  const Matrix3 r0 = rotation_exp(Vector3(0.1, -0.2, 0.3));
+  const Matrix3 r1 = rotation_exp(Vector3(-1.0, 2.0, 0.5)) * r0;
+  const SampledPoseTrajectory path({0.5, 1.7}, {Vector3::Zero(), Vector3(0.1, 0.0, 0.0)}, {r0, r1});
+  CHECK_NOTHROW(path.validate());
+  const Eigen::Quaterniond q0(r0);
+  const Eigen::Quaterniond q1(r1);
+  double worst = 0.0;
+  for (int k = 0; k <= 500; ++k) {
+    const double u = k / 500.0;
+    const double s = u * u * (3.0 - 2.0 * u);
+    const Pose ref = path.reference(0.5 + 1.2 * u);
+    worst = std::max(
+        worst,
+        nsforce::orientation_error(q0.slerp(s, q1).toRotationMatrix(), ref.orientation).norm());
+  }
+  CHECK(worst < 1e-12);
+  check_sampled_derivatives(path);
+  // Constant orientation: no angular motion at all.
+  const SampledPoseTrajectory still(
+      {0.0, 1.0, 2.0}, {Vector3::Zero(), Vector3::UnitX(), Vector3::Zero()}, {r0, r0, r0});
+  for (const double t : {0.3, 1.0, 1.6}) {
+    CHECK(still.reference(t).orientation == r0);
+    CHECK(still.reference(t).velocity.tail<3>().isZero(0.0));
+    CHECK(still.reference(t).acceleration.tail<3>().isZero(0.0));
+  }
+}
+
+TEST(sampled_pose_trajectory, validate_names_the_field) {
+  const SampledPoseTrajectory good = sampled_path();
+  CHECK_NOTHROW(good.validate("samples"));
+  std::vector<Matrix3> orientations = good.orientations();
+  const auto with = [&good](std::vector<double> times, std::vector<Matrix3> rotations) {
+    return SampledPoseTrajectory(std::move(times), good.positions(), std::move(rotations));
+  };
+  std::vector<double> times = good.times();
+  times[2] = times[1];
+  CHECK_THROWS_WITH(with(times, orientations).validate("samples"), std::invalid_argument,
+                    "samples.times[2] must be greater than samples.times[1]");
+  CHECK_THROWS_WITH(with(good.times(), {orientations.begin(), orientations.end() - 1}).validate(),
+                    std::invalid_argument,
+                    "path.orientations must have 5 rows (one per time in path.times), got 4");
+  std::vector<Matrix3> bad = orientations;
+  bad[3] = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();
+  CHECK_THROWS_WITH(with(good.times(), bad).validate(), std::invalid_argument,
+                    "path.orientations[3] must be a rotation matrix (|R^T R - I| <= 1e-9, det R > "
+                    "0), got [[1, 0, 0], [0, -1, 0], [0, 0, 1]] (|R^T R - I| = 0, det R = -1)");
+  bad = orientations;
+  bad[2] = rotation_exp(Vector3(0.0, 0.0, kPi)) * bad[1];
+  CHECK_THROWS_WITH(with(good.times(), bad).validate(), std::invalid_argument,
+                    "path.orientations[2] must turn from path.orientations[1] by less than pi - "
+                    "1e-6 rad");
+  nsforce::spatial::Vector6 force = good.force();
+  force(5) = NAN;
+  CHECK_THROWS_WITH(
+      SampledPoseTrajectory(good.times(), good.positions(), orientations, force).validate(),
+      std::invalid_argument, "path.force[5] must be finite, got nan");
+}
+
 TEST(pose_trajectory, reference_does_not_allocate) {
   const PoseWaypoints path = mixed_path();
   const std::vector<double> times = sample_times(path);
+  const SampledPoseTrajectory samples = sampled_path();
   double sum = 0.0;
   const std::uint64_t before = g_news.load();
   Eigen::internal::set_is_malloc_allowed(false);
@@ -463,6 +678,10 @@ TEST(pose_trajectory, reference_does_not_allocate) {
     const Pose pose = path.reference(t);
     const nsforce::TaskReferenceOf<3> position = path.position_reference(t);
     sum += pose.orientation(0, 1) + position.velocity(2);
+  }
+  for (const double t : times) {
+    const Pose pose = samples.reference(0.4 * t);
+    sum += pose.acceleration(4) + samples.position_reference(0.4 * t).acceleration(0);
   }
   const Pose nan_time = path.reference(NAN);
   Eigen::internal::set_is_malloc_allowed(true);
