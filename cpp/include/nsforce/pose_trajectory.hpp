@@ -103,8 +103,8 @@ struct PoseWaypoints {
     double length = 0.0;                  ///< |p_{i+1} - p_i| (m)
     Vector3 rotation = Vector3::Zero();   ///< phi_i = log(R_{i+1} R_i^T) (rad, world axes)
     double angle = 0.0;                   ///< |phi_i| (rad)
-    double distance = 0.0;  ///< the decisive quantity's length (m or rad): s = its distance / it
-    double rate = 0.0;      ///< the decisive quantity's limit (speed or angular_speed)
+    double distance = 0.0;      ///< the decisive quantity's length (m or rad); s = travelled / it
+    double rate = 0.0;          ///< the decisive quantity's limit (speed or angular_speed)
     double linear_scale = 0.0;  ///< metres per unit of `distance` (exactly 1 when position decides)
     double time = 0.0;          ///< rest_to_rest_time(distance, rate, ramp_time) (s)
   };
@@ -148,11 +148,10 @@ struct PoseWaypoints {
     detail::require_each(force, detail::is_finite, field("force"), "finite");
     for (std::size_t i = 0; i + 1 < positions.size(); ++i) {
       const Segment s = segment(i);
-      const std::string waypoint = std::to_string(i);
       if (!(s.length > 0.0) && !(s.angle > 0.0)) {
         throw std::invalid_argument(indexed("positions", i + 1) + " and " +
                                     indexed("orientations", i + 1) + " must differ from waypoint " +
-                                    waypoint +
+                                    std::to_string(i) +
                                     " (no segment without motion), got the same pose at " +
                                     detail::format_point(positions[i + 1]));
       }
