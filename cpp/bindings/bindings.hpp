@@ -12,7 +12,42 @@
 #include <string>
 
 #include "instances.hpp"
-#include "nsforce/nsforce.hpp"
+// What the bindings bind, not the umbrella nsforce.hpp: the glue is the longest source of the
+// install, and each header it parses without binding it costs it time (the spatial environment,
+// plant, closed loop and pose trajectories are C++ only so far: docs/developing.md#build-time).
+#include "nsforce/batch.hpp"
+#include "nsforce/cholesky.hpp"
+#include "nsforce/control_law.hpp"
+#include "nsforce/controller.hpp"
+#include "nsforce/controller_options.hpp"
+#include "nsforce/decomposition.hpp"
+#include "nsforce/environment.hpp"
+#include "nsforce/initial_pose.hpp"
+#include "nsforce/jacobian_derivatives.hpp"
+#include "nsforce/metrics.hpp"
+#include "nsforce/null_space_reference.hpp"
+#include "nsforce/objectives.hpp"
+#include "nsforce/orientation.hpp"
+#include "nsforce/output_stage.hpp"
+#include "nsforce/panda.hpp"
+#include "nsforce/planar_robot.hpp"
+#include "nsforce/plant.hpp"
+#include "nsforce/robot_task_controller.hpp"
+#include "nsforce/robot_task_model.hpp"
+#include "nsforce/simulation.hpp"
+#include "nsforce/simulation_log.hpp"
+#include "nsforce/spatial_algebra.hpp"
+#include "nsforce/spatial_joint.hpp"
+#include "nsforce/spatial_robot.hpp"
+#include "nsforce/spatial_robot_data.hpp"
+#include "nsforce/task_controller.hpp"
+#include "nsforce/task_model.hpp"
+#include "nsforce/task_objectives.hpp"
+#include "nsforce/task_path.hpp"
+#include "nsforce/task_reference.hpp"
+#include "nsforce/trajectory.hpp"
+#include "nsforce/types.hpp"
+#include "nsforce/validation.hpp"
 
 NSFORCE_MODEL_INSTANCES(extern);
 NSFORCE_CONTROL_INSTANCES(extern);

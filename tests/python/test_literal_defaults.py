@@ -41,6 +41,7 @@ ALLOW: dict[tuple[str, float | int], str] = {
     ("bench/timing.py", 0.002): "the timing harness: target time of one batch (s)",
     ("sweeps/backends.py", 0.5): "the run time a sweep chunk is sized for (Ctrl-C latency, s)",
     ("bench/timing.py", 10): "the timing harness: batch sizes 1, 2, 5 times powers of 10",
+    ("bench/report.py", 1000.0): "the target of the binding's own cost per step (1 us, in ns)",
 }
 
 
