@@ -33,26 +33,11 @@
 #include "check.hpp"
 #include "nsforce/spatial_environment.hpp"
 
-// ---- The operator new counter. -----------------------------------------------------------------
+// ---- The operator new counter (new_counter.hpp). ----------------------------------------------
 
-namespace {
-std::atomic<std::uint64_t> g_news{0};
-}  // namespace
+#include "new_counter.hpp"
 
-// glibc's own entry points (as test_spatial_robot_alloc.cpp uses them): a free() of operator new's
-// memory would be a mismatched deallocation to the compiler.
-extern "C" {
-void* __libc_malloc(std::size_t size) noexcept;
-void __libc_free(void* pointer) noexcept;
-}
-
-void* operator new(std::size_t size) {
-  g_news.fetch_add(1, std::memory_order_relaxed);
-  if (void* pointer = __libc_malloc(size > 0 ? size : 1)) return pointer;
-  throw std::bad_alloc();
-}
-void operator delete(void* pointer) noexcept { __libc_free(pointer); }
-void operator delete(void* pointer, std::size_t) noexcept { __libc_free(pointer); }
+using nsforce_check::g_news;
 
 namespace {
 
