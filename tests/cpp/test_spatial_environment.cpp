@@ -32,6 +32,7 @@
 
 #include "check.hpp"
 #include "nsforce/spatial_environment.hpp"
+#include "support.hpp"
 
 // ---- The operator new counter (new_counter.hpp). ----------------------------------------------
 
@@ -121,9 +122,7 @@ SpatialEnvironment poles_only(const std::vector<double>& radii, const std::vecto
 
 VectorX zeros(int n) { return VectorX::Zero(n); }
 
-double uniform(std::mt19937& generator, double low, double high) {
-  return std::uniform_real_distribution<double>(low, high)(generator);
-}
+using nsforce_test::uniform;
 
 Vector3 random_unit(std::mt19937& generator) {
   for (;;) {
@@ -135,9 +134,7 @@ Vector3 random_unit(std::mt19937& generator) {
 }
 
 VectorX random_vector(std::mt19937& generator, int size, double low, double high) {
-  VectorX values(size);
-  for (int i = 0; i < size; ++i) values(i) = uniform(generator, low, high);
-  return values;
+  return nsforce_test::uniform_vector(generator, size, low, high);
 }
 
 std::vector<SpatialJoint> random_joints(std::mt19937& generator, int dof) {

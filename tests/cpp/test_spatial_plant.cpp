@@ -35,6 +35,7 @@
 
 #include "check.hpp"
 #include "nsforce/spatial_plant.hpp"
+#include "spatial_support.hpp"
 
 // ---- The operator new counter (new_counter.hpp). ----------------------------------------------
 
@@ -91,59 +92,20 @@ static_assert(per_step_functions_are_noexcept<7>(), "SpatialPlant<7>: a per-step
 static_assert(per_step_functions_are_noexcept<kRuntime>(),
               "SpatialPlant<kRuntimeJoints>: a per-step function throws");
 
-// ---- Random parameters and states (as tests/cpp/test_spatial_robot.cpp makes them). ------------
+// ---- Random parameters and states (spatial_support.hpp, as test_spatial_robot.cpp makes them). --
 
-double uniform(std::mt19937& generator, double low, double high) {
-  return std::uniform_real_distribution<double>(low, high)(generator);
-}
-
-Vector3 uniform_vector3(std::mt19937& generator, double low, double high) {
-  return Vector3(uniform(generator, low, high), uniform(generator, low, high),
-                 uniform(generator, low, high));
-}
-
-Matrix3 random_rotation(std::mt19937& generator) {
-  Eigen::Quaterniond quaternion(uniform(generator, -1, 1), uniform(generator, -1, 1),
-                                uniform(generator, -1, 1), uniform(generator, -1, 1));
-  quaternion.normalize();
-  return quaternion.toRotationMatrix();
-}
-
-/// Principal moments (a, b, c) with c within [|a - b|, a + b], in a random orientation.
-Matrix3 random_inertia(std::mt19937& generator) {
-  const double a = uniform(generator, 0.005, 0.1);
-  const double b = uniform(generator, 0.005, 0.1);
-  const double c = uniform(generator, std::abs(a - b) + 1e-3, a + b - 1e-3);
-  const Matrix3 r = random_rotation(generator);
-  Matrix3 inertia = r * Vector3(a, b, c).asDiagonal() * r.transpose();
-  return 0.5 * (inertia + inertia.transpose());
-}
+using nsforce_test::uniform;
 
 /// A random chain of `dof` joints, its TCP and a random gravity vector.
 template <int N>
 Robot<N> random_robot(std::mt19937& generator, int dof) {
-  std::vector<SpatialJoint> joints;
-  for (int i = 0; i < dof; ++i) {
-    SpatialJoint joint;
-    joint.origin_xyz = uniform_vector3(generator, -0.3, 0.3);
-    joint.origin_rpy = uniform_vector3(generator, -kPi, kPi);
-    joint.axis = uniform_vector3(generator, -1.0, 1.0);  // not normalised: the robot does it
-    joint.mass = uniform(generator, 0.3, 4.0);
-    joint.com = uniform_vector3(generator, -0.15, 0.15);
-    joint.inertia = random_inertia(generator);
-    joints.push_back(joint);
-  }
-  SpatialFrame tcp;
-  tcp.xyz = uniform_vector3(generator, -0.2, 0.2);
-  tcp.rpy = uniform_vector3(generator, -kPi, kPi);
-  return Robot<N>(joints, tcp, uniform_vector3(generator, -10.0, 10.0));
+  const nsforce_test::SpatialParameters p = nsforce_test::random_spatial_parameters(generator, dof);
+  return Robot<N>(p.joints, p.tcp, p.gravity);
 }
 
 template <int N>
 nsforce::VectorN<N> random_vector(std::mt19937& generator, int size, double low, double high) {
-  nsforce::VectorN<N> values(size);
-  for (int i = 0; i < size; ++i) values(i) = uniform(generator, low, high);
-  return values;
+  return nsforce::VectorN<N>(nsforce_test::uniform_vector(generator, size, low, high));
 }
 
 /// The Panda's ready pose (rad).

@@ -19,6 +19,7 @@
 
 #include "check.hpp"
 #include "nsforce/spatial_robot.hpp"
+#include "spatial_support.hpp"
 
 namespace {
 
@@ -33,12 +34,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kStep = 1e-6;  // central differences in q (rad) or in time (s)
 
 /// A robot's parameters as the test keeps them.
-struct Parameters {
-  std::vector<SpatialJoint> joints;
-  SpatialFrame tcp;
-  Vector3 gravity = Vector3(0.0, 0.0, -9.81);
-  int dof() const { return static_cast<int>(joints.size()); }
-};
+using Parameters = nsforce_test::SpatialParameters;
 
 /// The library's SpatialRobot<N> behind a dynamic-size facade (compiled once per N).
 struct Model {
@@ -113,54 +109,15 @@ Model make_model(const Parameters& p, const std::string& name) {
 
 // ---- Random parameters and states. --------------------------------------------------------------
 
-double uniform(std::mt19937& generator, double low, double high) {
-  return std::uniform_real_distribution<double>(low, high)(generator);
-}
-
-Vector3 uniform_vector3(std::mt19937& generator, double low, double high) {
-  return Vector3(uniform(generator, low, high), uniform(generator, low, high),
-                 uniform(generator, low, high));
-}
-
-Matrix3 random_rotation(std::mt19937& generator) {
-  Eigen::Quaterniond quaternion(uniform(generator, -1, 1), uniform(generator, -1, 1),
-                                uniform(generator, -1, 1), uniform(generator, -1, 1));
-  quaternion.normalize();
-  return quaternion.toRotationMatrix();
-}
-
-/// Principal moments (a, b, c) with c within [|a - b|, a + b], in a random orientation.
-Matrix3 random_inertia(std::mt19937& generator) {
-  const double a = uniform(generator, 0.005, 0.1);
-  const double b = uniform(generator, 0.005, 0.1);
-  const double c = uniform(generator, std::abs(a - b) + 1e-3, a + b - 1e-3);
-  const Matrix3 r = random_rotation(generator);
-  Matrix3 inertia = r * Vector3(a, b, c).asDiagonal() * r.transpose();
-  return 0.5 * (inertia + inertia.transpose());
-}
+using nsforce_test::uniform;
+using nsforce_test::uniform_vector3;
 
 Parameters random_parameters(std::mt19937& generator, int dof) {
-  Parameters p;
-  for (int i = 0; i < dof; ++i) {
-    SpatialJoint joint;
-    joint.origin_xyz = uniform_vector3(generator, -0.3, 0.3);
-    joint.origin_rpy = uniform_vector3(generator, -kPi, kPi);
-    joint.axis = uniform_vector3(generator, -1.0, 1.0);  // not normalised: the robot does it
-    joint.mass = uniform(generator, 0.3, 4.0);
-    joint.com = uniform_vector3(generator, -0.15, 0.15);
-    joint.inertia = random_inertia(generator);
-    p.joints.push_back(joint);
-  }
-  p.tcp.xyz = uniform_vector3(generator, -0.2, 0.2);
-  p.tcp.rpy = uniform_vector3(generator, -kPi, kPi);
-  p.gravity = uniform_vector3(generator, -10.0, 10.0);
-  return p;
+  return nsforce_test::random_spatial_parameters(generator, dof);
 }
 
 VectorX random_vector(std::mt19937& generator, int size, double low, double high) {
-  VectorX values(size);
-  for (int i = 0; i < size; ++i) values(i) = uniform(generator, low, high);
-  return values;
+  return nsforce_test::uniform_vector(generator, size, low, high);
 }
 
 /// The Panda's table as the brief gives it, written here again (not read from the library).
