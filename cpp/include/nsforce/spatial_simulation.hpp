@@ -104,11 +104,10 @@ void spatial_closed_loop(RobotTaskController<SpatialRobot, N, M>& controller,
   for (; step < steps; ++step) {
     if (step % decimation == 0) {
       const double t = static_cast<double>(step) * plant.dt();
+      // The plant's own forces: valid until its next step, after the log is written.
       const SpatialContactForces<N>& contacts = plant.contacts(q, dq);
-      const Eigen::Matrix<double, 6, 1> wrench = contacts.tcp_wrench;
-      const Eigen::Vector3d pole_force = contacts.pole_force;
       // The position task senses the force, the pose task the whole wrench.
-      const VectorM<M> measured = wrench.template head<M>();
+      const VectorM<M> measured = contacts.tcp_wrench.template head<M>();
       const TaskReferenceOf<M> reference = reference_at(t);
       const auto& command = controller.step(q, dq, reference, measured);
       torque = command.torque;
@@ -123,8 +122,8 @@ void spatial_closed_loop(RobotTaskController<SpatialRobot, N, M>& controller,
         log.orientation_error.row(r) =
             orientation_error(reference.orientation, controller.model().rotation).transpose();
       }
-      log.wrench.row(r) = wrench.transpose();
-      log.pole_force.row(r) = pole_force.transpose();
+      log.wrench.row(r) = contacts.tcp_wrench.transpose();
+      log.pole_force.row(r) = contacts.pole_force.transpose();
       log.null_space_error(r) = command.null_space_error.norm();
       log.manipulability(r) = command.manipulability;
       log.task_conditioning(r) = command.task_conditioning;
