@@ -3,7 +3,9 @@
 // the controller shares with the plant, the log's rows at the controller instants; a press into
 // the table that settles where the law's task-space balance `Kp (x_d - x) + Kf (F_d - F_E) = 0`
 // and the table's `F = k pen` both hold (10 N at 1 mm: numbers worked out in the test); an early
-// stop marked diverged; the refused settings and sizes; and a loop that allocates nothing (Eigen's
+// stop marked diverged; the PoseTrajectory overload, which runs the reference() (pose) or
+// position_reference() (position) of the path it holds and refuses a bad path by name; the
+// refused settings and sizes; and a loop that allocates nothing (Eigen's
 // guard, force-included realtime_eigen_assert.hpp: see tests/cpp/CMakeLists.txt).
 #ifndef NSFORCE_CHECK_REALTIME_EIGEN_ASSERT
 #error "force-include realtime_eigen_assert.hpp (see tests/cpp/CMakeLists.txt)"
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "nsforce/pose_trajectory.hpp"
 #include "nsforce/spatial_simulation.hpp"
 
 namespace {
@@ -92,6 +95,85 @@ void check_free_space_hold() {
 }
 
 }  // namespace
+
+namespace {
+
+/// A 5 cm move of the TCP along y from the ready pose, 10 N down (no table: the force loop only
+/// sees the reference), as PoseWaypoints.
+nsforce::PoseWaypoints short_move(const SpatialRobot<7>& robot) {
+  nsforce::PoseWaypoints path;
+  const Eigen::Vector3d start = robot.tcp_position(ready_pose());
+  path.positions = {start, start + Eigen::Vector3d(0.0, 0.05, 0.0)};
+  path.orientations = {robot.tcp_rotation(ready_pose()), robot.tcp_rotation(ready_pose())};
+  path.ramp_time = 0.05;
+  path.wait = 0.05;
+  path.hold = 0.05;
+  return path;
+}
+
+/// simulate_spatial with a PoseTrajectory gives, to the bit, the run with the callable that
+/// evaluates the held path the way the overload documents (reference or position_reference).
+template <int M>
+void check_path_overload() {
+  const SpatialRobot<7> robot = SpatialRobot<7>::panda();
+  const nsforce::PoseWaypoints waypoints = short_move(robot);
+  const nsforce::PoseTrajectory path(waypoints);
+  const auto options = M == 6 ? nsforce::pose_task_options<7>() : nsforce::ControllerOptions<7>{};
+  const auto run = [&](auto&& simulate) {
+    Controller<7, M> controller(robot, nsforce::ControllerGainsOf<M>{},
+                                nsforce::SecondaryTaskOf<M>{}, options);
+    nsforce::SpatialPlant<7> plant(robot, nsforce::SpatialEnvironment{}, 5e-4);
+    nsforce::SpatialSimulationLog<7> log;
+    simulate(controller, plant, log);
+    return log;
+  };
+  const auto with_path = run([&](auto& controller, auto& plant, auto& log) {
+    nsforce::simulate_spatial(controller, plant, path, ready_pose(), nsforce::VectorN<7>::Zero(),
+                              settings_for(0.3), log);
+  });
+  const auto with_callable = run([&](auto& controller, auto& plant, auto& log) {
+    nsforce::simulate_spatial(
+        controller, plant,
+        [&](double t) {
+          if constexpr (M == 6) {
+            return waypoints.reference(t);
+          } else {
+            return waypoints.position_reference(t);
+          }
+        },
+        ready_pose(), nsforce::VectorN<7>::Zero(), settings_for(0.3), log);
+  });
+  REQUIRE(with_path.samples == std::size_t{300});
+  CHECK(with_path.q == with_callable.q);
+  CHECK(with_path.torque == with_callable.torque);
+  CHECK(with_path.desired_position == with_callable.desired_position);
+  // The reference really moved (the overload did not hold the start).
+  CHECK_NEAR(with_path.desired_position(299, 1) - with_path.desired_position(0, 1), 0.05, 1e-12);
+}
+
+}  // namespace
+
+TEST(spatial_simulation, a_pose_trajectory_runs_the_pose_reference_of_its_path) {
+  check_path_overload<6>();
+}
+
+TEST(spatial_simulation, a_pose_trajectory_runs_the_position_reference_for_the_position_task) {
+  check_path_overload<3>();
+}
+
+TEST(spatial_simulation, a_bad_pose_trajectory_is_refused_by_name) {
+  const SpatialRobot<7> robot = SpatialRobot<7>::panda();
+  nsforce::PoseWaypoints waypoints = short_move(robot);
+  waypoints.speed = -1.0;
+  Controller<7, 6> controller(robot, nsforce::ControllerGainsOf<6>{}, nsforce::SecondaryTaskOf<6>{},
+                              nsforce::pose_task_options<7>());
+  nsforce::SpatialPlant<7> plant(robot, nsforce::SpatialEnvironment{}, 5e-4);
+  nsforce::SpatialSimulationLog<7> log;
+  CHECK_THROWS_WITH(nsforce::simulate_spatial(controller, plant, nsforce::PoseTrajectory(waypoints),
+                                              ready_pose(), nsforce::VectorN<7>::Zero(),
+                                              settings_for(0.1), log),
+                    std::invalid_argument, "path.speed");
+}
 
 TEST(spatial_simulation, the_pose_task_holds_the_panda_in_free_space) {
   check_free_space_hold<6>();

@@ -1,6 +1,7 @@
 // nsforce: the spatial pose references: PoseWaypoints (waypoints of a TCP pose, each segment
 // travelled rest to rest with one progress shared by the position and the orientation) and
-// SampledPoseTrajectory (samples of a TCP pose, the orientation a C1 cubic in rotation vectors).
+// SampledPoseTrajectory (samples of a TCP pose, the orientation a C1 cubic in rotation vectors),
+// and PoseTrajectory, the one of them a spatial run tracks.
 //
 // Both give the pose task's reference (TaskReferenceOf<6>) and the position task's
 // (TaskReferenceOf<3>, its position rows); docs/spatial.md#pose-waypoints.
@@ -12,6 +13,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "nsforce/orientation.hpp"
@@ -449,6 +451,46 @@ class SampledPoseTrajectory {
   std::vector<Vector3> rotations_;   ///< phi_k = log(R_{k+1} R_k^T)
   std::vector<Vector3> knot_rates_;  ///< omega_k
   std::vector<Vector3> end_slopes_;  ///< J_l(phi_k)^-1 omega_{k+1}
+};
+
+/// The reference a spatial run tracks: PoseWaypoints or SampledPoseTrajectory (the spatial
+/// counterpart of Trajectory). Evaluation dispatches on the held alternative (no allocation).
+class PoseTrajectory {
+ public:
+  using Variant = std::variant<PoseWaypoints, SampledPoseTrajectory>;
+
+  PoseTrajectory(PoseWaypoints path)  // NOLINT(google-explicit-constructor)
+      : reference_(std::move(path)) {}
+  PoseTrajectory(SampledPoseTrajectory path)  // NOLINT(google-explicit-constructor)
+      : reference_(std::move(path)) {}
+
+  const Variant& variant() const noexcept { return reference_; }
+  /// "waypoints" or "samples" (the scenario files' `kind`).
+  const char* kind() const noexcept { return reference_.index() == 0 ? "waypoints" : "samples"; }
+
+  /// The held reference's validate(name).
+  void validate(const std::string& name = "path") const {
+    std::visit([&name](const auto& path) { path.validate(name); }, reference_);
+  }
+  double duration() const noexcept {
+    return std::visit([](const auto& path) { return path.duration(); }, reference_);
+  }
+
+  /// The pose task's reference at time t (s).
+  TaskReferenceOf<6> reference(double t) const noexcept {
+    if (const auto* points = std::get_if<PoseWaypoints>(&reference_)) return points->reference(t);
+    return std::get_if<SampledPoseTrajectory>(&reference_)->reference(t);
+  }
+  /// The position task's reference at time t (s).
+  TaskReferenceOf<3> position_reference(double t) const noexcept {
+    if (const auto* points = std::get_if<PoseWaypoints>(&reference_)) {
+      return points->position_reference(t);
+    }
+    return std::get_if<SampledPoseTrajectory>(&reference_)->position_reference(t);
+  }
+
+ private:
+  Variant reference_;
 };
 
 }  // namespace nsforce

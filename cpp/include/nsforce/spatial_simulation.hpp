@@ -8,8 +8,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "nsforce/orientation.hpp"
+#include "nsforce/pose_trajectory.hpp"
 #include "nsforce/robot_task_controller.hpp"
 #include "nsforce/simulation.hpp"
 #include "nsforce/spatial_plant.hpp"
@@ -152,8 +154,10 @@ void spatial_closed_loop(RobotTaskController<SpatialRobot, N, M>& controller,
 /// `settings.max_joint_speed`. Throws std::invalid_argument naming what is wrong: the settings,
 /// a plant whose joint count is not the controller's (`plant`), or q0, dq0 of another length.
 /// Runs on `controller` and `plant` as they are (not reset). The loop itself allocates nothing
-/// (the log is allocated here, once).
-template <int N, int M, typename ReferenceAt>
+/// (the log is allocated here, once). A PoseWaypoints or SampledPoseTrajectory is not a callable:
+/// it takes the PoseTrajectory overload below.
+template <int N, int M, typename ReferenceAt,
+          std::enable_if_t<std::is_invocable_v<const ReferenceAt&, double>, int> = 0>
 void simulate_spatial(RobotTaskController<SpatialRobot, N, M>& controller, SpatialPlant<N>& plant,
                       const ReferenceAt& reference_at, const typename SpatialPlant<N>::Vector& q0,
                       const typename SpatialPlant<N>::Vector& dq0,
@@ -172,6 +176,25 @@ void simulate_spatial(RobotTaskController<SpatialRobot, N, M>& controller, Spati
   detail::spatial_closed_loop(controller, plant, reference_at, q0, dq0, settings, steps, decimation,
                               log);
   if (log.samples != static_cast<std::size_t>(log.time.size())) log.truncate(log.samples);
+}
+
+/// simulate_spatial() tracking `path`: its reference() for the pose task (M = 6), its
+/// position_reference() for the position task (M = 3). Also validates `path` ("path").
+template <int N, int M>
+void simulate_spatial(RobotTaskController<SpatialRobot, N, M>& controller, SpatialPlant<N>& plant,
+                      const PoseTrajectory& path, const typename SpatialPlant<N>::Vector& q0,
+                      const typename SpatialPlant<N>::Vector& dq0,
+                      const SimulationSettings& settings, SpatialSimulationLog<N>& log) {
+  path.validate("path");
+  if constexpr (M == 6) {
+    simulate_spatial(
+        controller, plant, [&path](double t) noexcept { return path.reference(t); }, q0, dq0,
+        settings, log);
+  } else {
+    simulate_spatial(
+        controller, plant, [&path](double t) noexcept { return path.position_reference(t); }, q0,
+        dq0, settings, log);
+  }
 }
 
 }  // namespace nsforce
