@@ -113,7 +113,8 @@ if(NSFORCE_BUILD_PYTHON)
   set(NSFORCE_INSTANCE_SOURCES
       ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_task.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_model.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_control.cpp)
+      ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_control.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/instances_spatial.cpp)
   set(NSFORCE_GLUE_SOURCES ${NSFORCE_BINDING_SOURCES})
   list(REMOVE_ITEM NSFORCE_GLUE_SOURCES ${NSFORCE_INSTANCE_SOURCES})
   add_library(nsforce_bindings_glue OBJECT ${NSFORCE_GLUE_SOURCES})

@@ -13,8 +13,8 @@
 
 #include "instances.hpp"
 // What the bindings bind, not the umbrella nsforce.hpp: the glue is the longest source of the
-// install, and each header it parses without binding it costs it time (the spatial environment,
-// plant, closed loop and pose trajectories are C++ only so far: docs/developing.md#build-time).
+// install, and each header it parses without binding it costs it time
+// (docs/developing.md#build-time).
 #include "nsforce/batch.hpp"
 #include "nsforce/cholesky.hpp"
 #include "nsforce/control_law.hpp"
@@ -32,14 +32,18 @@
 #include "nsforce/panda.hpp"
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/plant.hpp"
+#include "nsforce/pose_trajectory.hpp"
 #include "nsforce/robot_task_controller.hpp"
 #include "nsforce/robot_task_model.hpp"
 #include "nsforce/simulation.hpp"
 #include "nsforce/simulation_log.hpp"
 #include "nsforce/spatial_algebra.hpp"
+#include "nsforce/spatial_environment.hpp"
 #include "nsforce/spatial_joint.hpp"
+#include "nsforce/spatial_plant.hpp"
 #include "nsforce/spatial_robot.hpp"
 #include "nsforce/spatial_robot_data.hpp"
+#include "nsforce/spatial_simulation.hpp"
 #include "nsforce/task_controller.hpp"
 #include "nsforce/task_model.hpp"
 #include "nsforce/task_objectives.hpp"
@@ -52,6 +56,7 @@
 NSFORCE_MODEL_INSTANCES(extern);
 NSFORCE_CONTROL_INSTANCES(extern);
 NSFORCE_TASK_INSTANCES(extern);
+NSFORCE_SPATIAL_INSTANCES(extern);
 
 namespace nsforce::bindings {
 
@@ -87,6 +92,8 @@ void bind_batch(py::module_& module);
 // SpatialRobot, compiled only for kRuntimeJoints (spatial_robot.cpp).
 void bind_spatial_robot(py::module_& module);
 void bind_task_control(py::module_& module);
+// The table, poles, spatial plant, pose references and closed loop (spatial_simulation.cpp).
+void bind_spatial_simulation(py::module_& module);
 
 // The bindings that depend on the joint count, compiled once for kRuntimeJoints: the model
 // (joints_model.cpp) and the controller with the closed loop (joints_control.cpp), called in

@@ -1,11 +1,12 @@
-// The nsforce templates the extension calls, for the runtime joint count (kRuntimeJoints), in three
-// lists: the arm model, the controller with the closed loop, and the general controller of the
-// other tasks (planar pose, spatial position and pose). instances_model.cpp, instances_control.cpp
-// and instances_task.cpp compile them (at -O3, without pybind11), each including only the headers
-// its list needs; the binding sources see every list as explicit instantiation declarations
-// (extern template, bindings.hpp), so they call them instead of compiling them again, and the
-// bindings' own glue builds at -Og (docs/developing.md#build-time). This header only defines the
-// lists: whoever expands one includes its headers first.
+// The nsforce templates the extension calls, for the runtime joint count (kRuntimeJoints), in four
+// lists: the arm model, the controller with the closed loop, the general controller of the
+// other tasks (planar pose, spatial position and pose), and the spatial plant with its closed loop.
+// instances_model.cpp, instances_control.cpp, instances_task.cpp and instances_spatial.cpp compile
+// them (at -O3, without pybind11), each including only the headers its list needs; the binding
+// sources see every list as explicit instantiation declarations (extern template, bindings.hpp), so
+// they call them instead of compiling them again, and the bindings' own glue builds at -Og
+// (docs/developing.md#build-time). This header only defines the lists: whoever expands one includes
+// its headers first.
 #pragma once
 
 // NSFORCE_MODEL_INSTANCES(extern) declares, NSFORCE_MODEL_INSTANCES() defines.
@@ -88,3 +89,23 @@
                                                       nsforce::kRuntimeJoints, 3>;                 \
   KEYWORD template class nsforce::RobotTaskController<nsforce::SpatialRobot,                       \
                                                       nsforce::kRuntimeJoints, 6>
+
+// NSFORCE_SPATIAL_INSTANCES(extern) declares, NSFORCE_SPATIAL_INSTANCES() defines: the spatial
+// environment, plant and closed loop of the Panda experiment.
+#define NSFORCE_SPATIAL_INSTANCES(KEYWORD)                                                         \
+  KEYWORD template struct nsforce::SpatialContactForces<nsforce::kRuntimeJoints>;                  \
+  KEYWORD template nsforce::SpatialContactForces<nsforce::kRuntimeJoints>                          \
+  nsforce::SpatialEnvironment::make_forces<nsforce::kRuntimeJoints>(int) const;                    \
+  KEYWORD template void nsforce::SpatialEnvironment::evaluate<nsforce::kRuntimeJoints>(            \
+      const SpatialRobot<kRuntimeJoints>&, const SpatialRobotData<kRuntimeJoints>&,                \
+      SpatialContactForces<kRuntimeJoints>&) const noexcept;                                       \
+  KEYWORD template class nsforce::SpatialPlant<nsforce::kRuntimeJoints>;                           \
+  KEYWORD template struct nsforce::SpatialSimulationLog<nsforce::kRuntimeJoints>;                  \
+  KEYWORD template void nsforce::simulate_spatial<nsforce::kRuntimeJoints, 3>(                     \
+      RobotTaskController<SpatialRobot, kRuntimeJoints, 3>&, SpatialPlant<kRuntimeJoints>&,        \
+      const PoseTrajectory&, const VectorN<kRuntimeJoints>&, const VectorN<kRuntimeJoints>&,       \
+      const SimulationSettings&, SpatialSimulationLog<kRuntimeJoints>&);                           \
+  KEYWORD template void nsforce::simulate_spatial<nsforce::kRuntimeJoints, 6>(                     \
+      RobotTaskController<SpatialRobot, kRuntimeJoints, 6>&, SpatialPlant<kRuntimeJoints>&,        \
+      const PoseTrajectory&, const VectorN<kRuntimeJoints>&, const VectorN<kRuntimeJoints>&,       \
+      const SimulationSettings&, SpatialSimulationLog<kRuntimeJoints>&)

@@ -178,6 +178,19 @@ py::object spatial_tcp_pose(const Robot& robot, py::handle q) {
   robot.forward_kinematics(angles(robot, q), data);
   return py::make_tuple(vector_array(data.tcp_position), matrix_array(data.tcp_rotation));
 }
+py::object spatial_joint_origins(const Robot& robot, py::handle q) {
+  const int n = robot.joint_count();
+  Robot::Data data(n);
+  robot.forward_kinematics(angles(robot, q), data);
+  py::array_t<double> out({n + 1, 3});
+  auto view = out.mutable_unchecked<2>();
+  for (int i = 0; i <= n; ++i) {
+    const Vector3& p =
+        i < n ? data.origins[static_cast<std::size_t>(i)] : Vector3(data.tcp_position);
+    for (int k = 0; k < 3; ++k) view(i, k) = p(k);
+  }
+  return std::move(out);
+}
 py::object spatial_jacobian(const Robot& robot, py::handle q) {
   return matrix_array(robot.jacobian(angles(robot, q)));
 }
@@ -243,6 +256,7 @@ void bind_spatial_robot(py::module_& module) {
                              "frame, gravity and the limits, as a dict of float64 arrays.");
   const std::pair<const char*, Method1> of_q[] = {
       {"tcp_pose", &spatial_tcp_pose},
+      {"joint_origins", &spatial_joint_origins},
       {"jacobian", &spatial_jacobian},
       {"jacobian_derivatives", &spatial_jacobian_derivatives},
       {"mass_matrix", &spatial_mass_matrix},

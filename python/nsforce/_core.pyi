@@ -7,13 +7,11 @@
 Compiled core of nsforce (C++17, Eigen). Use the public names of the nsforce package; the classes here take the joint count from the robot (MIN_JOINTS to MAX_JOINTS).
 """
 from __future__ import annotations
-import collections.abc
 import numpy
-import numpy.typing
 import typing
+__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'ControlCommand3', 'ControlCommand6', 'Controller', 'ControllerGains', 'ControllerGains3', 'ControllerGains6', 'ControllerOptions', 'DEFAULT_CHARACTERISTIC_LENGTH', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Decomposition3', 'Decomposition6', 'Environment', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'POSE_REGULARIZATION_ONSET', 'POSE_SINGULARITY_WARNING', 'PlanarPoseController', 'PlanarRobot', 'Plant', 'Pole', 'PoseTrajectory', 'PoseWaypoints', 'STATUS_FLAGS', 'SafeMode', 'SampledPoseTrajectory', 'SampledTrajectory', 'SecondaryTask', 'SecondaryTask3', 'SecondaryTask6', 'SimulationLog', 'SimulationSettings', 'SpatialContactForces', 'SpatialEnvironment', 'SpatialPlant', 'SpatialPoseController', 'SpatialPositionController', 'SpatialRobot', 'SpatialSimulationLog', 'Table', 'TaskPath', 'TaskReference', 'TaskReference3', 'TaskReference6', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'decompose_task3', 'decompose_task6', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'orientation_error', 'plant_step_count', 'rotation_exp', 'simulate', 'simulate_spatial', 'torque_cost', 'torque_cost_gradient']
 M = typing.TypeVar("M", bound=int)
 N = typing.TypeVar("N", bound=int)
-__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'ControlCommand3', 'ControlCommand6', 'Controller', 'ControllerGains', 'ControllerGains3', 'ControllerGains6', 'ControllerOptions', 'DEFAULT_CHARACTERISTIC_LENGTH', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Decomposition3', 'Decomposition6', 'Environment', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'POSE_REGULARIZATION_ONSET', 'POSE_SINGULARITY_WARNING', 'PlanarPoseController', 'PlanarRobot', 'Plant', 'STATUS_FLAGS', 'SafeMode', 'SampledTrajectory', 'SecondaryTask', 'SecondaryTask3', 'SecondaryTask6', 'SimulationLog', 'SimulationSettings', 'SpatialPoseController', 'SpatialPositionController', 'SpatialRobot', 'TaskPath', 'TaskReference', 'TaskReference3', 'TaskReference6', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'decompose_task3', 'decompose_task6', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'plant_step_count', 'simulate', 'torque_cost', 'torque_cost_gradient']
 class InverseType:
     """
     Members:
@@ -25,10 +23,6 @@ class InverseType:
     __members__: typing.ClassVar[dict[str, InverseType]]
     dynamically_consistent: typing.ClassVar[InverseType]
     moore_penrose: typing.ClassVar[InverseType]
-    @typing.overload
-    def __eq__(self, other: InverseType) -> bool:
-        ...
-    @typing.overload
     def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> int:
@@ -37,19 +31,15 @@ class InverseType:
         ...
     def __index__(self) -> int:
         ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __init__(self, value: int) -> None:
         ...
     def __int__(self) -> int:
         ...
-    @typing.overload
-    def __ne__(self, other: InverseType) -> bool:
-        ...
-    @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __setstate__(self, state: int) -> None:
         ...
     def __str__(self) -> str:
         ...
@@ -73,10 +63,6 @@ class NullSpaceLaw:
     none: typing.ClassVar[NullSpaceLaw]
     posture: typing.ClassVar[NullSpaceLaw]
     velocity: typing.ClassVar[NullSpaceLaw]
-    @typing.overload
-    def __eq__(self, other: NullSpaceLaw) -> bool:
-        ...
-    @typing.overload
     def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> int:
@@ -85,19 +71,15 @@ class NullSpaceLaw:
         ...
     def __index__(self) -> int:
         ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __init__(self, value: int) -> None:
         ...
     def __int__(self) -> int:
         ...
-    @typing.overload
-    def __ne__(self, other: NullSpaceLaw) -> bool:
-        ...
-    @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __setstate__(self, state: int) -> None:
         ...
     def __str__(self) -> str:
         ...
@@ -121,10 +103,6 @@ class SafeMode:
     damping: typing.ClassVar[SafeMode]
     hold: typing.ClassVar[SafeMode]
     zero: typing.ClassVar[SafeMode]
-    @typing.overload
-    def __eq__(self, other: SafeMode) -> bool:
-        ...
-    @typing.overload
     def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> int:
@@ -133,19 +111,15 @@ class SafeMode:
         ...
     def __index__(self) -> int:
         ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __init__(self, value: int) -> None:
         ...
     def __int__(self) -> int:
         ...
-    @typing.overload
-    def __ne__(self, other: SafeMode) -> bool:
-        ...
-    @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __setstate__(self, state: int) -> None:
         ...
     def __str__(self) -> str:
         ...
@@ -159,245 +133,110 @@ class InputLimits:
     """
     Per-field input magnitude limits (compiled).
     """
+    acceleration: float
+    force: float
+    joint_angle: float
+    joint_velocity: float
+    position: float
+    velocity: float
     def __init__(self) -> None:
         ...
     def validate(self, name: str = 'input_limits') -> None:
         """
         Raises ValueError naming the field (`<name>.force`) and the value.
         """
-    @property
-    def acceleration(self) -> float:
-        ...
-    @acceleration.setter
-    def acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def force(self) -> float:
-        ...
-    @force.setter
-    def force(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def joint_angle(self) -> float:
-        ...
-    @joint_angle.setter
-    def joint_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def joint_velocity(self) -> float:
-        ...
-    @joint_velocity.setter
-    def joint_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def position(self) -> float:
-        ...
-    @position.setter
-    def position(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def velocity(self) -> float:
-        ...
-    @velocity.setter
-    def velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class ControllerGains:
     """
     Task gains (2x2) and kn (compiled). The keyword constructor does not validate: validate() or the controller does.
     """
+    kf: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]]
+    kn: float
+    kp: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]]
+    kv: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]]
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, kp: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], kv: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], kf: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], kn: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, kp: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]], kv: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]], kf: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]], kn: float) -> None:
         ...
     def validate(self, name: str = 'gains') -> None:
         """
         Raises ValueError naming the gain, its value and why it is refused.
         """
-    @property
-    def kf(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @kf.setter
-    def kf(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
-        ...
-    @property
-    def kn(self) -> float:
-        ...
-    @kn.setter
-    def kn(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @kp.setter
-    def kp(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
-        ...
-    @property
-    def kv(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @kv.setter
-    def kv(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
-        ...
 class SecondaryTask:
     """
     Secondary-task weights (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'secondary'.
     """
+    force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    k_o: float
+    w_man: float
+    w_tau: float
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, w_tau: typing.SupportsFloat | typing.SupportsIndex, w_man: typing.SupportsFloat | typing.SupportsIndex, k_o: typing.SupportsFloat | typing.SupportsIndex, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def __init__(self, w_tau: float, w_man: float, k_o: float, force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
         ...
     def validate(self, name: str = 'secondary') -> None:
         """
         Raises ValueError naming the field (`<name>.w_man`) and the value.
         """
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @force.setter
-    def force(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def k_o(self) -> float:
-        ...
-    @k_o.setter
-    def k_o(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def w_man(self) -> float:
-        ...
-    @w_man.setter
-    def w_man(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def w_tau(self) -> float:
-        ...
-    @w_tau.setter
-    def w_tau(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class TaskReference:
     """
     Task reference at one instant (compiled).
     """
+    acceleration: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    position: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    velocity: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @acceleration.setter
-    def acceleration(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @force.setter
-    def force(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @position.setter
-    def position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @velocity.setter
-    def velocity(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def __init__(self, position: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]], velocity: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]], acceleration: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]], force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
         ...
 class Wall:
     """
     Wall y > y_w touched at the TCP (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'wall'.
     """
+    damping: float
+    friction: float
+    stiffness: float
+    v_eps: float
+    y: float
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, y: typing.SupportsFloat | typing.SupportsIndex, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, friction: typing.SupportsFloat | typing.SupportsIndex, v_eps: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, y: float, stiffness: float, damping: float, friction: float, v_eps: float) -> None:
         ...
     def validate(self, name: str = 'wall') -> None:
         """
         Raises ValueError naming the field (`<name>.damping`) and the value.
         """
-    @property
-    def damping(self) -> float:
-        ...
-    @damping.setter
-    def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def friction(self) -> float:
-        ...
-    @friction.setter
-    def friction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def stiffness(self) -> float:
-        ...
-    @stiffness.setter
-    def stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def v_eps(self) -> float:
-        ...
-    @v_eps.setter
-    def v_eps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def y(self) -> float:
-        ...
-    @y.setter
-    def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class Obstacle:
     """
     Circular bar (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'obstacle'.
     """
+    center: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    damping: float
+    radius: float
+    stiffness: float
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, center: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], radius: typing.SupportsFloat | typing.SupportsIndex, stiffness: typing.SupportsFloat | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, center: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]], radius: float, stiffness: float, damping: float) -> None:
         ...
     def validate(self, name: str = 'obstacle') -> None:
         """
         Raises ValueError naming the field (`<name>.radius`) and the value.
         """
-    @property
-    def center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @center.setter
-    def center(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def damping(self) -> float:
-        ...
-    @damping.setter
-    def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def radius(self) -> float:
-        ...
-    @radius.setter
-    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def stiffness(self) -> float:
-        ...
-    @stiffness.setter
-    def stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class Environment:
     """
     Wall and bars (compiled).
     """
-    def __init__(self, has_wall: bool, wall: Wall, obstacles: collections.abc.Sequence[Obstacle]) -> None:
+    def __init__(self, has_wall: bool, wall: Wall, obstacles: list[Obstacle]) -> None:
         """
         Validates the wall (if any) as 'wall' and bar i as 'obstacles[i]'.
         """
@@ -414,11 +253,19 @@ class TaskPath:
     """
     Rest-to-rest path along x (compiled). Default-construct, set the fields, validate(); the keyword constructor validates as 'path'.
     """
+    force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    hold: float
+    ramp_time: float
+    speed: float
+    wait: float
+    x_end: float
+    x_start: float
+    y: float
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, x_start: typing.SupportsFloat | typing.SupportsIndex, x_end: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, speed: typing.SupportsFloat | typing.SupportsIndex, ramp_time: typing.SupportsFloat | typing.SupportsIndex, wait: typing.SupportsFloat | typing.SupportsIndex, hold: typing.SupportsFloat | typing.SupportsIndex, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def __init__(self, x_start: float, x_end: float, y: float, speed: float, ramp_time: float, wait: float, hold: float, force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
         ...
     def distance(self) -> float:
         """
@@ -428,11 +275,11 @@ class TaskPath:
         """
         wait + travel_time() + hold (s).
         """
-    def reference(self, t: typing.SupportsFloat | typing.SupportsIndex) -> TaskReference:
+    def reference(self, t: float) -> TaskReference:
         """
         The TaskReference at time t (s).
         """
-    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def start(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
         """
         (x_start, y) (m).
         """
@@ -444,73 +291,31 @@ class TaskPath:
         """
         Raises ValueError naming the field (`<name>.speed`) and the value.
         """
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @force.setter
-    def force(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def hold(self) -> float:
-        ...
-    @hold.setter
-    def hold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def ramp_time(self) -> float:
-        ...
-    @ramp_time.setter
-    def ramp_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def speed(self) -> float:
-        ...
-    @speed.setter
-    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def wait(self) -> float:
-        ...
-    @wait.setter
-    def wait(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def x_end(self) -> float:
-        ...
-    @x_end.setter
-    def x_end(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def x_start(self) -> float:
-        ...
-    @x_start.setter
-    def x_start(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def y(self) -> float:
-        ...
-    @y.setter
-    def y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class Waypoints:
     """
     Polyline through points, each segment rest-to-rest with the line's time law (compiled, planar). Default-construct, set the fields, validate(); the keyword constructor validates as 'path'.
     """
+    dwell: float
+    force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    hold: float
+    ramp_time: float
+    speed: float
+    wait: float
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"], speed: typing.SupportsFloat | typing.SupportsIndex, ramp_time: typing.SupportsFloat | typing.SupportsIndex, wait: typing.SupportsFloat | typing.SupportsIndex, hold: typing.SupportsFloat | typing.SupportsIndex, dwell: typing.SupportsFloat | typing.SupportsIndex, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def __init__(self, points: numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]], speed: float, ramp_time: float, wait: float, hold: float, dwell: float, force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
         ...
     def duration(self) -> float:
         """
         wait + travel_time() + hold (s).
         """
-    def reference(self, t: typing.SupportsFloat | typing.SupportsIndex) -> TaskReference:
+    def reference(self, t: float) -> TaskReference:
         """
         The TaskReference at time t (s).
         """
-    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def start(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
         """
         points[0] (m).
         """
@@ -523,48 +328,12 @@ class Waypoints:
         Raises ValueError naming the field (`<name>.points[1]`) and the value.
         """
     @property
-    def dwell(self) -> float:
-        ...
-    @dwell.setter
-    def dwell(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @force.setter
-    def force(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def hold(self) -> float:
-        ...
-    @hold.setter
-    def hold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def points(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
         """
         (K, 2) points (m).
         """
     @points.setter
-    def points(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"]) -> None:
-        ...
-    @property
-    def ramp_time(self) -> float:
-        ...
-    @ramp_time.setter
-    def ramp_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def speed(self) -> float:
-        ...
-    @speed.setter
-    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def wait(self) -> float:
-        ...
-    @wait.setter
-    def wait(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def points(self, arg1: numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]) -> None:
         ...
 class SampledTrajectory:
     """
@@ -574,17 +343,17 @@ class SampledTrajectory:
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"], velocities: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"] | None = None, accelerations: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"] | None = None, forces: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"] | None = None, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ...) -> None:
+    def __init__(self, times: list[float], positions: numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]], velocities: numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]] | None = None, accelerations: numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]] | None = None, forces: numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]] | None = None, force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]] = ...) -> None:
         ...
     def duration(self) -> float:
         """
         The last time (s).
         """
-    def reference(self, t: typing.SupportsFloat | typing.SupportsIndex) -> TaskReference:
+    def reference(self, t: float) -> TaskReference:
         """
         The TaskReference at time t (s).
         """
-    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def start(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
         """
         The first position (m).
         """
@@ -593,17 +362,17 @@ class SampledTrajectory:
         Raises ValueError naming the field (`<name>.times[3]`) and the value.
         """
     @property
-    def accelerations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"] | None:
+    def accelerations(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]] | None:
         """
         (K, 2) accelerations (m/s^2) or None.
         """
     @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def force(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
         """
         The constant desired force without forces (N).
         """
     @property
-    def forces(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"] | None:
+    def forces(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]] | None:
         """
         (K, 2) desired forces (N) or None.
         """
@@ -613,7 +382,7 @@ class SampledTrajectory:
         'quintic', 'cubic' or 'spline'.
         """
     @property
-    def positions(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def positions(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
         """
         (K, 2) positions (m).
         """
@@ -623,7 +392,7 @@ class SampledTrajectory:
         (K,) times (s).
         """
     @property
-    def velocities(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"] | None:
+    def velocities(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]] | None:
         """
         (K, 2) velocities (m/s) or None.
         """
@@ -647,11 +416,11 @@ class Trajectory:
         """
         Duration (s).
         """
-    def reference(self, t: typing.SupportsFloat | typing.SupportsIndex) -> TaskReference:
+    def reference(self, t: float) -> TaskReference:
         """
         The TaskReference at time t (s).
         """
-    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def start(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
         """
         Where the reference starts (m).
         """
@@ -668,36 +437,16 @@ class SimulationSettings:
     """
     Closed-loop settings (compiled): default-construct, set the fields, validate().
     """
+    control_period: float
+    duration: float
+    max_joint_speed: float
+    metrics_start: float
     def __init__(self) -> None:
         ...
     def validate(self, name: str = 'settings') -> None:
         """
         Raises ValueError naming the field (`<name>.duration`) and the value.
         """
-    @property
-    def control_period(self) -> float:
-        ...
-    @control_period.setter
-    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def duration(self) -> float:
-        ...
-    @duration.setter
-    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def max_joint_speed(self) -> float:
-        ...
-    @max_joint_speed.setter
-    def max_joint_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def metrics_start(self) -> float:
-        ...
-    @metrics_start.setter
-    def metrics_start(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class Metrics:
     """
     Closed-loop metrics of a run (compiled, read-only).
@@ -747,30 +496,15 @@ class InitialPoseSettings:
     """
     How the initial pose is searched (compiled): default-construct, set the fields, validate().
     """
+    gain: float
+    max_iterations: int
+    tolerance: float
     def __init__(self) -> None:
         ...
     def validate(self, name: str = 'initial') -> None:
         """
         Raises ValueError naming the field (`<name>.gain`) and the value.
         """
-    @property
-    def gain(self) -> float:
-        ...
-    @gain.setter
-    def gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def max_iterations(self) -> int:
-        ...
-    @max_iterations.setter
-    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def tolerance(self) -> float:
-        ...
-    @tolerance.setter
-    def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class BatchStatus:
     """
     How a batch job ended (BatchResults.status).
@@ -787,10 +521,6 @@ class BatchStatus:
     diverged: typing.ClassVar[BatchStatus]
     failed: typing.ClassVar[BatchStatus]
     ok: typing.ClassVar[BatchStatus]
-    @typing.overload
-    def __eq__(self, other: BatchStatus) -> bool:
-        ...
-    @typing.overload
     def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> int:
@@ -799,19 +529,15 @@ class BatchStatus:
         ...
     def __index__(self) -> int:
         ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __init__(self, value: int) -> None:
         ...
     def __int__(self) -> int:
         ...
-    @typing.overload
-    def __ne__(self, other: BatchStatus) -> bool:
-        ...
-    @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __setstate__(self, state: int) -> None:
         ...
     def __str__(self) -> str:
         ...
@@ -827,87 +553,48 @@ class PlanarRobot:
     """
     def __init__(self, lengths: numpy.typing.ArrayLike, masses: numpy.typing.ArrayLike, com_distances: numpy.typing.ArrayLike, inertias: numpy.typing.ArrayLike, gravity: numpy.typing.ArrayLike) -> None:
         ...
-    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
         ...
-    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def gravity_torque(self, q: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
         ...
-    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, n]"]:
+    def jacobian(self, q: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[typing.Literal[2], N], numpy.dtype[numpy.float64]]:
         ...
-    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
         ...
-    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, n]"]:
+    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[typing.Literal[2], N], numpy.dtype[numpy.float64]]:
         ...
-    def joint_positions(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def joint_positions(self, q: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
         ...
     def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
         ...
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
-    def point_jacobian(self, q: numpy.typing.ArrayLike, link: typing.SupportsInt | typing.SupportsIndex, distance: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, n]"]:
+    def point_jacobian(self, q: numpy.typing.ArrayLike, link: int, distance: float) -> numpy.ndarray[tuple[typing.Literal[2], N], numpy.dtype[numpy.float64]]:
         ...
     def potential_energy(self, q: numpy.typing.ArrayLike) -> float:
         ...
-    def tcp_position(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def tcp_position(self, q: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def com_distances(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def dof(self) -> int:
-        ...
-    @property
-    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def inertias(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def lengths(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-class SpatialRobot:
-    """
-    Spatial serial arm of revolute joints from a URDF-like table (compiled; 1 to MAX_JOINTS joints). Use nsforce.SpatialRobot.
-    """
-    @staticmethod
-    def panda(gravity: numpy.typing.ArrayLike) -> SpatialRobot:
-        ...
-    def __init__(self, origin_xyz: numpy.typing.ArrayLike, origin_rpy: numpy.typing.ArrayLike, axis: numpy.typing.ArrayLike, mass: numpy.typing.ArrayLike, com: numpy.typing.ArrayLike, inertia: numpy.typing.ArrayLike, tcp_xyz: numpy.typing.ArrayLike, tcp_rpy: numpy.typing.ArrayLike, gravity: numpy.typing.ArrayLike, lower_limits: numpy.typing.ArrayLike = None, upper_limits: numpy.typing.ArrayLike = None, torque_limits: numpy.typing.ArrayLike = None) -> None:
-        ...
-    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def coriolis_torque(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def potential_energy(self, q: numpy.typing.ArrayLike) -> typing.Any:
-        ...
-    def tcp_pose(self, q: numpy.typing.ArrayLike) -> typing.Any:
+    def com_distances(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
         ...
     @property
     def dof(self) -> int:
         ...
     @property
-    def parameters(self) -> dict:
-        """
-        The validated table (axes normalised, inertias (n, 3, 3)), the TCP frame, gravity and the limits, as a dict of float64 arrays.
-        """
+    def gravity(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def inertias(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def lengths(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def masses(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
 class Decomposition:
     """
     Task / null-space decomposition at one state. Use nsforce.decompose.
@@ -916,262 +603,37 @@ class Decomposition:
     def inverse(self) -> str:
         ...
     @property
-    def jbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def jbar(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def jbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def jbar_dot(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def mass_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def mass_dot(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def mass_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def mass_inverse(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def nbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def nbar(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def nbar_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def nbar_dot(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def null_space_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def null_space_inertia(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def null_space_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
-        ...
-    @property
-    def task_conditioning(self) -> float:
-        ...
-    @property
-    def task_inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-    @property
-    def task_inertia_inverse(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
-class ControlCommand:
-    """
-    Result of one controller step: torque (n,) N m and status bits.
-    """
-    @property
-    def manipulability(self) -> float:
-        ...
-    @property
-    def null_space_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def null_space_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def status(self) -> int:
-        ...
-    @property
-    def task_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def null_space_inertia_inverse(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
     @property
     def task_conditioning(self) -> float:
         ...
     @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-class ControllerOptions:
-    """
-    Controller options (compiled) for an arm of `joints` joints; the controller validates them.
-    """
-    input_limits: InputLimits
-    inverse: InverseType
-    null_space_law: NullSpaceLaw
-    safe_mode: SafeMode
-    def __init__(self, joints: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def validate(self, name: str = '') -> None:
-        """
-        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
-        """
-    @property
-    def control_period(self) -> float:
-        ...
-    @control_period.setter
-    def control_period(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def task_inertia(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]]:
         ...
     @property
-    def hold_cycles(self) -> int:
-        ...
-    @hold_cycles.setter
-    def hold_cycles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @posture.setter
-    def posture(self, arg1: numpy.typing.ArrayLike) -> None:
-        ...
-    @property
-    def posture_damping(self) -> float:
-        ...
-    @posture_damping.setter
-    def posture_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def posture_stiffness(self) -> float:
-        ...
-    @posture_stiffness.setter
-    def posture_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def regularization_onset(self) -> float:
-        ...
-    @regularization_onset.setter
-    def regularization_onset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def safe_damping(self) -> float:
-        ...
-    @safe_damping.setter
-    def safe_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def singularity_warning(self) -> float:
-        ...
-    @singularity_warning.setter
-    def singularity_warning(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @torque_limit.setter
-    def torque_limit(self, arg1: numpy.typing.ArrayLike) -> None:
-        ...
-    @property
-    def torque_rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @torque_rate_limit.setter
-    def torque_rate_limit(self, arg1: numpy.typing.ArrayLike) -> None:
-        ...
-class Controller:
-    """
-    The paper's controller (compiled). Use nsforce.Controller.
-    """
-    def __init__(self, robot: PlanarRobot, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions) -> None:
-        """
-        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
-        """
-    def desired_null_space_acceleration(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    def desired_null_space_velocity(self, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand:
-        """
-        Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
-        """
-    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike, count: typing.SupportsInt) -> float:
-        """
-        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: numpy.typing.ArrayLike) -> None:
-        ...
-    def set_gains(self, gains: ControllerGains) -> int:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand:
-        ...
-    @property
-    def gains(self) -> ControllerGains:
-        ...
-    @property
-    def options(self) -> ControllerOptions:
-        ...
-    @property
-    def robot(self) -> PlanarRobot:
-        ...
-    @property
-    def secondary(self) -> SecondaryTask:
-        ...
-class ContactForces:
-    """
-    Contact forces at one state.
-    """
-    @property
-    def joint_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def obstacle_contact(self) -> bool:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def obstacle_forces(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
-    @property
-    def tcp_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @property
-    def wall_contact(self) -> bool:
-        ...
-class Plant:
-    """
-    RK4 plant (compiled).
-    """
-    def __init__(self, robot: PlanarRobot, environment: Environment, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Validates dt ('dt').
-        """
-    def acceleration(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    def contacts(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> ContactForces:
-        ...
-    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
-        ...
-    @property
-    def dt(self) -> float:
-        ...
-class SimulationLog:
-    """
-    Closed-loop log (compiled).
-    """
-    @property
-    def diverged(self) -> bool:
-        ...
-    @property
-    def dq(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
-        ...
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def manipulability(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def null_space_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def obstacle_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def plant_steps(self) -> int:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
-        ...
-    @property
-    def samples(self) -> int:
-        ...
-    @property
-    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"]:
-        ...
-    @property
-    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
-    @property
-    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
-        ...
-    @property
-    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
-    @property
-    def x_desired(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def task_inertia_inverse(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]]:
         ...
 class InitialPose:
     """
@@ -1193,7 +655,197 @@ class InitialPose:
     def position_error(self) -> float:
         ...
     @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def q(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+class ControlCommand:
+    """
+    Result of one controller step: torque (n,) N m and status bits.
+    """
+    @property
+    def manipulability(self) -> float:
+        ...
+    @property
+    def null_space_acceleration(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_error(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_velocity(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def status(self) -> int:
+        ...
+    @property
+    def task_acceleration(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def task_conditioning(self) -> float:
+        ...
+    @property
+    def torque(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+class ControllerOptions:
+    """
+    Controller options (compiled) for an arm of `joints` joints; the controller validates them.
+    """
+    control_period: float
+    hold_cycles: int
+    input_limits: InputLimits
+    inverse: InverseType
+    null_space_law: NullSpaceLaw
+    posture_damping: float
+    posture_stiffness: float
+    regularization_onset: float
+    safe_damping: float
+    safe_mode: SafeMode
+    singularity_warning: float
+    def __init__(self, joints: int) -> None:
+        ...
+    def validate(self, name: str = '') -> None:
+        """
+        Raises ValueError naming the field (bare by default: `torque_limit[2]`) and the value.
+        """
+    @property
+    def posture(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @posture.setter
+    def posture(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def torque_limit(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @torque_limit.setter
+    def torque_limit(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def torque_rate_limit(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @torque_rate_limit.setter
+    def torque_rate_limit(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+class Controller:
+    """
+    The paper's controller (compiled). Use nsforce.Controller.
+    """
+    def __init__(self, robot: PlanarRobot, gains: ControllerGains, secondary: SecondaryTask, options: ControllerOptions) -> None:
+        """
+        Validates the gains ('gains'), the secondary task ('secondary') and the options (bare field names).
+        """
+    def desired_null_space_acceleration(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    def desired_null_space_velocity(self, q: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    def noop_step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand:
+        """
+        Does nothing, with step's signature and return type: the binding's own cost, for benchmarks.
+        """
+    def reset(self, applied_torque: numpy.typing.ArrayLike) -> None:
+        ...
+    def set_gains(self, gains: ControllerGains) -> int:
+        ...
+    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike) -> ControlCommand:
+        ...
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference, measured_force: numpy.typing.ArrayLike, count: int) -> float:
+        """
+        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
+        """
+    @property
+    def gains(self) -> ControllerGains:
+        ...
+    @property
+    def options(self) -> ControllerOptions:
+        ...
+    @property
+    def robot(self) -> PlanarRobot:
+        ...
+    @property
+    def secondary(self) -> SecondaryTask:
+        ...
+class ContactForces:
+    """
+    Contact forces at one state.
+    """
+    @property
+    def joint_torque(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def obstacle_contact(self) -> bool:
+        ...
+    @property
+    def obstacle_force(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def obstacle_forces(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def tcp_force(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def wall_contact(self) -> bool:
+        ...
+class Plant:
+    """
+    RK4 plant (compiled).
+    """
+    def __init__(self, robot: PlanarRobot, environment: Environment, dt: float) -> None:
+        """
+        Validates dt ('dt').
+        """
+    def acceleration(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    def contacts(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> ContactForces:
+        ...
+    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple:
+        ...
+    @property
+    def dt(self) -> float:
+        ...
+class SimulationLog:
+    """
+    Closed-loop log (compiled).
+    """
+    @property
+    def diverged(self) -> bool:
+        ...
+    @property
+    def dq(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def force(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def manipulability(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_error(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def obstacle_force(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def plant_steps(self) -> int:
+        ...
+    @property
+    def q(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def samples(self) -> int:
+        ...
+    @property
+    def status(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.uint32]]:
+        ...
+    @property
+    def time(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def torque(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def x(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def x_desired(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
         ...
 class BatchResults:
     """
@@ -1201,12 +853,12 @@ class BatchResults:
     """
     def __len__(self) -> int:
         ...
-    def log(self, index: typing.SupportsInt | typing.SupportsIndex) -> SimulationLog:
+    def log(self, index: int) -> SimulationLog:
         """
         The log of job `index` (a view kept alive by these results).
         """
     @property
-    def end_time(self) -> numpy.typing.NDArray[numpy.float64]:
+    def end_time(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
         """
         (K,) float64: time of the last logged sample (s).
         """
@@ -1219,22 +871,22 @@ class BatchResults:
     def keep_logs(self) -> bool:
         ...
     @property
-    def metrics(self) -> numpy.typing.NDArray[numpy.float64]:
+    def metrics(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
         """
         (K, 11) float64 in the order of METRIC_NAMES (stable as 0/1); NaN for failed jobs.
         """
     @property
-    def plant_steps(self) -> numpy.typing.NDArray[numpy.uint64]:
+    def plant_steps(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.uint64]]:
         """
         (K,) uint64: plant steps taken.
         """
     @property
-    def samples(self) -> numpy.typing.NDArray[numpy.uint64]:
+    def samples(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.uint64]]:
         """
         (K,) uint64: controller samples logged.
         """
     @property
-    def status(self) -> numpy.typing.NDArray[numpy.uint8]:
+    def status(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.uint8]]:
         """
         (K,) uint8: 0 ok, 1 diverged, 2 failed (see errors).
         """
@@ -1250,9 +902,50 @@ class BatchJobs:
         """
         Appends a job (copies of everything); raises ValueError for an invalid path or settings.
         """
-    def run(self, threads: typing.SupportsInt | typing.SupportsIndex, keep_logs: bool) -> BatchResults:
+    def run(self, threads: int, keep_logs: bool) -> BatchResults:
         """
         Runs every job on `threads` threads (0 = all hardware threads) with the GIL released; the jobs are not modified, so running again gives the same results.
+        """
+class SpatialRobot:
+    """
+    Spatial serial arm of revolute joints from a URDF-like table (compiled; 1 to MAX_JOINTS joints). Use nsforce.SpatialRobot.
+    """
+    @staticmethod
+    def panda(gravity: numpy.typing.ArrayLike) -> SpatialRobot:
+        ...
+    def __init__(self, origin_xyz: typing.Any, origin_rpy: typing.Any, axis: typing.Any, mass: typing.Any, com: typing.Any, inertia: typing.Any, tcp_xyz: typing.Any, tcp_rpy: typing.Any, gravity: numpy.typing.ArrayLike, lower_limits: typing.Any = None, upper_limits: typing.Any = None, torque_limits: typing.Any = None) -> None:
+        ...
+    def coriolis_matrix(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def coriolis_torque(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def forward_dynamics(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def gravity_torque(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def jacobian(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def jacobian_derivatives(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def jacobian_dot(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def joint_origins(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def kinetic_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def mass_matrix(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def potential_energy(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    def tcp_pose(self, q: numpy.typing.ArrayLike) -> typing.Any:
+        ...
+    @property
+    def dof(self) -> int:
+        ...
+    @property
+    def parameters(self) -> dict:
+        """
+        The validated table (axes normalised, inertias (n, 3, 3)), the TCP frame, gravity and the limits, as a dict of float64 arrays.
         """
 class ControllerGains3:
     """
@@ -1499,16 +1192,16 @@ class PlanarPoseController:
         """
         Does nothing, with step's signature and return type: the binding's own cost.
         """
-    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike, count: typing.SupportsInt) -> float:
-        """
-        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: typing.Any) -> None:
+    def reset(self, applied_torque: numpy.typing.ArrayLike) -> None:
         ...
     def set_gains(self, gains: ControllerGains3) -> int:
         ...
     def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike) -> ControlCommand3:
         ...
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike, count: int) -> float:
+        """
+        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
+        """
     @property
     def characteristic_length(self) -> float:
         ...
@@ -1533,16 +1226,16 @@ class SpatialPositionController:
         """
         Does nothing, with step's signature and return type: the binding's own cost.
         """
-    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike, count: typing.SupportsInt) -> float:
-        """
-        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: typing.Any) -> None:
+    def reset(self, applied_torque: numpy.typing.ArrayLike) -> None:
         ...
     def set_gains(self, gains: ControllerGains3) -> int:
         ...
     def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike) -> ControlCommand3:
         ...
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference3, measured_force: numpy.typing.ArrayLike, count: int) -> float:
+        """
+        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
+        """
     @property
     def characteristic_length(self) -> float:
         ...
@@ -1567,16 +1260,16 @@ class SpatialPoseController:
         """
         Does nothing, with step's signature and return type: the binding's own cost.
         """
-    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference6, measured_force: numpy.typing.ArrayLike, count: typing.SupportsInt) -> float:
-        """
-        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
-        """
-    def reset(self, applied_torque: typing.Any) -> None:
+    def reset(self, applied_torque: numpy.typing.ArrayLike) -> None:
         ...
     def set_gains(self, gains: ControllerGains6) -> int:
         ...
     def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference6, measured_force: numpy.typing.ArrayLike) -> ControlCommand6:
         ...
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, reference: TaskReference6, measured_force: numpy.typing.ArrayLike, count: int) -> float:
+        """
+        step() `count` times in C++ on the same input (converted once, outside the timed loop); returns the seconds they took: the C++ step's own cost, for benchmarks.
+        """
     @property
     def characteristic_length(self) -> float:
         ...
@@ -1589,61 +1282,312 @@ class SpatialPoseController:
     @property
     def secondary(self) -> SecondaryTask6:
         ...
+class Table:
+    """
+    A plane touched at the TCP's sphere (compiled). The keyword constructor validates as 'table'.
+    """
+    damping: float
+    friction: float
+    normal: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    point: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    stiffness: float
+    v_eps: float
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, point: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], normal: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], stiffness: float, damping: float, friction: float, v_eps: float) -> None:
+        ...
+    def validate(self, name: str = 'table') -> None:
+        """
+        Raises ValueError naming the field (`<name>.normal`) and the value.
+        """
+class Pole:
+    """
+    An infinite cylinder touched by the links' capsules (compiled). The keyword constructor validates as 'pole'.
+    """
+    axis: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    damping: float
+    point: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    radius: float
+    stiffness: float
+    @typing.overload
+    def __init__(self) -> None:
+        ...
+    @typing.overload
+    def __init__(self, point: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], axis: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], radius: float, stiffness: float, damping: float) -> None:
+        ...
+    def validate(self, name: str = 'pole') -> None:
+        """
+        Raises ValueError naming the field (`<name>.radius`) and the value.
+        """
+class SpatialEnvironment:
+    """
+    Table, poles and the links' capsule radii (compiled).
+    """
+    def __init__(self, has_table: bool, table: Table, tip_radius: float, link_radii: list[float], poles: list[Pole]) -> None:
+        """
+        Validates the table (if any) as 'table', tip_radius, link_radii[i] and pole i as 'poles[i]'.
+        """
+    @property
+    def has_table(self) -> bool:
+        ...
+    @property
+    def link_radii(self) -> list[float]:
+        ...
+    @property
+    def poles(self) -> list[Pole]:
+        ...
+    @property
+    def table(self) -> Table:
+        ...
+    @property
+    def tip_radius(self) -> float:
+        ...
+class SpatialContactForces:
+    """
+    Contact forces at one state (compiled, read-only copies).
+    """
+    @property
+    def joint_torque(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        tau_E (N m).
+        """
+    @property
+    def link_contacts(self) -> list:
+        """
+        The pole-link contacts: dicts of pole, link, point (m), normal, penetration (m) and force on the robot (N).
+        """
+    @property
+    def pole_contact(self) -> bool:
+        ...
+    @property
+    def pole_force(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        Sum over the poles, on the robot (N).
+        """
+    @property
+    def pole_forces(self) -> list[numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]]:
+        """
+        Each pole's force on the robot (N).
+        """
+    @property
+    def table_contact(self) -> bool:
+        ...
+    @property
+    def table_penetration(self) -> float:
+        """
+        m, > 0 in contact.
+        """
+    @property
+    def table_point(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        The TCP sphere's contact point (m).
+        """
+    @property
+    def tcp_wrench(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        What the TCP exerts on the table, (force (N); moment (N m)), world axes.
+        """
+class SpatialPlant:
+    """
+    RK4 of a SpatialRobot with the contacts of a SpatialEnvironment (compiled).
+    """
+    def __init__(self, robot: SpatialRobot, environment: SpatialEnvironment, dt: float) -> None:
+        """
+        Validates dt and the environment's link_radii against the robot.
+        """
+    def acceleration(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        qdd (rad/s^2) with the contacts.
+        """
+    def contacts(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> SpatialContactForces:
+        """
+        The contact forces at (q, dq) (a copy).
+        """
+    def elastic_energy(self, forces: SpatialContactForces) -> float:
+        """
+        The penalty springs' energy (J) of contacts() forces.
+        """
+    def mechanical_energy(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike) -> float:
+        """
+        Kinetic plus potential energy (J).
+        """
+    def step(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike) -> tuple:
+        """
+        One RK4 step: returns (q, dq, status bits).
+        """
+    @property
+    def dt(self) -> float:
+        ...
+    @property
+    def environment(self) -> SpatialEnvironment:
+        ...
+    @property
+    def robot(self) -> SpatialRobot:
+        ...
+class PoseWaypoints:
+    """
+    Waypoints of a TCP pose, each segment rest to rest (compiled). The keyword constructor validates as 'path'.
+    """
+    def __init__(self, positions: numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]], orientations: list[numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]], speed: float, angular_speed: float, ramp_time: float, wait: float, hold: float, dwell: float, force: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    def duration(self) -> float:
+        """
+        wait + travel + hold (s).
+        """
+    def position_reference(self, t: float) -> TaskReference3:
+        """
+        The position task's TaskReference3 at time t (s).
+        """
+    def reference(self, t: float) -> TaskReference6:
+        """
+        The pose task's TaskReference6 at time t (s).
+        """
+    @property
+    def angular_speed(self) -> float:
+        ...
+    @property
+    def dwell(self) -> float:
+        ...
+    @property
+    def force(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def hold(self) -> float:
+        ...
+    @property
+    def orientations(self) -> list[numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]]:
+        """
+        K rotation matrices.
+        """
+    @property
+    def positions(self) -> numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        """
+        (K, 3) positions (m).
+        """
+    @property
+    def ramp_time(self) -> float:
+        ...
+    @property
+    def speed(self) -> float:
+        ...
+    @property
+    def wait(self) -> float:
+        ...
+class SampledPoseTrajectory:
+    """
+    A TCP pose sampled at times (compiled). The constructor validates as 'path'.
+    """
+    def __init__(self, times: list[float], positions: numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]], orientations: list[numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]], force: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    def duration(self) -> float:
+        """
+        The last time (s).
+        """
+    def position_reference(self, t: float) -> TaskReference3:
+        ...
+    def reference(self, t: float) -> TaskReference6:
+        ...
+    @property
+    def force(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def orientations(self) -> list[numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]]:
+        ...
+    @property
+    def positions(self) -> numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def times(self) -> list[float]:
+        ...
+class PoseTrajectory:
+    """
+    The reference a spatial run tracks (compiled; PoseWaypoints and SampledPoseTrajectory convert implicitly).
+    """
+    @typing.overload
+    def __init__(self, path: PoseWaypoints) -> None:
+        ...
+    @typing.overload
+    def __init__(self, path: SampledPoseTrajectory) -> None:
+        ...
+    def duration(self) -> float:
+        ...
+    def position_reference(self, t: float) -> TaskReference3:
+        ...
+    def reference(self, t: float) -> TaskReference6:
+        ...
+    @property
+    def kind(self) -> str:
+        ...
+class SpatialSimulationLog:
+    """
+    Log of a spatial run at the controller instants (compiled, read-only).
+    """
+    @property
+    def desired_position(self) -> numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def diverged(self) -> bool:
+        ...
+    @property
+    def dq(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def manipulability(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def null_space_error(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def orientation_error(self) -> numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def plant_steps(self) -> int:
+        ...
+    @property
+    def pole_force(self) -> numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def q(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def samples(self) -> int:
+        ...
+    @property
+    def status(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.uint32]]:
+        ...
+    @property
+    def task_conditioning(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def tcp_position(self) -> numpy.ndarray[tuple[M, typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def time(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def torque(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def wrench(self) -> numpy.ndarray[tuple[M, typing.Literal[6]], numpy.dtype[numpy.float64]]:
+        ...
 def as_array(name: str, value: typing.Any, shape: typing.Any, finite: bool = True) -> typing.Any:
     """
     `value` as a C-contiguous float64 array of `shape`. Raises TypeError for values that are not real numeric arrays (str, None, objects, complex, booleans) and ValueError for a ragged or other shape or, with `finite`, a non-finite entry; each message names `name`.
     """
-def batch_thread_count(requested: typing.SupportsInt | typing.SupportsIndex, jobs: typing.SupportsInt | typing.SupportsIndex) -> int:
+def batch_thread_count(requested: int, jobs: int) -> int:
     ...
 def compute_metrics(log: SimulationLog, path: Trajectory, settings: SimulationSettings) -> Metrics:
     """
     The metrics of a log over t >= settings.metrics_start.
     """
-def control_decimation(control_period: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> int:
+def control_decimation(control_period: float, dt: float) -> int:
     ...
-def decompose(robot: PlanarRobot, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool) -> tuple[Decomposition, int]:
+def decompose(robot: PlanarRobot, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool) -> tuple:
     """
     Returns (decomposition, status bits).
     """
-def find_initial_pose(robot: PlanarRobot, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: numpy.typing.ArrayLike, settings: InitialPoseSettings) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-    """
-    initial_pose(...).q; raises InitialPoseError when it fails.
-    """
-@typing.overload
-def gains_problem(gains: ControllerGains) -> typing.Any:
-    """
-    The check of Controller.set_gains (no value in the message), or None for valid gains.
-    """
-@typing.overload
-def gains_problem(gains: ControllerGains3) -> typing.Any:
-    ...
-@typing.overload
-def gains_problem(gains: ControllerGains6) -> typing.Any:
-    ...
-def initial_pose(robot: PlanarRobot, secondary: SecondaryTask, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], seed: numpy.typing.ArrayLike, settings: InitialPoseSettings) -> InitialPose:
-    """
-    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
-    """
-def manipulability(robot: PlanarRobot, q: numpy.typing.ArrayLike) -> float:
-    ...
-def manipulability_gradient(robot: PlanarRobot, q: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-    ...
-def plant_step_count(duration: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> int:
-    ...
-def simulate(controller: Controller, plant: Plant, path: Trajectory, q0: numpy.typing.ArrayLike, dq0: numpy.typing.ArrayLike, settings: SimulationSettings) -> SimulationLog:
-    """
-    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
-    """
-def torque_cost(robot: PlanarRobot, q: numpy.typing.ArrayLike, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-    ...
-def torque_cost_gradient(robot: PlanarRobot, q: numpy.typing.ArrayLike, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-    ...
-DEFAULT_PLANT_STEP: float = 0.0001
-MAX_JOINTS: int = 7
-METRIC_NAMES: tuple = ('tangential_error_rms_mm', 'tangential_error_max_mm', 'force_error_rms_n', 'force_error_max_n', 'obstacle_force_peak_n', 'obstacle_force_mean_contact_n', 'contact_time_s', 'wall_contact_lost_s', 'null_space_error_rms', 'min_manipulability', 'stable')
-MIN_JOINTS: int = 3
-STATUS_FLAGS: tuple = (('ok', 0), ('invalid_input', 1), ('near_singular', 2), ('saturated', 4), ('factorization_failed', 8))
-__version__: str = '0.1.0'
 @typing.overload
 def decompose_task3(robot: PlanarRobot, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, dynamically_consistent: bool, characteristic_length: float) -> tuple:
     """
@@ -1658,6 +1602,63 @@ def decompose_task6(robot: SpatialRobot, q: numpy.typing.ArrayLike, dq: numpy.ty
     """
     Returns (decomposition, status bits).
     """
+def find_initial_pose(robot: PlanarRobot, secondary: SecondaryTask, target: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]], seed: numpy.typing.ArrayLike, settings: InitialPoseSettings) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+    """
+    initial_pose(...).q; raises InitialPoseError when it fails.
+    """
+@typing.overload
+def gains_problem(gains: ControllerGains) -> typing.Any:
+    """
+    The check of Controller.set_gains (no value in the message), or None for valid gains.
+    """
+@typing.overload
+def gains_problem(gains: ControllerGains3) -> typing.Any:
+    ...
+@typing.overload
+def gains_problem(gains: ControllerGains6) -> typing.Any:
+    ...
+def initial_pose(robot: PlanarRobot, secondary: SecondaryTask, target: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]], seed: numpy.typing.ArrayLike, settings: InitialPoseSettings) -> InitialPose:
+    """
+    The pose on `target` at the optimum of the secondary task, searched from `seed`; reports failure in the result. Raises ValueError for invalid secondary or settings.
+    """
+def manipulability(robot: PlanarRobot, q: numpy.typing.ArrayLike) -> float:
+    ...
+def manipulability_gradient(robot: PlanarRobot, q: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+    ...
+def orientation_error(desired: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]], actual: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+    """
+    log(R_d R^T) as a rotation vector in world axes (rad), |e| <= pi.
+    """
+def plant_step_count(duration: float, dt: float) -> int:
+    ...
+def rotation_exp(v: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+    """
+    The rotation matrix exp([v]x) of a rotation vector (rad).
+    """
+def simulate(controller: Controller, plant: Plant, path: Trajectory, q0: numpy.typing.ArrayLike, dq0: numpy.typing.ArrayLike, settings: SimulationSettings) -> SimulationLog:
+    """
+    Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
+    """
+@typing.overload
+def simulate_spatial(controller: SpatialPositionController, plant: SpatialPlant, path: PoseTrajectory, q0: numpy.typing.ArrayLike, dq0: numpy.typing.ArrayLike, settings: SimulationSettings) -> SpatialSimulationLog:
+    """
+    Runs the closed loop (the GIL released) on the controller and plant as they are; returns the SpatialSimulationLog. Raises ValueError naming what is wrong.
+    """
+@typing.overload
+def simulate_spatial(controller: SpatialPoseController, plant: SpatialPlant, path: PoseTrajectory, q0: numpy.typing.ArrayLike, dq0: numpy.typing.ArrayLike, settings: SimulationSettings) -> SpatialSimulationLog:
+    """
+    Runs the closed loop (the GIL released) on the controller and plant as they are; returns the SpatialSimulationLog. Raises ValueError naming what is wrong.
+    """
+def torque_cost(robot: PlanarRobot, q: numpy.typing.ArrayLike, force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> float:
+    ...
+def torque_cost_gradient(robot: PlanarRobot, q: numpy.typing.ArrayLike, force: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+    ...
 DEFAULT_CHARACTERISTIC_LENGTH: float = 0.1
+DEFAULT_PLANT_STEP: float = 0.0001
+MAX_JOINTS: int = 7
+METRIC_NAMES: tuple = ('tangential_error_rms_mm', 'tangential_error_max_mm', 'force_error_rms_n', 'force_error_max_n', 'obstacle_force_peak_n', 'obstacle_force_mean_contact_n', 'contact_time_s', 'wall_contact_lost_s', 'null_space_error_rms', 'min_manipulability', 'stable')
+MIN_JOINTS: int = 3
 POSE_REGULARIZATION_ONSET: float = 0.003
 POSE_SINGULARITY_WARNING: float = 0.005
+STATUS_FLAGS: tuple = (('ok', 0), ('invalid_input', 1), ('near_singular', 2), ('saturated', 4), ('factorization_failed', 8))
+__version__: str = '0.1.0'

@@ -3,8 +3,10 @@
 ::
 
     nsforce run paper [--out DIR] [--no-animation]     the paper's experiment (Figs. 2-5)
+    nsforce run panda [--task pose|position] [--out DIR] [--no-animation]
+                                                       the experiment on a Franka Panda
     nsforce run FILE.toml [--out DIR] [--no-animation] a scenario file
-    nsforce compare [--out DIR]                        the variants side by side
+    nsforce compare [paper | panda] [--out DIR]        the variants side by side
     nsforce sweep FILE [--out DIR | --resume DIR] [--threads N | --dask-workers N | ...]
                                                        a parameter sweep (table and plots)
     nsforce bench [--quick] [--json FILE] [--cpp-json FILE] [--rounds N] [--min-time S]
@@ -21,9 +23,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import csv
 import dataclasses
-import json
 import math
 import shlex
 import signal
@@ -34,52 +34,36 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path as FilePath
 from typing import TYPE_CHECKING, Any, TextIO
 
-from nsforce._tables import json_ready, markdown_table, metrics_table
+from nsforce._cli_panda import compare_panda, run_panda
+from nsforce._cli_support import (
+    DEFAULT_COMPARE_OUT,
+    DEFAULT_PANDA_COMPARE_OUT,
+    DEFAULT_PANDA_OUT,
+    DEFAULT_RUN_OUT,
+    DEFAULT_SWEEP_OUT,
+    EXIT_DIVERGED,
+    EXIT_INTERRUPTED,
+    EXIT_OK,
+    EXIT_TERMINATED,
+    EXIT_USAGE,
+    PROG,
+    CliError,
+    progress,
+    report_status,
+    write_comparison_tables,
+    write_metrics_json,
+)
+from nsforce._tables import metrics_table
 from nsforce.scenarios.variants import (
     COMPARISON_FIGURES,
     VARIANTS,
-    Variant,
     figure_runs,
     run_variants,
 )
-from nsforce.simulation import status_note
 
 if TYPE_CHECKING:
     from nsforce.scenarios import Scenario
     from nsforce.simulation import SimulationResult
-
-PROG = "nsforce"
-DEFAULT_RUN_OUT = "./nsforce-paper"
-DEFAULT_COMPARE_OUT = "./nsforce-compare"
-DEFAULT_SWEEP_OUT = "./nsforce-sweep"
-EXIT_OK = 0
-EXIT_DIVERGED = 1
-EXIT_USAGE = 2
-EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a process stopped by Ctrl-C
-EXIT_TERMINATED = 143  # 128 + SIGTERM: stopped by `kill`, a job scheduler or a container stop
-
-
-class CliError(Exception):
-    """A user error: printed as ``nsforce: error: <message>``, exit code 2."""
-
-
-# ---- output helpers ----
-def _write_metrics_json(metrics: dict[str, Any], path: FilePath) -> None:
-    data = {name: json_ready(value) for name, value in metrics.items()}
-    path.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
-
-
-def _progress(items: Sequence[Variant], stream: TextIO) -> Iterator[Variant]:
-    """Iterate with a tqdm progress bar on ``stream`` (off when it is not a terminal)."""
-    try:
-        from tqdm import tqdm
-    except ImportError:  # pragma: no cover - tqdm is a dependency
-        yield from items
-        return
-    with tqdm(items, desc="variants", unit="run", file=stream, disable=None) as bar:
-        for item in bar:
-            bar.set_postfix_str(item.name)
-            yield item
 
 
 # ---- scenario loading ----
@@ -110,14 +94,18 @@ def _simulate(scenario: Scenario) -> SimulationResult:
 def _run(args: argparse.Namespace) -> int:
     from nsforce import plotting
 
+    if args.scenario == "panda":
+        return run_panda(args)
+    if args.task is not None or args.plant != "nsforce":
+        raise CliError("--task and --plant apply to 'nsforce run panda' only")
     scenario = _load(args.scenario)
-    out = FilePath(args.out)
+    out = FilePath(args.out if args.out is not None else DEFAULT_RUN_OUT)
     out.mkdir(parents=True, exist_ok=True)
     result = _simulate(scenario)
     metrics = result.metrics()
     written = plotting.save_paper_figures(result, scenario, out)
     result.save(out / "log.npz")
-    _write_metrics_json(metrics, out / "metrics.json")
+    write_metrics_json(metrics, out / "metrics.json")
     scenario.to_toml(out / "scenario.toml")
     written += [out / "log.npz", out / "metrics.json", out / "scenario.toml"]
     if not args.no_animation:
@@ -125,32 +113,20 @@ def _run(args: argparse.Namespace) -> int:
     print(f"nsforce run {args.scenario}: status {result.status}, {len(result.t)} samples")
     print(metrics_table(metrics))
     print(f"wrote {len(written)} files to {out}")
-    if result.status == "diverged":
-        end = float(result.t[-1]) if len(result.t) else 0.0
-        print(f"{PROG}: warning: the run diverged at t = {end:.4g} s", file=sys.stderr)
-        return EXIT_DIVERGED
-    if result.status != "ok":
-        note = status_note(result.status, metrics)
-        print(f"{PROG}: warning: the run {note} (status {result.status})", file=sys.stderr)
-    return EXIT_OK
+    return report_status(result.status, metrics, result.t)
 
 
 def _compare(args: argparse.Namespace) -> int:
     from nsforce import plotting
     from nsforce.simulation import METRIC_NAMES
 
-    out = FilePath(args.out)
+    if args.experiment == "panda":
+        return compare_panda(args)
+    out = FilePath(args.out if args.out is not None else DEFAULT_COMPARE_OUT)
     out.mkdir(parents=True, exist_ok=True)
-    results = run_variants(progress=lambda items: _progress(items, sys.stderr))
-    columns = ("variant", *METRIC_NAMES)
+    results = run_variants(progress=lambda items: progress(items, sys.stderr))
     rows = [{"variant": name, **result.metrics()} for name, result in results.items()]
-    with (out / "metrics.csv").open("w", newline="", encoding="utf-8") as stream:
-        writer = csv.DictWriter(stream, fieldnames=columns, extrasaction="ignore")
-        writer.writeheader()
-        writer.writerows(rows)
-    table = markdown_table(rows, columns)
-    (out / "metrics.md").write_text(table + "\n", encoding="utf-8")
-    written = [out / "metrics.csv", out / "metrics.md"]
+    table, written = write_comparison_tables(rows, ("variant", *METRIC_NAMES), out)
     for file_name in COMPARISON_FIGURES:
         title, selected, styles = figure_runs(file_name, results)
         figure = plotting.plot_comparison(selected, title=title, styles=styles)
@@ -334,15 +310,29 @@ def build_parser() -> argparse.ArgumentParser:
             "and animation.gif; print the metrics."
         ),
     )
-    run.add_argument("scenario", metavar="SCENARIO", help="'paper' or a scenario TOML file")
+    run.add_argument(
+        "scenario", metavar="SCENARIO", help="'paper', 'panda' or a scenario TOML file"
+    )
     run.add_argument(
         "--out",
-        default=DEFAULT_RUN_OUT,
+        default=None,
         metavar="DIR",
-        help=f"output directory ({DEFAULT_RUN_OUT})",
+        help=f"output directory ({DEFAULT_RUN_OUT}; {DEFAULT_PANDA_OUT} for panda)",
     )
     run.add_argument(
         "--no-animation", action="store_true", help="do not write animation.gif (faster)"
+    )
+    run.add_argument(
+        "--task",
+        choices=("pose", "position"),
+        default=None,
+        help="panda only: the pose task (m = 6, the default) or the position task (m = 3)",
+    )
+    run.add_argument(
+        "--plant",
+        default="nsforce",
+        metavar="PLANT",
+        help="panda only: the plant that runs it (nsforce)",
     )
     run.set_defaults(handler=_run)
 
@@ -358,10 +348,17 @@ def build_parser() -> argparse.ArgumentParser:
         ),
     )
     compare.add_argument(
+        "experiment",
+        nargs="?",
+        choices=("paper", "panda"),
+        default="paper",
+        help="the planar paper experiment (default) or the Panda experiment",
+    )
+    compare.add_argument(
         "--out",
-        default=DEFAULT_COMPARE_OUT,
+        default=None,
         metavar="DIR",
-        help=f"output directory ({DEFAULT_COMPARE_OUT})",
+        help=f"output directory ({DEFAULT_COMPARE_OUT}; {DEFAULT_PANDA_COMPARE_OUT} for panda)",
     )
     compare.set_defaults(handler=_compare)
 

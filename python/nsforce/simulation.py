@@ -12,60 +12,19 @@ import numpy as np
 from nsforce import _core
 from nsforce._tables import format_value, html_table, summary_repr
 from nsforce._validation import FloatArray
+from nsforce.run_status import (  # re-exported: the status rule lives in run_status
+    FINISHED_STATUSES,
+    LEFT_PATH_MM,
+    LEFT_WALL_S,
+    RUN_STATUSES,
+    run_status,
+    status_note,
+)
 from nsforce.scenarios.model import Scenario
+from nsforce.scenarios.spatial import SpatialScenario
+from nsforce.spatial_simulation import load_spatial_result, simulate_spatial
 
 METRIC_NAMES: tuple[str, ...] = tuple(_core.METRIC_NAMES)  # the one list, in column order
-
-LEFT_PATH_MM: float = 50.0
-"""A finished run whose path error (max, over the metrics window) exceeds this is ``left_path``."""
-LEFT_WALL_S: float = 0.1
-"""A finished run with a wall and a desired normal force that spends longer than this off the wall
-(``wall_contact_lost_s``, over the metrics window) is ``left_wall``."""
-RUN_STATUSES: tuple[str, ...] = ("ok", "left_wall", "left_path", "diverged")
-"""How a closed-loop run ended: ``ok``; finished, but off the wall (``left_wall``) or off the path
-(``left_path``), its log and metrics complete; or ``diverged`` (stopped early, partial metrics)."""
-FINISHED_STATUSES: tuple[str, ...] = ("ok", "left_wall", "left_path")
-"""The statuses of the runs that reached the end (their metrics cover the whole window)."""
-
-
-def run_status(diverged: bool, metrics: dict[str, Any], presses_wall: bool) -> str:
-    """The status of a run (:data:`RUN_STATUSES`): the one rule, for simulate, batch and sweeps.
-
-    Parameters
-    ----------
-    diverged : bool
-        The run stopped early (non-finite state, or joint speed at ``max_joint_speed``).
-    metrics : dict
-        Its metrics (:data:`METRIC_NAMES`).
-    presses_wall : bool
-        The scenario has a wall and a positive desired normal force (``path.force[1] > 0``).
-
-    Returns
-    -------
-    str
-        ``diverged``, else ``left_path`` when the path error exceeds :data:`LEFT_PATH_MM`, else
-        ``left_wall`` when the TCP was off the wall longer than :data:`LEFT_WALL_S`, else ``ok``.
-    """
-    if diverged:
-        return "diverged"
-    if float(metrics["tangential_error_max_mm"]) > LEFT_PATH_MM:
-        return "left_path"
-    if presses_wall and float(metrics["wall_contact_lost_s"]) > LEFT_WALL_S:
-        return "left_wall"
-    return "ok"
-
-
-_STATUS_NOTES = {
-    "left_path": "left the path: path error max {tangential_error_max_mm:.4g} mm "
-    "(more than {path:g} mm)",
-    "left_wall": "left the wall: no contact for {wall_contact_lost_s:.4g} s (more than {wall:g} s)",
-}
-
-
-def status_note(status: str, metrics: dict[str, Any]) -> str:
-    """What ``left_path`` and ``left_wall`` mean for a run, with its measured value ("" else)."""
-    note = _STATUS_NOTES.get(status)
-    return "" if note is None else note.format(**metrics, path=LEFT_PATH_MM, wall=LEFT_WALL_S)
 
 
 def presses_wall(scenario: Scenario) -> bool:
@@ -183,8 +142,10 @@ class SimulationResult:
 
 
 def load_result(path: str | FilePath) -> SimulationResult:
-    """Read a result written by :meth:`SimulationResult.save`."""
+    """Read a result written by :meth:`SimulationResult.save` (or a spatial result's save)."""
     with np.load(FilePath(path), allow_pickle=False) as data:
+        if "kind" in data and str(data["kind"]) == "spatial":
+            return load_spatial_result(path)  # type: ignore[return-value]
         missing = [name for name in (*_ARRAYS, "status", "metrics_json") if name not in data]
         if missing:
             raise ValueError(f"{path} is not an nsforce result (missing {missing})")
@@ -201,6 +162,10 @@ def load_result(path: str | FilePath) -> SimulationResult:
 def simulate(scenario: Scenario) -> SimulationResult:
     """Run the scenario's closed loop in C++ (one call; the GIL is released).
 
+    A :class:`~nsforce.SpatialScenario` runs through
+    :func:`nsforce.spatial_simulation.simulate_spatial` and gives a
+    :class:`~nsforce.spatial_simulation.SpatialSimulationResult`.
+
     Runs the scenario's C++ objects, built and validated when the scenario was
     (:meth:`Scenario._core_job`). The controller runs every ``control_decimation`` plant steps
     with its torque held in between;
@@ -208,8 +173,12 @@ def simulate(scenario: Scenario) -> SimulationResult:
     joint speed reaches ``scenario.max_joint_speed`` ends with ``status == "diverged"`` and the
     log up to that point.
     """
+    if isinstance(scenario, SpatialScenario):
+        return simulate_spatial(scenario)  # type: ignore[return-value]
     if not isinstance(scenario, Scenario):
-        raise TypeError(f"scenario must be a nsforce.Scenario, got {type(scenario).__name__}")
+        raise TypeError(
+            f"scenario must be a nsforce.Scenario or SpatialScenario, got {type(scenario).__name__}"
+        )
     job = scenario._core_job()
     log = _core.simulate(*job)
     _, _, path, _, _, settings = job

@@ -355,6 +355,14 @@ class SpatialRobot:
         position, rotation = self._core.tcp_pose(q)
         return np.asarray(position), np.asarray(rotation)
 
+    def joint_origins(self, q: ArrayLike) -> FloatArray:
+        """The joint frames' origins and the TCP, shape (n + 1, 3) (m, world).
+
+        Link ``i``'s collision capsule runs from row ``i`` to row ``i + 1``
+        (``docs/method.md#the-spatial-environment``).
+        """
+        return self._core.joint_origins(q)
+
     def jacobian(self, q: ArrayLike) -> FloatArray:
         """TCP Jacobian, shape (6, n): rows (v (m/rad); omega (1)), world axes."""
         return self._core.jacobian(q)

@@ -1059,5 +1059,7 @@ def test_initial_pose_vectors_are_named(settings, error, message):
 
 
 def test_simulate_needs_a_scenario():
-    with pytest.raises(TypeError, match=r"^scenario must be a nsforce\.Scenario, got dict$"):
+    with pytest.raises(
+        TypeError, match=r"^scenario must be a nsforce\.Scenario or SpatialScenario, got dict$"
+    ):
         nf.simulate({"robot": "paper"})

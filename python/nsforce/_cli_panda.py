@@ -1,0 +1,79 @@
+"""The ``nsforce`` commands of the Panda experiment: ``run panda`` and ``compare panda``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path as FilePath
+
+from nsforce._cli_support import (
+    DEFAULT_PANDA_COMPARE_OUT,
+    DEFAULT_PANDA_OUT,
+    EXIT_OK,
+    PROG,
+    CliError,
+    progress,
+    report_status,
+    write_comparison_tables,
+    write_metrics_json,
+)
+from nsforce._tables import metrics_table
+
+
+def run_panda(args: argparse.Namespace) -> int:
+    from nsforce.plotting.spatial import animate_spatial, save_spatial_figures
+    from nsforce.scenarios.spatial import panda_scenario
+    from nsforce.spatial_simulation import simulate_spatial
+
+    try:
+        scenario = panda_scenario(task=args.task or "pose", plant=args.plant)
+    except (TypeError, ValueError) as error:
+        raise CliError(f"panda: {error}") from error
+    out = FilePath(args.out if args.out is not None else DEFAULT_PANDA_OUT)
+    out.mkdir(parents=True, exist_ok=True)
+    result = simulate_spatial(scenario)
+    metrics = result.metrics()
+    written = save_spatial_figures(result, scenario, out)
+    result.save(out / "log.npz")
+    write_metrics_json(metrics, out / "metrics.json")
+    written += [out / "log.npz", out / "metrics.json"]
+    if not args.no_animation:
+        written.append(animate_spatial(result, scenario, out / "animation.gif"))
+    print(
+        f"nsforce run panda ({scenario.task} task, {scenario.plant} plant): status "
+        f"{result.status}, {len(result.t)} samples"
+    )
+    print(metrics_table(metrics))
+    print(f"wrote {len(written)} files to {out}")
+    return report_status(result.status, metrics, result.t)
+
+
+def compare_panda(args: argparse.Namespace) -> int:
+    from nsforce import plotting
+    from nsforce.plotting.spatial import plot_spatial_comparison
+    from nsforce.scenarios.spatial_variants import (
+        PANDA_COMPARISON_FIGURES,
+        PANDA_VARIANTS,
+        run_panda_variants,
+    )
+    from nsforce.spatial_simulation import SPATIAL_METRIC_NAMES
+
+    out = FilePath(args.out if args.out is not None else DEFAULT_PANDA_COMPARE_OUT)
+    out.mkdir(parents=True, exist_ok=True)
+    results = run_panda_variants(progress=lambda items: progress(items, sys.stderr))
+    rows = [{"variant": name, **result.metrics()} for name, result in results.items()]
+    table, written = write_comparison_tables(rows, ("variant", *SPATIAL_METRIC_NAMES), out)
+    for file_name, (title, names) in PANDA_COMPARISON_FIGURES.items():
+        labels = {variant.name: variant.label for variant in PANDA_VARIANTS}
+        runs = {labels[name]: results[name] for name in names}
+        figure = plot_spatial_comparison(runs, title=title)
+        written.append(plotting.save_figure(figure, out / file_name))
+    print(table)
+    not_ok = [f"{name} ({run.status})" for name, run in results.items() if run.status != "ok"]
+    if not_ok:
+        print(f"{PROG}: warning: not ok: {', '.join(not_ok)}", file=sys.stderr)
+    print(f"wrote {len(written)} files to {out}: {', '.join(path.name for path in written)}")
+    return EXIT_OK
+
+
+__all__ = ["compare_panda", "run_panda"]
