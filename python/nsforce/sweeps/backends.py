@@ -285,23 +285,32 @@ def _workers_ignore_ctrl_c() -> Iterator[None]:
 
 
 def _distributed_loggers() -> list[Any]:
+    """dask.distributed's loggers and those of tornado, its event loop.
+
+    tornado logs an exception raised in a callback ("Exception in callback ... Traceback") on
+    ``tornado.application``: a cluster closed by Ctrl-C while a callback runs prints one (seen
+    once in CI under load).
+    """
     import logging
 
-    names = ["distributed"] + [
-        name for name in logging.root.manager.loggerDict if name.startswith("distributed.")
+    prefixes = ("distributed", "tornado")
+    names = [*prefixes] + [
+        name
+        for name in logging.root.manager.loggerDict
+        if name.startswith(tuple(f"{prefix}." for prefix in prefixes))
     ]
     return [logging.getLogger(name) for name in names]
 
 
 def _mute_distributed_logs() -> None:
-    """dask.distributed's loggers at CRITICAL (run on the workers of a cluster being closed)."""
+    """dask.distributed's and tornado's loggers at CRITICAL (workers of a closing cluster)."""
     for logger in _distributed_loggers():
         logger.setLevel("CRITICAL")
 
 
 @contextlib.contextmanager
 def _quiet_distributed_logs() -> Iterator[None]:
-    """dask.distributed's loggers at CRITICAL within (their levels are put back after)."""
+    """dask.distributed's and tornado's loggers at CRITICAL within (levels put back after)."""
     loggers = _distributed_loggers()
     levels = [logger.level for logger in loggers]
     _mute_distributed_logs()
