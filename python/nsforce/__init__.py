@@ -26,6 +26,7 @@ from nsforce.decomposition import Decomposition, decompose
 from nsforce.environment import Environment, Obstacle, Wall
 from nsforce.path import SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Contacts, Plant
+from nsforce.pose_path import PoseWaypoints, SampledPoseTrajectory
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios import (
     InitialPoseError,
@@ -35,8 +36,11 @@ from nsforce.scenarios import (
     load_scenario,
     paper_scenario,
 )
+from nsforce.scenarios.spatial import SpatialScenario, panda_scenario
 from nsforce.simulation import SimulationResult, load_result, simulate
+from nsforce.spatial_environment import Pole, Table
 from nsforce.spatial_robot import SpatialRobot
+from nsforce.spatial_simulation import SpatialSimulationResult
 from nsforce.status import Status
 from nsforce.sweeps import Sweep, SweepAxis, SweepInterrupted, load_sweep, run_sweep
 
@@ -52,16 +56,22 @@ __all__ = [
     "Obstacle",
     "PlanarRobot",
     "Plant",
+    "Pole",
+    "PoseWaypoints",
+    "SampledPoseTrajectory",
     "SampledTrajectory",
     "Scenario",
     "SecondaryTask",
     "SimulationResult",
     "SpatialRobot",
+    "SpatialScenario",
+    "SpatialSimulationResult",
     "Status",
     "StiffContactWarning",
     "Sweep",
     "SweepAxis",
     "SweepInterrupted",
+    "Table",
     "TaskPath",
     "TaskReference",
     "Wall",
@@ -73,6 +83,7 @@ __all__ = [
     "load_sweep",
     "manipulability",
     "manipulability_gradient",
+    "panda_scenario",
     "paper_scenario",
     "run_sweep",
     "simulate",
