@@ -36,7 +36,8 @@ from nsforce.scenarios import (
     load_scenario,
     paper_scenario,
 )
-from nsforce.scenarios.spatial import SpatialScenario, panda_scenario
+from nsforce.scenarios.panda import panda_scenario
+from nsforce.scenarios.spatial import SpatialScenario
 from nsforce.simulation import SimulationResult, load_result, simulate
 from nsforce.spatial_environment import Pole, Table
 from nsforce.spatial_robot import SpatialRobot

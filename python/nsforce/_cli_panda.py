@@ -18,18 +18,26 @@ from nsforce._cli_support import (
     write_metrics_json,
 )
 from nsforce._tables import metrics_table
+from nsforce.scenarios.spatial import SpatialScenario
 
 
 def run_panda(args: argparse.Namespace) -> int:
-    from nsforce.plotting.spatial import animate_spatial, save_spatial_figures
-    from nsforce.scenarios.spatial import panda_scenario
-    from nsforce.spatial_simulation import simulate_spatial
+    """``nsforce run panda``: the Panda experiment (its task and plant from the options)."""
+    from nsforce.scenarios.panda import panda_scenario
 
     try:
         scenario = panda_scenario(task=args.task or "pose", plant=args.plant)
     except (TypeError, ValueError) as error:
         raise CliError(f"panda: {error}") from error
     out = FilePath(args.out if args.out is not None else DEFAULT_PANDA_OUT)
+    return run_spatial(scenario, "panda", out, animation=not args.no_animation)
+
+
+def run_spatial(scenario: SpatialScenario, label: str, out: FilePath, *, animation: bool) -> int:
+    """Simulate a spatial scenario and write its figures, log, metrics (and scenario file)."""
+    from nsforce.plotting.spatial import animate_spatial, save_spatial_figures
+    from nsforce.spatial_simulation import simulate_spatial
+
     out.mkdir(parents=True, exist_ok=True)
     result = simulate_spatial(scenario)
     metrics = result.metrics()
@@ -37,10 +45,13 @@ def run_panda(args: argparse.Namespace) -> int:
     result.save(out / "log.npz")
     write_metrics_json(metrics, out / "metrics.json")
     written += [out / "log.npz", out / "metrics.json"]
-    if not args.no_animation:
+    if scenario.controller_robot is None and scenario.to_dict()["robot"].get("model"):
+        scenario.to_toml(out / "scenario.toml")
+        written.append(out / "scenario.toml")
+    if animation:
         written.append(animate_spatial(result, scenario, out / "animation.gif"))
     print(
-        f"nsforce run panda ({scenario.task} task, {scenario.plant} plant): status "
+        f"nsforce run {label} ({scenario.task} task, {scenario.plant} plant): status "
         f"{result.status}, {len(result.t)} samples"
     )
     print(metrics_table(metrics))
@@ -76,4 +87,4 @@ def compare_panda(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-__all__ = ["compare_panda", "run_panda"]
+__all__ = ["compare_panda", "run_panda", "run_spatial"]

@@ -34,7 +34,7 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path as FilePath
 from typing import TYPE_CHECKING, Any, TextIO
 
-from nsforce._cli_panda import compare_panda, run_panda
+from nsforce._cli_panda import compare_panda, run_panda, run_spatial
 from nsforce._cli_support import (
     DEFAULT_COMPARE_OUT,
     DEFAULT_PANDA_COMPARE_OUT,
@@ -54,6 +54,7 @@ from nsforce._cli_support import (
     write_metrics_json,
 )
 from nsforce._tables import metrics_table
+from nsforce.scenarios.spatial import SpatialScenario
 from nsforce.scenarios.variants import (
     COMPARISON_FIGURES,
     VARIANTS,
@@ -67,7 +68,7 @@ if TYPE_CHECKING:
 
 
 # ---- scenario loading ----
-def _load(spec: str) -> Scenario:
+def _load(spec: str) -> Scenario | SpatialScenario:
     """The scenario ``paper`` or a TOML file; user errors become :class:`CliError`."""
     import nsforce as nf
 
@@ -100,6 +101,8 @@ def _run(args: argparse.Namespace) -> int:
         raise CliError("--task and --plant apply to 'nsforce run panda' only")
     scenario = _load(args.scenario)
     out = FilePath(args.out if args.out is not None else DEFAULT_RUN_OUT)
+    if isinstance(scenario, SpatialScenario):
+        return run_spatial(scenario, args.scenario, out, animation=not args.no_animation)
     out.mkdir(parents=True, exist_ok=True)
     result = _simulate(scenario)
     metrics = result.metrics()

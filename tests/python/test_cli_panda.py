@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from nsforce import cli
 from nsforce.plotting import spatial as spatial_plots
-from nsforce.scenarios.spatial import panda_scenario
+from nsforce.scenarios.panda import panda_scenario
 from nsforce.scenarios.spatial_variants import PANDA_COMPARISON_FIGURES, PANDA_VARIANTS
 from nsforce.spatial_simulation import SPATIAL_METRIC_NAMES
 from PIL import Image
@@ -39,7 +39,8 @@ def panda_run(tmp_path_factory) -> tuple[Path, int, str]:
 def test_run_panda_writes_its_figures_log_metrics_and_animation(panda_run) -> None:
     out, code, stdout = panda_run
     assert code == 0
-    names = {*spatial_plots.SPATIAL_FIGURES, "log.npz", "metrics.json", "animation.gif"}
+    names = {*spatial_plots.SPATIAL_FIGURES, "log.npz", "metrics.json", "scenario.toml"}
+    names.add("animation.gif")
     assert {path.name for path in out.iterdir()} == names
     assert f"wrote {len(names)} files" in stdout
     assert "pose task, nsforce plant): status ok" in stdout
@@ -101,3 +102,14 @@ def test_compare_panda_writes_the_table_and_the_figures(tmp_path) -> None:
     by_name = {row["variant"]: row for row in rows}
     assert float(by_name["no_pole"]["contact_time_s"]) == 0.0
     assert float(by_name["pole"]["contact_time_s"]) > 0.3
+
+
+def test_run_of_the_written_scenario_file_repeats_the_run(panda_run, tmp_path) -> None:
+    out, _, _ = panda_run
+    code, stdout, _ = run_cli(
+        "run", str(out / "scenario.toml"), "--out", str(tmp_path), "--no-animation"
+    )
+    assert code == 0
+    assert "(pose task, nsforce plant): status ok" in stdout
+    first = json.loads((out / "metrics.json").read_text())
+    assert json.loads((tmp_path / "metrics.json").read_text()) == first

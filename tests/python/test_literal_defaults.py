@@ -32,10 +32,10 @@ ALLOW: dict[tuple[str, float | int], str] = {
     ("scenarios/variants.py", 5.0): "the paper's k_n comparison (1, 5, 20 /s): experiment values",
     ("scenarios/variants.py", 20.0): "the paper's k_n comparison (1, 5, 20 /s): experiment values",
     ("scenarios/spatial_variants.py", 20.0): "the Panda's k_n comparison: experiment values",
-    ("scenarios/spatial.py", 0.45): "the Panda experiment's path, x (m): its geometry",
-    ("scenarios/spatial.py", 0.15): "the Panda experiment's path, y ends (m): its geometry",
-    ("scenarios/spatial.py", 0.2): "the Panda experiment's TCP speed (m/s)",
-    ("scenarios/spatial.py", 0.05): "the Panda experiment's pole, y (m): its geometry",
+    ("scenarios/panda.py", 0.45): "the Panda experiment's path, x (m): its geometry",
+    ("scenarios/panda.py", 0.15): "the Panda experiment's path, y ends (m): its geometry",
+    ("scenarios/panda.py", 0.2): "the Panda experiment's TCP speed (m/s)",
+    ("scenarios/panda.py", 0.05): "the Panda experiment's pole, y (m): its geometry",
     ("plotting/spatial.py", 0.2): "the time between the Panda's pose snapshots (s)",
     ("bench/peers.py", 0.25): (
         "the paper's arm written out for the peers (Pinocchio, MuJoCo) so that they are an "

@@ -14,7 +14,7 @@ import math
 import nsforce as nf
 import numpy as np
 import pytest
-from nsforce.scenarios.spatial import PANDA_POLE, panda_scenario
+from nsforce.scenarios.panda import PANDA_POLE, panda_scenario
 
 STEP = 0.02 / math.sqrt(2.0)  # 2 cm along the diagonal x = y + 0.245 m
 POLES = (

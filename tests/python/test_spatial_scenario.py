@@ -8,20 +8,15 @@ hand. The refusals name what is wrong (docs/scenarios.md#panda).
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import nsforce as nf
 import numpy as np
 import pytest
 from nsforce import _core
 from nsforce.pose_path import PoseWaypoints, SampledPoseTrajectory, pose_path_from_dict
-from nsforce.scenarios.spatial import (
-    FLANGE_DOWN,
-    SpatialScenario,
-    panda_path,
-    panda_scenario,
-    solve_pose,
-    table_gains,
-)
+from nsforce.scenarios.panda import panda_path, panda_scenario
+from nsforce.scenarios.spatial import FLANGE_DOWN, SpatialScenario, solve_pose, table_gains
 from nsforce.spatial_environment import Pole, Table, spatial_environment
 from nsforce.spatial_simulation import load_spatial_result, simulate_spatial, spatial_metrics
 
@@ -288,3 +283,65 @@ def test_simulate_runs_a_spatial_scenario_and_its_result_round_trips(tmp_path) -
     np.testing.assert_array_equal(load_spatial_result(tmp_path / "log.npz").wrench, result.wrench)
     with pytest.raises(TypeError, match=r"must be a nsforce\.SpatialScenario"):
         simulate_spatial(nf.paper_scenario())
+
+
+# ---- scenario files ----
+def _docs_spatial_example() -> str:
+    docs = (Path(__file__).resolve().parents[2] / "docs" / "scenarios.md").read_text()
+    section = docs[docs.index("### Spatial scenario files") :]
+    return section[section.index("```toml\n") + 8 : section.index("```\n", 10)]
+
+
+def test_the_docs_example_is_the_panda_experiment(tmp_path) -> None:
+    file = tmp_path / "panda.toml"
+    file.write_text(_docs_spatial_example())
+    scenario = nf.load_scenario(file)
+    assert isinstance(scenario, SpatialScenario)
+    reference = panda_scenario()
+    np.testing.assert_array_equal(scenario.initial_q, reference.initial_q)
+    assert scenario.to_dict() == reference.to_dict()
+
+
+def test_a_scenario_file_round_trips(tmp_path) -> None:
+    scenario = panda_scenario(task="position", kn=20.0, obstacle=False)
+    scenario.to_toml(tmp_path / "s.toml")
+    back = nf.load_scenario(tmp_path / "s.toml")
+    assert back.to_dict() == scenario.to_dict()
+    assert back.table is not None
+    assert back.poles == ()
+
+
+@pytest.mark.parametrize(
+    ("text", "error", "message"),
+    [
+        ('kind = "spatial"\n', ValueError, r"a spatial scenario needs a \[path\] table"),
+        ('kind = "spatial"\ncolour = 1\n[path]\n', ValueError, r"unknown key 'colour'"),
+        (
+            'kind = "spatial"\n[robot]\nmodel = "iiwa"\n[path]\n',
+            ValueError,
+            r'robot.model must be "panda"',
+        ),
+        (
+            'kind = "spatial"\n[path]\npositions = [[0.45, 0, 0.1], [0.45, 0.1, 0.1]]\n',
+            ValueError,
+            r"path needs 'path.orientation'",
+        ),
+        (
+            'kind = "spatial"\n[table]\nstiffness = "hard"\n[path]\n',
+            TypeError,
+            r"table.stiffness must be a number",
+        ),
+        (
+            'kind = "spatial"\n[[poles]]\nradius = -1.0\n[path]\n'
+            "positions = [[0.45, -0.15, 0.1], [0.45, 0.15, 0.1]]\n"
+            "orientation = [[1, 0, 0], [0, -1, 0], [0, 0, -1]]\n",
+            ValueError,
+            r"poles\[0\]\.radius",
+        ),
+    ],
+)
+def test_a_bad_scenario_file_names_the_key(tmp_path, text, error, message) -> None:
+    file = tmp_path / "bad.toml"
+    file.write_text(text)
+    with pytest.raises(error, match=message):
+        nf.load_scenario(file)

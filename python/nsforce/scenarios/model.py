@@ -29,6 +29,9 @@ from nsforce.path import PathLike, SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Plant
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios.schema import read_toml, scenario_arguments
+from nsforce.scenarios.spatial import SpatialScenario
+from nsforce.scenarios.spatial_schema import spatial_scenario_from_dict
+from nsforce.scenarios.warnings import StiffContactWarning
 
 PAPER_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9)
 _GENERIC_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9, 0.6, -0.6, 0.3)
@@ -36,10 +39,6 @@ _GENERIC_SEED: tuple[float, ...] = (1.2, 0.9, -0.6, -0.9, 0.6, -0.6, 0.3)
 # The defaults, read once from the extension (one place per value: the C++ structs).
 _SETTINGS = _core.SimulationSettings()
 _OPTIONS = _core.ControllerOptions(4)  # the defaults do not depend on the number of joints
-
-
-class StiffContactWarning(UserWarning):
-    """A contact is stiffer than the RK4 step can integrate accurately."""
 
 
 @dataclass(frozen=True)
@@ -493,10 +492,12 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
     return Scenario.from_dict(data)
 
 
-def load_scenario(path: str | FilePath) -> Scenario:
+def load_scenario(path: str | FilePath) -> Scenario | SpatialScenario:
     """Read a scenario from a TOML file (``docs/scenarios.md``); errors name the offending key.
 
-    An empty file is refused (it would run the defaults, not what its author meant).
+    A file with ``kind = "spatial"`` is a :class:`SpatialScenario`
+    (``docs/scenarios.md#spatial-scenario-files``). An empty file is refused (it would run the
+    defaults, not what its author meant).
     """
     data = read_toml(path)
     if not data:
@@ -504,6 +505,8 @@ def load_scenario(path: str | FilePath) -> Scenario:
             f"{path}: the scenario file is empty (give at least one table, see "
             "docs/scenarios.md; the paper's experiment is `nsforce run paper`)"
         )
+    if data.get("kind") == "spatial":
+        return spatial_scenario_from_dict(data, FilePath(path).parent)
     return Scenario.from_dict(data, FilePath(path).parent)
 
 

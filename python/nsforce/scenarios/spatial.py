@@ -1,4 +1,4 @@
-"""Spatial scenarios (``nsforce.SpatialScenario``) and the Panda experiment (``panda_scenario``).
+"""Spatial scenarios (``nsforce.SpatialScenario``): one closed-loop run of a spatial arm.
 
 A spatial scenario holds the plant's arm, the controller's model of it, the table and poles, the
 links' capsule radii, the pose path, the gains and the rates of one closed-loop run of a spatial
@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field, replace
+from pathlib import Path as FilePath
 from typing import Any
 
 import numpy as np
@@ -21,7 +22,7 @@ from nsforce import _core
 from nsforce._validation import FloatArray, as_array, as_float
 from nsforce.control import Controller, ControllerGains, SecondaryTask
 from nsforce.pose_path import PosePathLike, PoseWaypoints, SampledPoseTrajectory
-from nsforce.scenarios.model import StiffContactWarning
+from nsforce.scenarios.warnings import StiffContactWarning
 from nsforce.spatial_environment import Pole, Table, spatial_environment
 from nsforce.spatial_robot import SpatialRobot
 
@@ -37,7 +38,6 @@ PLANTS = ("nsforce",)
 _SETTINGS = _core.SimulationSettings()
 _OPTIONS = _core.ControllerOptions(7)
 _WALL_GAINS = _core.ControllerGains()  # the planar task's: along the wall, normal to it
-_WALL_FORCE = float(_core.TaskPath().force[1])  # the planar experiment's F_d (N)
 
 
 def _robot_check(name: str, value: Any) -> None:
@@ -445,18 +445,37 @@ class SpatialScenario:
 
     # ---- files ----
     def to_dict(self) -> dict[str, Any]:
-        """The scenario as plain values (what a result records)."""
-        gains = self.gains
+        """The scenario as plain values, the spatial scenario file's form.
+
+        ``docs/scenarios.md#spatial-scenario-files`` gives the form. The built-in Panda is
+        written as ``robot.model = "panda"``; another arm as its joint count (it came from a URDF
+        or MJCF file, or a table in code: such a dictionary records the run but does not load).
+        """
+        gains, secondary = self.gains, self.secondary
         assert gains is not None
-        return {
+        assert secondary is not None
+        robot: dict[str, Any] = {"model": "panda"} if self._is_panda() else {"dof": self.dof}
+        robot.update(
+            gravity=self.robot.gravity.tolist(),
+            link_radii=self.link_radii.tolist(),
+            tip_radius=self.tip_radius,
+        )
+        controller: dict[str, Any] = {
+            "inverse": self.inverse,
+            "null_space_law": self.null_space_law,
+            "posture_stiffness": self.posture_stiffness,
+            "posture_damping": self.posture_damping,
+            "max_joint_speed": self.max_joint_speed,
+            "metrics_start": self.metrics_start,
+        }
+        if self.characteristic_length is not None:
+            controller["characteristic_length"] = self.characteristic_length
+        out: dict[str, Any] = {
             "kind": "spatial",
             "task": self.task,
             "plant": self.plant,
-            "robot": "panda" if self.robot.dof == 7 else f"spatial({self.robot.dof})",
-            "table": self.table.to_dict() if self.table is not None else None,
+            "robot": robot,
             "poles": [pole.to_dict() for pole in self.poles],
-            "link_radii": self.link_radii.tolist(),
-            "tip_radius": self.tip_radius,
             "path": self.path.to_dict(),
             "gains": {
                 "kp": gains.kp.tolist(),
@@ -464,87 +483,32 @@ class SpatialScenario:
                 "kf": gains.kf.tolist(),
                 "kn": gains.kn,
             },
-            "inverse": self.inverse,
-            "null_space_law": self.null_space_law,
+            "secondary": {"w_tau": secondary.w_tau, "w_man": secondary.w_man, "k_o": secondary.k_o},
+            "controller": controller,
             "rates": {"control_rate": self.control_rate, "plant_dt": self.plant_dt},
-            "initial_q": self.initial_q.tolist(),
+            "initial": {"seed": list(self.seed)},
         }
+        if self.table is not None:
+            out["table"] = self.table.to_dict()
+        return out
 
+    def to_toml(self, path: str | FilePath) -> None:
+        """Write the scenario as a spatial scenario file (the built-in Panda only)."""
+        if not self._is_panda():
+            raise ValueError(
+                "only a scenario of the built-in Panda has a file form (robot.model); an arm "
+                "from a URDF or MJCF file is written by naming that file in [robot]"
+            )
+        import tomli_w
 
-PANDA_TABLE_HEIGHT = 0.10
-"""The table's surface in the Panda experiment (m above the base)."""
-PANDA_PATH_START = (0.45, -0.15, PANDA_TABLE_HEIGHT)
-PANDA_PATH_END = (0.45, 0.15, PANDA_TABLE_HEIGHT)
-"""The Panda experiment's line on the table (m): 0.3 m across the front of the base."""
-PANDA_SPEED = 0.2
-"""The TCP's speed along it (m/s)."""
+        FilePath(path).write_text(tomli_w.dumps(self.to_dict()), encoding="utf-8")
 
-
-def panda_path(
-    start: ArrayLike = PANDA_PATH_START,
-    end: ArrayLike = PANDA_PATH_END,
-    *,
-    speed: float = PANDA_SPEED,
-    force: float = _WALL_FORCE,
-) -> PoseWaypoints:
-    """The Panda experiment's path: a straight line on the table, the flange pointing down.
-
-    With the planar experiment's cosine ramps, wait and hold (``docs/method.md#defaults``) and
-    ``F_d`` = ``force`` N down (default the planar experiment's).
-    """
-    return PoseWaypoints(
-        positions=[start, end],
-        orientations=np.array(FLANGE_DOWN),
-        speed=speed,
-        force=(0.0, 0.0, -float(force), 0.0, 0.0, 0.0),
-    )
-
-
-PANDA_POLE = (0.295, 0.05)
-"""Where the Panda experiment's vertical pole stands (x, y in m): the forearm sweeps into it from
-about 0.9 s (``docs/scenarios.md#panda``)."""
-
-
-def panda_scenario(
-    obstacle: bool = True,
-    inverse: str = "dynamically_consistent",
-    kn: float = float(_WALL_GAINS.kn),
-    null_space_law: str = "velocity",
-    plant: str = "nsforce",
-    *,
-    task: str = "pose",
-    pole_position: ArrayLike = PANDA_POLE,
-    **changes: Any,
-) -> SpatialScenario:
-    """The paper's experiment on the Panda (``docs/scenarios.md#panda``).
-
-    The flange presses a table with 10 N while the TCP moves along a straight line and the
-    forearm meets a vertical pole.
-
-    Parameters
-    ----------
-    obstacle : bool
-        With the pole.
-    inverse, kn, null_space_law, plant, task
-        As :class:`SpatialScenario`.
-    pole_position : array_like, shape (2,)
-        The pole's (x, y) (m).
-    **changes
-        Other :class:`SpatialScenario` fields.
-    """
-    x, y = (float(v) for v in as_array("pole_position", pole_position, (2,)))
-    values: dict[str, Any] = {
-        "path": panda_path(),
-        "table": Table(point=(0.0, 0.0, PANDA_TABLE_HEIGHT)),
-        "poles": (Pole(point=(x, y, 0.0)),) if obstacle else (),
-        "inverse": inverse,
-        "kn": kn,
-        "null_space_law": null_space_law,
-        "plant": plant,
-        "task": task,
-    }
-    values.update(changes)
-    return SpatialScenario(**values)
+    def _is_panda(self) -> bool:
+        panda = SpatialRobot.panda(self.robot.gravity)
+        return self.controller_robot is None and all(
+            np.array_equal(getattr(self.robot, name), getattr(panda, name))
+            for name in ("origin_xyz", "origin_rpy", "axis", "mass", "com", "inertia", "tcp_xyz")
+        )
 
 
 __all__ = [
@@ -553,8 +517,6 @@ __all__ = [
     "PLANTS",
     "SPATIAL_TASKS",
     "SpatialScenario",
-    "panda_path",
-    "panda_scenario",
     "solve_pose",
     "table_gains",
 ]

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
-from nsforce.scenarios.spatial import panda_scenario
+from nsforce.scenarios.panda import panda_scenario
 from nsforce.scenarios.variants import Variant
 from nsforce.spatial_simulation import SpatialSimulationResult, simulate_spatial
 
