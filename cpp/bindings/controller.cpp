@@ -74,6 +74,8 @@ void bind_controller(py::module_& module) {
       .def_readwrite("w_tau", &SecondaryTask::torque_weight)
       .def_readwrite("w_man", &SecondaryTask::manipulability_weight)
       .def_readwrite("k_o", &SecondaryTask::step)
+      .def_readwrite("w_lim", &SecondaryTask::joint_limit_weight,
+                     "The joint-limit cost's weight (no effect on the planar arm: no limits).")
       .def_readwrite("force", &SecondaryTask::force)
       .def("validate", &SecondaryTask::validate, py::arg("name") = std::string("secondary"),
            "Raises ValueError naming the field (`<name>.w_man`) and the value.");

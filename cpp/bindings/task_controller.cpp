@@ -70,6 +70,7 @@ void bind_task_types(py::module_& module) {
       .def_readwrite("w_tau", &Secondary::torque_weight)
       .def_readwrite("w_man", &Secondary::manipulability_weight)
       .def_readwrite("k_o", &Secondary::step)
+      .def_readwrite("w_lim", &Secondary::joint_limit_weight)
       .def_readwrite("force", &Secondary::force)
       .def("validate", &Secondary::validate, py::arg("name") = std::string("secondary"));
 

@@ -181,6 +181,14 @@ class SecondaryTask:
         """
         Raises ValueError naming the field (`<name>.w_man`) and the value.
         """
+    @property
+    def w_lim(self) -> float:
+        """
+        The joint-limit cost's weight (no effect on the planar arm: no limits).
+        """
+    @w_lim.setter
+    def w_lim(self, arg0: float) -> None:
+        ...
 class TaskReference:
     """
     Task reference at one instant (compiled).
@@ -971,6 +979,7 @@ class SecondaryTask3:
     """
     force: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
     k_o: float
+    w_lim: float
     w_man: float
     w_tau: float
     @typing.overload
@@ -1087,6 +1096,7 @@ class SecondaryTask6:
     """
     force: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]
     k_o: float
+    w_lim: float
     w_man: float
     w_tau: float
     @typing.overload

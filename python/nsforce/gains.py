@@ -142,6 +142,10 @@ class SecondaryTask:
         ones for a task in metres; ``docs/spatial.md#mixed-units``).
     k_o : float
         Optimisation step of ``phid = k_o Nbar H^-1 psi`` (eq. 27).
+    w_lim : float
+        Weight of the joint-limit cost ``p_lim = sum_i ((q_i - c_i) / h_i)^2`` (``c_i`` the
+        middle of joint i's range, ``h_i`` its half-width; ``psi`` gains ``-w_lim grad p_lim``),
+        for the arms with joint limits (the spatial ones); 0, off, by default.
     force : array_like, shape (m,), optional
         The TCP force (wrench) of the torque cost (N; N m on a moment's rows); the scenario sets it
         to ``F_d``. Default: the planar position task's 10 N along y, zero for other tasks.
@@ -154,12 +158,13 @@ class SecondaryTask:
     k_o: float = _SECONDARY.k_o
     force: Any = TASK_DEFAULT
     dim: int = 2
+    w_lim: float = _SECONDARY.w_lim
     _core: Any = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         m = _task_dim("secondary.dim", self.dim)
         values: dict[str, Any] = {}
-        for name in ("w_tau", "w_man", "k_o"):
+        for name in ("w_tau", "w_man", "k_o", "w_lim"):
             values[name] = as_float(f"secondary.{name}", getattr(self, name))
             object.__setattr__(self, name, values[name])
         given = _SECONDARY_TYPES[m]().force if self.force is TASK_DEFAULT else self.force
@@ -177,10 +182,11 @@ class SecondaryTask:
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, SecondaryTask):
             return NotImplemented
-        return (self.w_tau, self.w_man, self.k_o, self.dim) == (
+        return (self.w_tau, self.w_man, self.k_o, self.w_lim, self.dim) == (
             other.w_tau,
             other.w_man,
             other.k_o,
+            other.w_lim,
             other.dim,
         ) and np.array_equal(self.force, other.force)
 

@@ -5,6 +5,7 @@
 // acceleration), the Jacobian derivatives and the secondary task against central differences, the
 // N = M case, and bad input.
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -334,6 +335,83 @@ TEST(task_controller, secondary_gradient_and_its_rate_match_central_differences)
         (terms_at(q + h * dq).gradient - terms_at(q - h * dq).gradient) / (2.0 * h);
     EXPECT_EIGEN_NEAR(terms.gradient_rate, rate, 1e-6);
   }
+}
+
+TEST(task_controller, the_joint_limit_term_matches_central_differences_of_its_cost) {
+  // psi with w_lim alone: -w_lim grad p_lim, p_lim = sum_i ((q_i - c_i) / h_i)^2 over the joints
+  // with finite limits (joint 3 given none), against central differences of p_lim written out
+  // here; its rate along dq against a central difference; zero with w_lim = 0.
+  const Panda robot = Panda::panda();
+  nsforce::SecondaryTaskOf<6> secondary;
+  secondary.torque_weight = 0.0;
+  secondary.manipulability_weight = 0.0;
+  secondary.joint_limit_weight = 3.0;
+  nsforce::VectorN<7> lower = robot.lower_limits();
+  nsforce::VectorN<7> upper = robot.upper_limits();
+  lower(2) = -std::numeric_limits<double>::infinity();
+  const auto cost = [&](const nsforce::VectorN<7>& q) {
+    double p = 0.0;
+    for (int i = 0; i < 7; ++i) {
+      if (!std::isfinite(lower(i))) continue;
+      const double u = (q(i) - 0.5 * (upper(i) + lower(i))) / (0.5 * (upper(i) - lower(i)));
+      p += u * u;
+    }
+    return -secondary.joint_limit_weight * p;
+  };
+  std::mt19937 generator(21);
+  const double h = 1e-6;
+  for (int s = 0; s < 10; ++s) {
+    nsforce::VectorN<7> q;
+    nsforce::VectorN<7> dq;
+    panda_state(generator, q, dq);
+    Panda::Data data;
+    const auto terms_at = [&](const nsforce::VectorN<7>& at,
+                              const nsforce::SecondaryTaskOf<6>& task) {
+      robot.compute(at, dq, data);
+      nsforce::TaskModel<7, 6> model;
+      nsforce::fill_task_model(data, model, true, 0.5);
+      model.lower_limits = lower;
+      model.upper_limits = upper;
+      nsforce::SecondaryTaskTerms<7> terms;
+      REQUIRE(nsforce::secondary_task_terms(model, task.force, task, true, terms));
+      return terms;
+    };
+    const nsforce::SecondaryTaskTerms<7> terms = terms_at(q, secondary);
+    nsforce::VectorN<7> gradient;
+    for (int k = 0; k < 7; ++k) {
+      nsforce::VectorN<7> step = nsforce::VectorN<7>::Zero();
+      step(k) = h;
+      gradient(k) = (cost(q + step) - cost(q - step)) / (2.0 * h);
+    }
+    SCOPED_CONTEXT("state ", s);
+    EXPECT_EIGEN_NEAR(terms.gradient, gradient, 1e-7);
+    CHECK(terms.gradient(2) == 0.0);  // no limits: not in the cost
+    const nsforce::VectorN<7> rate =
+        (terms_at(q + h * dq, secondary).gradient - terms_at(q - h * dq, secondary).gradient) /
+        (2.0 * h);
+    EXPECT_EIGEN_NEAR(terms.gradient_rate, rate, 1e-6);
+    nsforce::SecondaryTaskOf<6> off = secondary;
+    off.joint_limit_weight = 0.0;
+    CHECK(terms_at(q, off).gradient.isZero(0.0));
+  }
+}
+
+TEST(task_controller, the_controller_takes_the_robots_joint_limits_for_the_secondary_task) {
+  const Panda robot = Panda::panda();
+  PandaController<6> controller(robot, spatial_gains<6>(), spatial_secondary<6>(),
+                                nsforce::pose_task_options<7>());
+  std::mt19937 generator(4);
+  nsforce::VectorN<7> q;
+  nsforce::VectorN<7> dq;
+  panda_state(generator, q, dq);
+  controller.step(q, dq, reference_near<6>(robot, q, generator), nsforce::VectorM<6>::Zero());
+  CHECK(controller.model().lower_limits == robot.lower_limits());
+  CHECK(controller.model().upper_limits == robot.upper_limits());
+  CHECK(controller.model().joint_angles == q);
+  CHECK(controller.model().joint_velocities == dq);
+  nsforce::SecondaryTaskOf<6> bad;
+  bad.joint_limit_weight = -1.0;
+  CHECK_THROWS_WITH(bad.validate(), std::invalid_argument, "secondary.w_lim");
 }
 
 TEST(task_controller, null_space_acceleration_is_the_rate_of_the_null_space_velocity) {

@@ -345,3 +345,36 @@ def test_a_bad_scenario_file_names_the_key(tmp_path, text, error, message) -> No
     file.write_text(text)
     with pytest.raises(error, match=message):
         nf.load_scenario(file)
+
+
+# ---- the secondary task's joint-limit term ----
+def _limit_cost(q: np.ndarray, robot: nf.SpatialRobot) -> float:
+    centre = (robot.upper_limits + robot.lower_limits) / 2.0
+    half = (robot.upper_limits - robot.lower_limits) / 2.0
+    return float(np.sum(((q - centre) / half) ** 2))
+
+
+@pytest.mark.parametrize("weight", [0.0, 50.0])
+def test_the_joint_limit_term_moves_the_arm_away_from_its_limits(panda, weight) -> None:
+    """A still TCP, joint 1 near its limit: with w_lim the null space lowers p_lim (phid =
+    k_o Nbar H^-1 psi makes dp/dt <= 0); without it (and no other term) nothing moves."""
+    q0 = READY.copy()
+    q0[0] = panda.upper_limits[0] - 0.05
+    position, rotation = panda.tcp_pose(q0)
+    path = SampledPoseTrajectory([0.0, 1.0], [position, position], rotation, force=np.zeros(6))
+    secondary = nf.SecondaryTask(w_tau=0.0, w_man=0.0, w_lim=weight, dim=3)
+    scenario = SpatialScenario(path=path, table=None, task="position", secondary=secondary, seed=q0)
+    np.testing.assert_allclose(scenario.initial_q, q0, atol=1e-9)  # IK keeps the seed
+    result = nf.simulate(scenario)
+    assert result.status == "ok"
+    start, end = _limit_cost(result.q[0], panda), _limit_cost(result.q[-1], panda)
+
+    def margin(q: np.ndarray) -> float:
+        return float(panda.upper_limits[0] - q[0])
+
+    assert result.metrics()["tangential_error_max_mm"] < 0.1
+    if weight == 0.0:
+        assert end == pytest.approx(start, abs=1e-9)
+    else:
+        assert end < start - 0.05
+        assert margin(result.q[-1]) > margin(result.q[0]) + 0.02

@@ -58,6 +58,7 @@ PYTHON_CASES: list[tuple[type, str, Any, str, str]] = [
     (nf.SecondaryTask, "w_tau", -1.0, "secondary.w_tau", "-1"),
     (nf.SecondaryTask, "w_man", NAN, "secondary.w_man", "nan"),
     (nf.SecondaryTask, "k_o", -0.002, "secondary.k_o", "-0.002"),
+    (nf.SecondaryTask, "w_lim", -3.0, "secondary.w_lim", "-3"),
     (nf.SecondaryTask, "force", (NAN, 10.0), "secondary.force[0]", "nan"),
     (nf.SecondaryTask, "dim", 5, "secondary.dim", "5"),
     (nf.TaskPath, "x_start", NAN, "path.x_start", "nan"),

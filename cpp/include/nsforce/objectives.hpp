@@ -24,14 +24,19 @@ struct SecondaryTaskOf {
   double torque_weight = 1.0;           ///< w_tau (1/(N m)^2 scale, dimensionless weight)
   double manipulability_weight = 1000;  ///< w_man
   double step = 0.002;                  ///< k_o
+  /// w_lim: weight of the joint-limit cost `p_lim = sum_i ((q_i - c_i) / h_i)^2` (c_i the middle
+  /// of joint i's range, h_i its half-width; joints without finite limits count nothing), for the
+  /// tasks of TaskModel (docs/method.md#the-secondary-task-eq-25-28); 0 (off) by default.
+  double joint_limit_weight = 0.0;
   /// The TCP force F of the torque cost p = |J^T F|^2 (N; N m on a moment's rows): the desired
   /// force F_d, so that phid is a function of q alone ("brought to the optimal pose before
   /// contact"). The planar position task's default is the paper's 10 N along y; other tasks' is
   /// zero.
   VectorM<M> force = default_force();
 
-  /// Throws std::invalid_argument naming the field (`<name>.w_man`, `<name>.force[1]`) and the
-  /// value unless the weights and the step are finite and >= 0 and the force is finite.
+  /// Throws std::invalid_argument naming the field (`<name>.w_man`, `<name>.w_lim`,
+  /// `<name>.force[1]`) and the value unless the weights and the step are finite and >= 0 and the
+  /// force is finite.
   void validate(const std::string& name = "secondary") const {
     detail::require(detail::is_non_negative_finite(torque_weight),
                     detail::field_name(name, "w_tau"), -1, "finite and non-negative",
@@ -41,12 +46,16 @@ struct SecondaryTaskOf {
                     manipulability_weight);
     detail::require(detail::is_non_negative_finite(step), detail::field_name(name, "k_o"), -1,
                     "finite and non-negative", step);
+    detail::require(detail::is_non_negative_finite(joint_limit_weight),
+                    detail::field_name(name, "w_lim"), -1, "finite and non-negative",
+                    joint_limit_weight);
     detail::require_each(force, detail::is_finite, detail::field_name(name, "force"), "finite");
   }
 
   /// True when the secondary task changes anything (a step and a weight are non-zero).
   bool active() const noexcept {
-    return step != 0.0 && (torque_weight != 0.0 || manipulability_weight != 0.0);
+    return step != 0.0 &&
+           (torque_weight != 0.0 || manipulability_weight != 0.0 || joint_limit_weight != 0.0);
   }
 
  private:

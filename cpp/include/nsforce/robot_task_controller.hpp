@@ -81,6 +81,7 @@ RobotTaskController<Robot, N, M>::RobotTaskController(const Robot<N>& robot,
     throw std::invalid_argument("characteristic_length must be positive and finite, got " +
                                 detail::format_number(characteristic_length));
   }
+  copy_joint_limits(robot, model_);
 }
 
 template <template <int> class Robot, int N, int M>

@@ -7,6 +7,7 @@
 #include "nsforce/controller_options.hpp"
 #include "nsforce/jacobian_derivatives.hpp"
 #include "nsforce/planar_robot.hpp"
+#include "nsforce/spatial_robot.hpp"
 #include "nsforce/spatial_robot_data.hpp"
 #include "nsforce/task_model.hpp"
 #include "nsforce/types.hpp"
@@ -62,6 +63,8 @@ void fill_task_model(const RobotData<N>& data, TaskModel<N, M>& model, bool with
                         data.gravity_torque, model);
   model.jacobian.resize(M, n);
   model.jacobian_dot.resize(M, n);
+  model.joint_angles = data.joint_angles;
+  model.joint_velocities = data.joint_velocities;
   model.jacobian.template topRows<2>() = data.jacobian;
   model.jacobian_dot.template topRows<2>() = data.jacobian_dot;
   model.position.template head<2>() = data.tcp_position;
@@ -89,6 +92,8 @@ void fill_task_model(const SpatialRobotData<N>& data, TaskModel<N, M>& model, bo
   static_assert(M == 3 || M == 6, "the spatial arm's tasks: position (3) and pose (6)");
   detail::copy_dynamics(data.mass_matrix, data.coriolis_matrix, data.coriolis_torque,
                         data.gravity_torque, model);
+  model.joint_angles = data.joint_angles;
+  model.joint_velocities = data.joint_velocities;
   model.jacobian = data.jacobian.template topRows<M>();
   model.jacobian_dot = data.jacobian_dot.template topRows<M>();
   model.position = data.tcp_position;
@@ -106,5 +111,16 @@ void fill_task_model(const SpatialRobotData<N>& data, TaskModel<N, M>& model, bo
     revolute_chain_jacobian_derivatives(data.jacobian, data.jacobian_dot, model);
   }
 }
+
+/// A model's joint limits into `model` (lower_limits, upper_limits: the secondary task's
+/// joint-limit term): a SpatialRobot's own; an arm without limits (PlanarRobot) leaves the
+/// TaskModel's +-infinity.
+template <int N, int M>
+void copy_joint_limits(const SpatialRobot<N>& robot, TaskModel<N, M>& model) {
+  model.lower_limits = robot.lower_limits();
+  model.upper_limits = robot.upper_limits();
+}
+template <typename Robot, int N, int M>
+void copy_joint_limits(const Robot& /*robot*/, TaskModel<N, M>& /*model*/) {}
 
 }  // namespace nsforce

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "nsforce/orientation.hpp"
 #include "nsforce/task_reference.hpp"
@@ -42,7 +43,11 @@ struct TaskModel {
         coriolis_torque(VectorN<N>::Zero(joints)),
         gravity_torque(VectorN<N>::Zero(joints)),
         jacobian(Jacobian::Zero(M, joints)),
-        jacobian_dot(Jacobian::Zero(M, joints)) {
+        jacobian_dot(Jacobian::Zero(M, joints)),
+        joint_angles(VectorN<N>::Zero(joints)),
+        joint_velocities(VectorN<N>::Zero(joints)),
+        lower_limits(VectorN<N>::Constant(joints, -std::numeric_limits<double>::infinity())),
+        upper_limits(VectorN<N>::Constant(joints, std::numeric_limits<double>::infinity())) {
     for (std::size_t k = 0; k < jacobian_derivatives.size(); ++k) {
       jacobian_derivatives[k] = Jacobian::Zero(M, joints);
       jacobian_derivative_rates[k] = Jacobian::Zero(M, joints);
@@ -71,6 +76,14 @@ struct TaskModel {
   std::array<Jacobian, kStorage> jacobian_derivatives;
   std::array<Jacobian, kStorage> jacobian_derivative_rates;
   bool has_jacobian_derivatives = false;
+  /// q and dq of this state (rad, rad/s): the secondary task's joint-limit term reads them.
+  VectorN<N> joint_angles;
+  VectorN<N> joint_velocities;
+  /// Joint limits (rad) of the secondary task's joint-limit term; a joint whose limits are not
+  /// both finite (the default: -inf, +inf) is not in it. RobotTaskController copies a
+  /// SpatialRobot's limits here once.
+  VectorN<N> lower_limits;
+  VectorN<N> upper_limits;
 
   /// The joint count this workspace is sized for.
   int joints() const noexcept { return joint_count_of<N>(mass_matrix.rows()); }

@@ -24,6 +24,35 @@ double manipulability_of_factor(const Cholesky<M>& gram_factor, const VectorM<M>
   return std::isfinite(root) && root > 0.0 ? root : 0.0;
 }
 
+/// `-w_lim d p_lim / dq` added to `gradient`: `-2 w_lim (q_i - c_i) / h_i^2` for each joint with
+/// finite limits (c_i the middle of its range, h_i the half-width; SecondaryTaskOf::
+/// joint_limit_weight).
+template <int N, int M>
+void add_joint_limit_gradient(const TaskModel<N, M>& model, const SecondaryTaskOf<M>& task,
+                              VectorN<N>& gradient) noexcept {
+  for (int i = 0; i < model.joints(); ++i) {
+    const double lower = model.lower_limits(i);
+    const double upper = model.upper_limits(i);
+    if (!(std::isfinite(lower) && std::isfinite(upper) && upper > lower)) continue;
+    const double half = 0.5 * (upper - lower);
+    gradient(i) -= 2.0 * task.joint_limit_weight * (model.joint_angles(i) - 0.5 * (upper + lower)) /
+                   (half * half);
+  }
+}
+
+/// The rate of add_joint_limit_gradient()'s term along dq: `-2 w_lim dq_i / h_i^2`.
+template <int N, int M>
+void add_joint_limit_gradient_rate(const TaskModel<N, M>& model, const SecondaryTaskOf<M>& task,
+                                   VectorN<N>& gradient_rate) noexcept {
+  for (int i = 0; i < model.joints(); ++i) {
+    const double lower = model.lower_limits(i);
+    const double upper = model.upper_limits(i);
+    if (!(std::isfinite(lower) && std::isfinite(upper) && upper > lower)) continue;
+    const double half = 0.5 * (upper - lower);
+    gradient_rate(i) -= 2.0 * task.joint_limit_weight * model.joint_velocities(i) / (half * half);
+  }
+}
+
 }  // namespace detail
 
 /// Yoshikawa's manipulability of the scaled task Jacobian, `w = sqrt(det(D J J^T D))`, D =
@@ -42,7 +71,8 @@ double task_manipulability(const MatrixMN<M, N>& jacobian, const VectorM<M>& sca
 /// \code
 ///   dp/dq_k   = 2 F^T (dJ/dq_k) (J^T F)                 p = |J^T F|^2
 ///   dw/dq_k   = w tr(J+ dJ/dq_k),  J+ = J^T (J J^T)^-1   w = task_manipulability()
-///   psi       = -w_tau grad p + w_man grad w
+///   psi       = -w_tau grad p + w_man grad w - w_lim grad p_lim
+///   p_lim     = sum_i ((q_i - c_i) / h_i)^2          over the joints with finite limits
 /// \endcode
 /// and their rates by the product rule, with `d/dt dJ/dq_k` from the model and
 /// `d/dt J+ = (Jdot^T - J+ Adot) A^-1`, `A = J J^T`. The scaling D of the task rows leaves
@@ -107,6 +137,7 @@ bool secondary_task_terms(const TaskModel<N, M>& model, const VectorM<M>& force,
 
   terms.gradient =
       -task.torque_weight * torque_gradient + task.manipulability_weight * manip_gradient;
+  if (task.joint_limit_weight != 0.0) detail::add_joint_limit_gradient(model, task, terms.gradient);
   if (!with_rate) {
     terms.gradient_rate.setZero(n);
     return true;
@@ -134,6 +165,9 @@ bool secondary_task_terms(const TaskModel<N, M>& model, const VectorM<M>& force,
   }
   terms.gradient_rate =
       -task.torque_weight * torque_gradient_rate + task.manipulability_weight * manip_gradient_rate;
+  if (task.joint_limit_weight != 0.0) {
+    detail::add_joint_limit_gradient_rate(model, task, terms.gradient_rate);
+  }
   return true;
 }
 

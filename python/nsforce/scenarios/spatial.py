@@ -483,7 +483,12 @@ class SpatialScenario:
                 "kf": gains.kf.tolist(),
                 "kn": gains.kn,
             },
-            "secondary": {"w_tau": secondary.w_tau, "w_man": secondary.w_man, "k_o": secondary.k_o},
+            "secondary": {
+                "w_tau": secondary.w_tau,
+                "w_man": secondary.w_man,
+                "k_o": secondary.k_o,
+                "w_lim": secondary.w_lim,
+            },
             "controller": controller,
             "rates": {"control_rate": self.control_rate, "plant_dt": self.plant_dt},
             "initial": {"seed": list(self.seed)},

@@ -81,7 +81,12 @@ _SCHEMA: dict[str, dict[str, type | tuple[type, ...] | str]] = {
         "force": list,
     },
     "gains": {"kp": _ANY, "kv": _ANY, "kf": _ANY, "kn": (int, float)},
-    "secondary": {"w_tau": (int, float), "w_man": (int, float), "k_o": (int, float)},
+    "secondary": {
+        "w_tau": (int, float),
+        "w_man": (int, float),
+        "k_o": (int, float),
+        "w_lim": (int, float),
+    },
     "controller": {
         "inverse": str,
         "null_space_law": str,
