@@ -1,0 +1,205 @@
+"""The MuJoCo scene (docs/spatial.md#mujoco-as-the-plant), against independent references.
+
+The scene's dynamics against our model (MuJoCo computes them from the bodies the scene writes);
+its contacts against our plant's contact laws (geometry, which pairs exist, MuJoCo's own
+constraint numbers).
+"""
+
+from __future__ import annotations
+
+import sys
+
+import nsforce as nf
+import numpy as np
+import pytest
+from nsforce.mujoco_scene import (
+    SceneIds,
+    build_mujoco_scene,
+    pair_inverse_weight,
+    scene_contacts,
+)
+from nsforce.pose_path import PoseWaypoints
+from nsforce.scenarios.spatial import SpatialScenario, panda_scenario
+from nsforce.spatial_environment import Pole, Table
+
+mujoco = pytest.importorskip("mujoco")
+
+TOL = 1e-10
+
+
+def _random_chain_scenario(random_spatial_table) -> SpatialScenario:
+    """A random 7-joint chain (random rpy, axes, full inertias, gravity) holding a short path."""
+    table = random_spatial_table(np.random.default_rng(5), 7)
+    robot = nf.SpatialRobot(**table)
+    seed = np.random.default_rng(6).uniform(-1.0, 1.0, 7)
+    position, rotation = robot.tcp_pose(seed)
+    path = PoseWaypoints(
+        positions=[position, position + np.array([0.0, 0.0, 0.01])],
+        orientations=rotation,
+        ramp_time=0.01,
+        force=np.zeros(6),
+    )
+    return SpatialScenario(path=path, robot=robot, table=None, seed=seed)
+
+
+def _assert_rel(actual, expected, what: str) -> None:
+    scale = max(1.0, float(np.abs(expected).max()))
+    error = float(np.abs(np.asarray(actual) - expected).max()) / scale
+    assert error <= TOL, f"{what}: relative error {error:.3g}"
+
+
+@pytest.mark.parametrize("chain", ["panda", "random7"])
+def test_the_scene_has_our_dynamics(chain, random_spatial_table):
+    scenario = (
+        panda_scenario() if chain == "panda" else _random_chain_scenario(random_spatial_table)
+    )
+    robot = scenario.robot
+    model = build_mujoco_scene(scenario)
+    data = mujoco.MjData(model)
+    ids = SceneIds.of(model, robot.dof, len(scenario.poles))
+    assert (model.nv, model.nu) == (robot.dof, robot.dof)
+    for name in ("dof_damping", "dof_armature", "dof_frictionloss", "jnt_limited"):
+        assert not np.any(getattr(model, name)), name
+    np.testing.assert_array_equal(model.opt.gravity, robot.gravity)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        q, dq = rng.uniform(-np.pi, np.pi, robot.dof), rng.uniform(-2.0, 2.0, robot.dof)
+        data.qpos[:], data.qvel[:] = q, dq
+        mujoco.mj_forward(model, data)
+        mass = np.zeros((robot.dof, robot.dof))
+        mujoco.mj_fullM(model, data, mass)
+        _assert_rel(mass, robot.mass_matrix(q), "qM vs H")
+        bias = robot.coriolis_torque(q, dq) + robot.gravity_torque(q)
+        _assert_rel(data.qfrc_bias, bias, "qfrc_bias vs C dq + g")
+        position, rotation = robot.tcp_pose(q)
+        _assert_rel(data.site_xpos[ids.tcp_site], position, "TCP site position")
+        _assert_rel(data.site_xmat[ids.tcp_site].reshape(3, 3), rotation, "TCP site rotation")
+        # The motors are torques: ctrl enters qfrc_actuator one to one.
+        data.ctrl[:] = rng.uniform(-5.0, 5.0, robot.dof)
+        mujoco.mj_forward(model, data)
+        np.testing.assert_allclose(data.qfrc_actuator, data.ctrl, rtol=0, atol=1e-12)
+
+
+def _contacts_at(model, scenario, q):
+    data = mujoco.MjData(model)
+    data.qpos[:] = q
+    mujoco.mj_forward(model, data)
+    return scene_contacts(
+        mujoco, model, data, SceneIds.of(model, scenario.dof, len(scenario.poles))
+    )
+
+
+def test_only_the_tcp_table_and_link_pole_pairs_exist():
+    scenario = panda_scenario()
+    model = build_mujoco_scene(scenario)
+    assert not np.any(model.geom_contype)
+    assert not np.any(model.geom_conaffinity)
+    names = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_PAIR, i) for i in range(model.npair)}
+    assert names == {"table"} | {f"pole0_link{i}" for i in range(7)}
+    # At the start only the TCP touches the table.
+    assert [c.kind for c in _contacts_at(model, scenario, scenario.initial_q)] == ["table"]
+
+    # The table turned over, its free side below z = 0.45: links 1 to 4 are deep in it, the TCP
+    # (z = 0.099) is not, and nothing touches; with the arm upright the TCP is in it too: one.
+    flipped = panda_scenario(
+        table=Table(point=(0.0, 0.0, 0.45), normal=(0.0, 0.0, -1.0)),
+        path=PoseWaypoints(
+            positions=[(0.45, -0.15, 0.1), (0.45, 0.15, 0.1)],
+            orientations=np.diag([1.0, -1.0, -1.0]),
+            force=np.zeros(6),
+        ),
+        obstacle=False,
+    )
+    origins = flipped.robot.joint_origins(flipped.initial_q)
+    assert origins[2, 2] > 0.5
+    assert origins[-1, 2] < 0.45
+    model = build_mujoco_scene(flipped)
+    assert _contacts_at(model, flipped, flipped.initial_q) == []
+    upright = _contacts_at(model, flipped, np.zeros(7))
+    assert [c.kind for c in upright] == ["table"]
+    ours = flipped.core_plant().contacts(np.zeros(7), np.zeros(7))
+    assert ours.table_contact
+    assert upright[0].penetration == pytest.approx(ours.table_penetration, abs=1e-12)
+
+    # A horizontal pole through the TCP's sphere (radius 0.1 m), 1 cm below the last link's
+    # capsule: no contact; the same pole moved 2 cm up, into that capsule: one, on the last link.
+    tip = panda_scenario(table=None, obstacle=False, tip_radius=0.1)
+    tcp, _ = tip.robot.tcp_pose(tip.initial_q)
+    pole = Pole(point=tcp + np.array([0.0, 0.0, -0.08]), axis=(1.0, 0.0, 0.0), radius=0.01)
+    scene = tip.with_changes(poles=(pole,))
+    model = build_mujoco_scene(scene)
+    assert _contacts_at(model, scene, scene.initial_q) == []
+    model.geom_pos[SceneIds.of(model, 7, 1).poles[0], 2] += 0.02
+    found = _contacts_at(model, scene, scene.initial_q)
+    assert [(c.kind, c.link) for c in found] == [("pole", 6)]
+    assert found[0].penetration == pytest.approx(0.01, abs=1e-9)
+
+
+@pytest.mark.parametrize("task", ["pose", "position"])
+def test_the_pole_geometry_is_ours_along_the_run(task):
+    scenario = panda_scenario(task=task)
+    ours = nf.simulate(scenario)
+    model = build_mujoco_scene(scenario)
+    plant = scenario.core_plant()
+    in_contact = np.flatnonzero(np.linalg.norm(ours.obstacle_force, axis=1) > 0.0)
+    assert in_contact.size > 100
+    for index in in_contact[::25]:
+        q, dq = ours.q[index], ours.dq[index]
+        expected = sorted(
+            (c["link"], c["penetration"]) for c in plant.contacts(q, dq).link_contacts
+        )
+        found = sorted((c.link, c.penetration) for c in _contacts_at(model, scenario, q) if
+                       c.kind == "pole")  # fmt: skip
+        assert [link for link, _ in found] == [link for link, _ in expected]
+        for (_, mine), (_, theirs) in zip(found, expected, strict=True):
+            assert mine == pytest.approx(theirs, rel=0.0, abs=1e-9)  # GJK/EPA: ~1e-12 m
+
+
+def test_mujocos_constraint_numbers_give_our_penalty_law():
+    """At a contact MuJoCo's own efc arrays: K imp / R = k, B / R = b, diagA = the pair's A."""
+    scenario = panda_scenario()
+    ours = nf.simulate(scenario)
+    index = int(np.argmax(np.linalg.norm(ours.obstacle_force, axis=1)))
+    model = build_mujoco_scene(scenario)
+    data = mujoco.MjData(model)
+    data.qpos[:] = ours.q[index]
+    mujoco.mj_forward(model, data)
+    assert data.nefc == 2
+    laws = {"table": scenario.table, "pole0_link3": scenario.poles[0]}
+    for row in range(data.nefc):
+        contact = data.contact[int(data.efc_id[row])]
+        pair = {int(contact.geom1), int(contact.geom2)}
+        name = next(
+            mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_PAIR, i)
+            for i in range(model.npair)
+            if {int(model.pair_geom1[i]), int(model.pair_geom2[i])} == pair
+        )
+        law = laws[name]
+        stiffness, damping, impedance, _ = data.efc_KBIP[row]
+        regulariser = data.efc_R[row]
+        assert stiffness * impedance / regulariser == pytest.approx(law.stiffness, rel=1e-12)
+        assert damping / regulariser == pytest.approx(law.damping, rel=1e-12)
+        pair_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_PAIR, name)
+        assert data.efc_diagA[row] == pytest.approx(pair_inverse_weight(model, pair_id), rel=1e-14)
+    # At rest and unaccelerated (mj_inverse, qacc = 0), the force is k pen exactly.
+    data.qvel[:] = 0.0
+    data.qacc[:] = 0.0
+    mujoco.mj_inverse(model, data)
+    table = SceneIds.of(model, 7, 1).table
+    for row in range(data.nefc):
+        contact = data.contact[int(data.efc_id[row])]
+        law = scenario.table if table in (contact.geom1, contact.geom2) else scenario.poles[0]
+        assert data.efc_force[row] == pytest.approx(-law.stiffness * contact.dist, rel=1e-9)
+
+
+def test_what_the_mujoco_plant_refuses(monkeypatch):
+    with pytest.raises(ValueError, match=r"table.friction is 0.5: the MuJoCo plant's table"):
+        build_mujoco_scene(panda_scenario(table=Table(point=(0.0, 0.0, 0.1), friction=0.5)))
+    with pytest.raises(ValueError, match=r"link_radii\[2\] is 0.0: the MuJoCo plant needs a"):
+        build_mujoco_scene(panda_scenario(link_radii=[0.06, 0.06, 0.0, 0.06, 0.06, 0.06, 0.06]))
+    assert build_mujoco_scene(panda_scenario(obstacle=False, link_radii=[0.0] * 7)).npair == 1
+    with pytest.raises(ValueError, match=r"impedance must be in \[0.0001, 0.9999\]"):
+        build_mujoco_scene(panda_scenario(), impedance=1.0)
+    monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco now raises ImportError
+    with pytest.raises(ValueError, match=r"pip install 'nsforce\[mujoco\]'"):
+        build_mujoco_scene(panda_scenario())
