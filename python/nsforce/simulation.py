@@ -12,6 +12,7 @@ import numpy as np
 from nsforce import _core
 from nsforce._tables import format_value, html_table, summary_repr
 from nsforce._validation import FloatArray
+from nsforce.mujoco_plant import simulate_on_its_plant
 from nsforce.run_status import (  # re-exported: the status rule lives in run_status
     FINISHED_STATUSES,
     LEFT_PATH_MM,
@@ -22,7 +23,7 @@ from nsforce.run_status import (  # re-exported: the status rule lives in run_st
 )
 from nsforce.scenarios.model import Scenario
 from nsforce.scenarios.spatial import SpatialScenario
-from nsforce.spatial_simulation import load_spatial_result, simulate_spatial
+from nsforce.spatial_simulation import load_spatial_result
 
 METRIC_NAMES: tuple[str, ...] = tuple(_core.METRIC_NAMES)  # the one list, in column order
 
@@ -162,9 +163,10 @@ def load_result(path: str | FilePath) -> SimulationResult:
 def simulate(scenario: Scenario) -> SimulationResult:
     """Run the scenario's closed loop in C++ (one call; the GIL is released).
 
-    A :class:`~nsforce.SpatialScenario` runs through
-    :func:`nsforce.spatial_simulation.simulate_spatial` and gives a
-    :class:`~nsforce.spatial_simulation.SpatialSimulationResult`.
+    A :class:`~nsforce.SpatialScenario` runs on the plant it names and gives a
+    :class:`~nsforce.spatial_simulation.SpatialSimulationResult`: ours through
+    :func:`nsforce.spatial_simulation.simulate_spatial`, MuJoCo (``plant="mujoco"``) through
+    :func:`nsforce.mujoco_plant.simulate_mujoco`.
 
     Runs the scenario's C++ objects, built and validated when the scenario was
     (:meth:`Scenario._core_job`). The controller runs every ``control_decimation`` plant steps
@@ -174,7 +176,7 @@ def simulate(scenario: Scenario) -> SimulationResult:
     log up to that point.
     """
     if isinstance(scenario, SpatialScenario):
-        return simulate_spatial(scenario)  # type: ignore[return-value]
+        return simulate_on_its_plant(scenario)  # type: ignore[return-value]
     if not isinstance(scenario, Scenario):
         raise TypeError(
             f"scenario must be a nsforce.Scenario or SpatialScenario, got {type(scenario).__name__}"

@@ -267,6 +267,11 @@ def simulate_spatial(scenario: SpatialScenario) -> SpatialSimulationResult:
         raise TypeError(
             f"scenario must be a nsforce.SpatialScenario, got {type(scenario).__name__}"
         )
+    if scenario.plant != "nsforce":
+        raise ValueError(
+            f"simulate_spatial runs our plant, but the scenario's plant is {scenario.plant!r}: "
+            "run it with nsforce.simulate (or nsforce.mujoco_plant.simulate_mujoco)"
+        )
     controller = scenario.controller()
     log = _core.simulate_spatial(
         controller._core,

@@ -1,8 +1,10 @@
-"""The MuJoCo scene (docs/spatial.md#mujoco-as-the-plant), against independent references.
+"""MuJoCo as the plant (docs/spatial.md#mujoco-as-the-plant), against independent references.
 
 The scene's dynamics against our model (MuJoCo computes them from the bodies the scene writes);
 its contacts against our plant's contact laws (geometry, which pairs exist, MuJoCo's own
-constraint numbers).
+constraint numbers); the Python loop against the compiled one on our plant (so
+that the loop is not what differs); the loop with MuJoCo really closed (a push changes the next
+torque); and the Panda experiment on both plants.
 """
 
 from __future__ import annotations
@@ -12,6 +14,14 @@ import sys
 import nsforce as nf
 import numpy as np
 import pytest
+from nsforce.mujoco_plant import (
+    MujocoPlant,
+    NsforcePlant,
+    closed_loop,
+    reference_function,
+    result_from_arrays,
+    simulate_mujoco,
+)
 from nsforce.mujoco_scene import (
     SceneIds,
     build_mujoco_scene,
@@ -21,10 +31,24 @@ from nsforce.mujoco_scene import (
 from nsforce.pose_path import PoseWaypoints
 from nsforce.scenarios.spatial import SpatialScenario, panda_scenario
 from nsforce.spatial_environment import Pole, Table
+from nsforce.spatial_simulation import simulate_spatial
 
 mujoco = pytest.importorskip("mujoco")
 
 TOL = 1e-10
+LOGGED = (
+    "t", "q", "dq", "torque", "x", "x_desired", "orientation_error", "wrench", "obstacle_force",
+    "null_space_error", "manipulability", "task_conditioning", "controller_status",
+)  # fmt: skip
+
+
+@pytest.fixture(scope="module", params=["pose", "position"])
+def runs(request):
+    """The default Panda experiment of one task on both plants (MuJoCo's through nf.simulate)."""
+    task = request.param
+    ours = nf.simulate(panda_scenario(task=task))
+    theirs = nf.simulate(panda_scenario(task=task, plant="mujoco"))
+    return task, ours, theirs
 
 
 def _random_chain_scenario(random_spatial_table) -> SpatialScenario:
@@ -192,6 +216,71 @@ def test_mujocos_constraint_numbers_give_our_penalty_law():
         assert data.efc_force[row] == pytest.approx(-law.stiffness * contact.dist, rel=1e-9)
 
 
+def test_the_python_loop_is_the_compiled_loop_on_our_plant():
+    scenario = panda_scenario()
+    compiled = nf.simulate(scenario)
+    plant = NsforcePlant(scenario, scenario.initial_q, np.zeros(7))
+    log = closed_loop(scenario, plant, reference_function(scenario), scenario.duration)
+    mine = result_from_arrays(scenario, log, "nsforce")
+    assert mine.plant_steps == compiled.plant_steps
+    for name in LOGGED:
+        expected = np.asarray(getattr(compiled, name), dtype=float)
+        found = np.asarray(getattr(mine, name), dtype=float)
+        assert found.shape == expected.shape, name
+        np.testing.assert_allclose(found, expected, rtol=1e-15, atol=1e-15, err_msg=name)
+
+
+def test_the_loop_is_closed_a_push_changes_the_next_torque():
+    scenario = panda_scenario()
+    push_step, duration = 201, 0.15  # between the controller instants at 0.1 and 0.101 s
+
+    def run(push: bool):
+        plant = MujocoPlant(scenario, scenario.initial_q, np.zeros(7))
+        link = plant.model.geom_bodyid[plant.ids.links[3]]
+
+        def before_step(step: int) -> None:
+            if push and step == push_step:
+                plant.data.xfrc_applied[link, :3] = (0.0, 30.0, 0.0)
+
+        return closed_loop(
+            scenario, plant, reference_function(scenario), duration, before_step=before_step
+        )
+
+    quiet, pushed = run(False), run(True)
+    first_after = int(np.searchsorted(quiet["t"], push_step * scenario.plant_dt))
+    np.testing.assert_array_equal(pushed["torque"][:first_after], quiet["torque"][:first_after])
+    change = np.abs(pushed["torque"][first_after] - quiet["torque"][first_after]).max()
+    assert pushed["t"][first_after] - push_step * scenario.plant_dt <= scenario.control_period
+    assert change > 1e-3, change
+
+
+def test_the_panda_experiment_agrees_on_both_plants(runs):
+    _, ours, theirs = runs
+    assert (ours.scenario["plant"], theirs.scenario["plant"]) == ("nsforce", "mujoco")
+    assert theirs.status == ours.status == "ok"
+    assert (theirs.plant_steps, len(theirs.t)) == (ours.plant_steps, len(ours.t))
+    mine, other = ours.metrics(), theirs.metrics()
+    force_rms = np.sqrt(np.mean(np.sum((ours.wrench[:, :3] - theirs.wrench[:, :3]) ** 2, axis=1)))
+    assert force_rms <= 0.5, force_rms
+    assert theirs.wrench[:, 2].mean() < 0.0  # the TCP pushes the table down
+    ratio = other["tangential_error_max_mm"] / mine["tangential_error_max_mm"]
+    assert 0.5 <= ratio <= 2.0, ratio
+    for name in ("obstacle_force_peak_n", "obstacle_force_mean_contact_n"):
+        assert other[name] == pytest.approx(mine[name], rel=0.25), name
+    assert other["contact_time_s"] > 0.3
+    assert other["joint_limit_margin_min_rad"] >= 0.1
+
+
+def test_mujoco_runs_through_nf_simulate_only(runs):
+    task, _, theirs = runs
+    scenario = panda_scenario(task=task, plant="mujoco")
+    with pytest.raises(ValueError, match="simulate_spatial runs our plant, but the scenario's"):
+        simulate_spatial(scenario)
+    direct = simulate_mujoco(scenario.with_changes(plant="nsforce"))
+    assert direct.scenario["plant"] == "mujoco"
+    np.testing.assert_array_equal(direct.torque, theirs.torque)
+
+
 def test_what_the_mujoco_plant_refuses(monkeypatch):
     with pytest.raises(ValueError, match=r"table.friction is 0.5: the MuJoCo plant's table"):
         build_mujoco_scene(panda_scenario(table=Table(point=(0.0, 0.0, 0.1), friction=0.5)))
@@ -200,6 +289,8 @@ def test_what_the_mujoco_plant_refuses(monkeypatch):
     assert build_mujoco_scene(panda_scenario(obstacle=False, link_radii=[0.0] * 7)).npair == 1
     with pytest.raises(ValueError, match=r"impedance must be in \[0.0001, 0.9999\]"):
         build_mujoco_scene(panda_scenario(), impedance=1.0)
+    with pytest.raises(TypeError, match=r"scenario must be a nsforce\.SpatialScenario"):
+        simulate_mujoco(nf.paper_scenario())
     monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco now raises ImportError
     with pytest.raises(ValueError, match=r"pip install 'nsforce\[mujoco\]'"):
-        build_mujoco_scene(panda_scenario())
+        nf.simulate(panda_scenario(plant="mujoco"))

@@ -31,8 +31,9 @@ FLANGE_DOWN: tuple[tuple[float, ...], ...] = ((1.0, 0.0, 0.0), (0.0, -1.0, 0.0),
 """The flange pointing down, its x along the world's x: ``R = diag(1, -1, -1)``."""
 
 SPATIAL_TASKS = ("pose", "position")
-PLANTS = ("nsforce",)
-"""The plants a spatial scenario runs on (the MuJoCo plant is not built yet)."""
+PLANTS = ("nsforce", "mujoco")
+"""The plants a spatial scenario runs on: ours, or MuJoCo's scene
+(``docs/spatial.md#mujoco-as-the-plant``)."""
 
 _SETTINGS = _core.SimulationSettings()
 _OPTIONS = _core.ControllerOptions(7)
@@ -223,10 +224,7 @@ class SpatialScenario:
         if self.task not in SPATIAL_TASKS:
             raise ValueError(f"task must be one of {SPATIAL_TASKS}, got {self.task!r}")
         if self.plant not in PLANTS:
-            raise ValueError(
-                f"plant must be one of {PLANTS}, got {self.plant!r} (the MuJoCo plant is not "
-                "built yet)"
-            )
+            raise ValueError(f"plant must be one of {PLANTS}, got {self.plant!r}")
         if self.table is not None and not isinstance(self.table, Table):
             raise TypeError(f"table must be a nsforce.Table, got {type(self.table).__name__}")
         object.__setattr__(self, "poles", tuple(self.poles))
