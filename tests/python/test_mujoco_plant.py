@@ -2,7 +2,7 @@
 
 The scene's dynamics against our model (MuJoCo computes them from the bodies the scene writes);
 its contacts against our plant's contact laws (geometry, which pairs exist, MuJoCo's own
-constraint numbers); the Python loop against the compiled one on our plant (so
+constraint numbers, static presses); the Python loop against the compiled one on our plant (so
 that the loop is not what differs); the loop with MuJoCo really closed (a push changes the next
 torque); and the Panda experiment on both plants.
 """
@@ -14,6 +14,7 @@ import sys
 import nsforce as nf
 import numpy as np
 import pytest
+from nsforce.mujoco_calibration import pole_press, table_press
 from nsforce.mujoco_plant import (
     MujocoPlant,
     NsforcePlant,
@@ -214,6 +215,25 @@ def test_mujocos_constraint_numbers_give_our_penalty_law():
         contact = data.contact[int(data.efc_id[row])]
         law = scenario.table if table in (contact.geom1, contact.geom2) else scenario.poles[0]
         assert data.efc_force[row] == pytest.approx(-law.stiffness * contact.dist, rel=1e-9)
+
+
+def test_static_presses_settle_at_our_penetration():
+    """The table pressed by the controller's 10 N, and a pole pressed into the forearm."""
+    scenario = panda_scenario()
+    ours, theirs = (table_press(scenario, plant) for plant in ("nsforce", "mujoco"))
+    expected = scenario.desired_normal_force / scenario.table.stiffness  # 1 mm
+    assert ours.penetration == pytest.approx(expected, rel=1e-3)
+    assert theirs.contacts == ours.contacts == 1
+    assert theirs.force == pytest.approx(scenario.desired_normal_force, rel=1e-3)
+    assert theirs.penetration == pytest.approx(ours.penetration, rel=0.05)
+
+    free = panda_scenario(table=None)
+    ours, theirs = (pole_press(free, plant) for plant in ("nsforce", "mujoco"))
+    assert ours.force > 5.0
+    assert ours.contacts == theirs.contacts == 1
+    assert ours.penetration == pytest.approx(ours.force / free.poles[0].stiffness, rel=1e-6)
+    assert theirs.penetration == pytest.approx(ours.penetration, rel=0.05)
+    assert theirs.force == pytest.approx(ours.force, rel=0.05)
 
 
 def test_the_python_loop_is_the_compiled_loop_on_our_plant():
