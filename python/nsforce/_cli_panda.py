@@ -35,11 +35,11 @@ def run_panda(args: argparse.Namespace) -> int:
 
 def run_spatial(scenario: SpatialScenario, label: str, out: FilePath, *, animation: bool) -> int:
     """Simulate a spatial scenario and write its figures, log, metrics (and scenario file)."""
+    from nsforce.mujoco_plant import simulate_on_its_plant
     from nsforce.plotting.spatial import animate_spatial, save_spatial_figures
-    from nsforce.spatial_simulation import simulate_spatial
 
     out.mkdir(parents=True, exist_ok=True)
-    result = simulate_spatial(scenario)
+    result = simulate_on_its_plant(scenario)
     metrics = result.metrics()
     written = save_spatial_figures(result, scenario, out)
     result.save(out / "log.npz")
@@ -60,9 +60,13 @@ def run_spatial(scenario: SpatialScenario, label: str, out: FilePath, *, animati
 
 
 def compare_panda(args: argparse.Namespace) -> int:
+    """``nsforce compare panda``: the variants, on MuJoCo too when it is installed."""
+    import importlib.util
+
     from nsforce import plotting
     from nsforce.plotting.spatial import plot_spatial_comparison
     from nsforce.scenarios.spatial_variants import (
+        MUJOCO_VARIANTS,
         PANDA_COMPARISON_FIGURES,
         PANDA_VARIANTS,
         run_panda_variants,
@@ -71,11 +75,22 @@ def compare_panda(args: argparse.Namespace) -> int:
 
     out = FilePath(args.out if args.out is not None else DEFAULT_PANDA_COMPARE_OUT)
     out.mkdir(parents=True, exist_ok=True)
-    results = run_panda_variants(progress=lambda items: progress(items, sys.stderr))
+    variants = PANDA_VARIANTS
+    if importlib.util.find_spec("mujoco") is not None:
+        variants = (*PANDA_VARIANTS, *MUJOCO_VARIANTS)
+    else:
+        print(
+            f"{PROG}: warning: MuJoCo is not installed: the variants on its plant are left out "
+            "(pip install 'nsforce[mujoco]')",
+            file=sys.stderr,
+        )
+    results = run_panda_variants(variants, progress=lambda items: progress(items, sys.stderr))
     rows = [{"variant": name, **result.metrics()} for name, result in results.items()]
     table, written = write_comparison_tables(rows, ("variant", *SPATIAL_METRIC_NAMES), out)
+    labels = {variant.name: variant.label for variant in variants}
     for file_name, (title, names) in PANDA_COMPARISON_FIGURES.items():
-        labels = {variant.name: variant.label for variant in PANDA_VARIANTS}
+        if not all(name in results for name in names):
+            continue
         runs = {labels[name]: results[name] for name in names}
         figure = plot_spatial_comparison(runs, title=title)
         written.append(plotting.save_figure(figure, out / file_name))

@@ -335,7 +335,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--plant",
         default="nsforce",
         metavar="PLANT",
-        help="panda only: the plant that runs it (nsforce)",
+        help="panda only: the plant that runs it, nsforce (default) or mujoco (nsforce[mujoco])",
     )
     run.set_defaults(handler=_run)
 

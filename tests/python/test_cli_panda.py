@@ -17,7 +17,11 @@ import pytest
 from nsforce import cli
 from nsforce.plotting import spatial as spatial_plots
 from nsforce.scenarios.panda import panda_scenario
-from nsforce.scenarios.spatial_variants import PANDA_COMPARISON_FIGURES, PANDA_VARIANTS
+from nsforce.scenarios.spatial_variants import (
+    MUJOCO_VARIANTS,
+    PANDA_COMPARISON_FIGURES,
+    PANDA_VARIANTS,
+)
 from nsforce.spatial_simulation import SPATIAL_METRIC_NAMES
 from PIL import Image
 
@@ -82,15 +86,28 @@ def test_the_position_task_and_the_errors_of_run_panda(tmp_path) -> None:
     assert code == 0
     assert "position task" in stdout
     assert not (tmp_path / "animation.gif").exists()
-    code, _, stderr = run_cli("run", "panda", "--plant", "mujoco", "--out", str(tmp_path))
+    code, _, stderr = run_cli("run", "panda", "--plant", "bullet", "--out", str(tmp_path))
     assert code == 2
-    assert "plant must be one of ('nsforce',), got 'mujoco'" in stderr
+    assert "plant must be one of ('nsforce', 'mujoco'), got 'bullet'" in stderr
     code, _, stderr = run_cli("run", "paper", "--task", "pose", "--out", str(tmp_path))
     assert code == 2
     assert "--task and --plant apply to 'nsforce run panda' only" in stderr
 
 
+def test_run_panda_on_mujoco(tmp_path) -> None:
+    pytest.importorskip("mujoco")
+    code, stdout, _ = run_cli(
+        "run", "panda", "--plant", "mujoco", "--out", str(tmp_path), "--no-animation"
+    )
+    assert code == 0
+    assert "(pose task, mujoco plant): status ok" in stdout
+    result = nf.load_result(tmp_path / "log.npz")
+    assert result.scenario["plant"] == "mujoco"
+    assert nf.load_scenario(tmp_path / "scenario.toml").plant == "mujoco"
+
+
 def test_compare_panda_writes_the_table_and_the_figures(tmp_path) -> None:
+    pytest.importorskip("mujoco")  # the test extra has it: every variant and figure
     code, stdout, _ = run_cli("compare", "panda", "--out", str(tmp_path))
     assert code == 0
     figures = set(PANDA_COMPARISON_FIGURES)
@@ -98,10 +115,14 @@ def test_compare_panda_writes_the_table_and_the_figures(tmp_path) -> None:
     assert f"wrote {2 + len(figures)} files" in stdout
     with (tmp_path / "metrics.csv").open() as stream:
         rows = list(csv.DictReader(stream))
-    assert [row["variant"] for row in rows] == [variant.name for variant in PANDA_VARIANTS]
+    names = [variant.name for variant in (*PANDA_VARIANTS, *MUJOCO_VARIANTS)]
+    assert [row["variant"] for row in rows] == names
     by_name = {row["variant"]: row for row in rows}
     assert float(by_name["no_pole"]["contact_time_s"]) == 0.0
     assert float(by_name["pole"]["contact_time_s"]) > 0.3
+    assert float(by_name["mujoco"]["obstacle_force_mean_contact_n"]) == pytest.approx(
+        float(by_name["pole"]["obstacle_force_mean_contact_n"]), rel=0.25
+    )
 
 
 def test_run_of_the_written_scenario_file_repeats_the_run(panda_run, tmp_path) -> None:

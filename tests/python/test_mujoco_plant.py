@@ -30,7 +30,8 @@ from nsforce.mujoco_scene import (
     scene_contacts,
 )
 from nsforce.pose_path import PoseWaypoints
-from nsforce.scenarios.spatial import SpatialScenario, panda_scenario
+from nsforce.scenarios.panda import panda_scenario
+from nsforce.scenarios.spatial import SpatialScenario
 from nsforce.spatial_environment import Pole, Table
 from nsforce.spatial_simulation import simulate_spatial
 

@@ -192,7 +192,7 @@ def test_the_initial_pose_puts_the_tcp_on_the_start_sunk_by_the_static_penetrati
             r"table: the path starts 200 mm above the table's surface",
         ),
         ({"pole_position": (0.25, 0.0)}, r"poles\[0\] starts inside link 3"),
-        ({"plant": "bullet"}, r"plant must be one of \('nsforce',\), got 'bullet'"),
+        ({"plant": "bullet"}, r"plant must be one of \('nsforce', 'mujoco'\), got 'bullet'"),
         ({"task": "orientation"}, r"task must be one of \('pose', 'position'\)"),
         ({"link_radii": [0.06] * 6}, r"link_radii must have shape \(7,\)"),
         ({"plant_dt": 3e-4}, r"control_period"),
