@@ -143,6 +143,19 @@ void bind_plant(py::module_& module) {
           py::arg("q"), py::arg("dq"), py::arg("tau"),
           "One RK4 step: returns (q, dq, status bits).")
       .def(
+          "timed_steps",
+          [](Plant& plant, py::handle q, py::handle dq, py::handle tau, std::size_t count) {
+            const int n = plant.robot().joint_count();
+            Vector q_out = vector_argument<Vector>(q, "q", Finite::required, n);
+            Vector dq_out = vector_argument<Vector>(dq, "dq", Finite::required, n);
+            const Vector torque = vector_argument<Vector>(tau, "tau", Finite::required, n);
+            const double seconds = timed_calls(count, [&] { plant.step(q_out, dq_out, torque); });
+            return py::make_tuple(seconds, q_out, dq_out);
+          },
+          py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("count"),
+          "`count` RK4 steps in C++ from (q, dq) with tau held (the state carried from step to "
+          "step); returns (seconds, q, dq): the step's own cost, for benchmarks.")
+      .def(
           "acceleration",
           [](Plant& plant, py::handle q, py::handle dq, py::handle tau) {
             const int n = plant.robot().joint_count();

@@ -1427,6 +1427,10 @@ class SpatialPlant:
         """
         One RK4 step: returns (q, dq, status bits).
         """
+    def timed_steps(self, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, count: int) -> tuple:
+        """
+        `count` RK4 steps in C++ from (q, dq) with tau held (the state carried from step to step); returns (seconds, q, dq): the step's own cost, for benchmarks.
+        """
     @property
     def dt(self) -> float:
         ...

@@ -29,9 +29,11 @@ import numpy as np
 
 from nsforce.batch import BATCH_DIVERGED, BATCH_FAILED, by_dof, compile_jobs, thread_count
 from nsforce.scenarios import InitialPoseError, Scenario, StiffContactWarning
+from nsforce.scenarios.spatial_schema import spatial_scenario_from_dict
 from nsforce.simulation import METRIC_NAMES, presses_wall, run_status, status_note
 from nsforce.sweeps._paths import apply_point
 from nsforce.sweeps.checkpoint import Checkpoint, SweepInterrupted
+from nsforce.sweeps.kinds import execute_spatial, is_spatial
 from nsforce.sweeps.results import results_frame
 from nsforce.sweeps.spec import Sweep, load_sweep
 
@@ -43,21 +45,28 @@ BACKENDS: tuple[str, ...] = ("threads", "dask")
 
 @dataclass
 class _Prepared:
-    """A chunk whose scenarios are built: compiled job lists and the rows that did not build."""
+    """A chunk whose scenarios are built: compiled job lists and the rows that did not build.
+
+    For a spatial sweep each group holds the built :class:`SpatialScenario` list instead of
+    compiled jobs (``spatial``), run on a Python thread pool (the C++ loop releases the GIL).
+    """
 
     size: int
     status: list[str]
     message: list[str]
     groups: list[tuple[list[int], Any]]
     presses_wall: list[bool]  # per row: the status rule's question (simulation.run_status)
+    spatial: bool = False
 
 
-def _build(data: Mapping[str, Any]) -> tuple[Scenario | None, str, str]:
+def _build(data: Mapping[str, Any]) -> tuple[Any, str, str]:
     """``(scenario or None, status, message)``; warnings go into the message, not to the user."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            scenario: Scenario | None = Scenario.from_dict(data)
+            scenario: Any = (
+                spatial_scenario_from_dict(data) if is_spatial(data) else Scenario.from_dict(data)
+            )
             status = "ok"
             problem = ""
         except InitialPoseError as error:
@@ -76,11 +85,18 @@ def _prepare(
     size = len(points)
     status = ["ok"] * size
     message = [""] * size
-    built: list[tuple[int, Scenario]] = []
+    built: list[tuple[int, Any]] = []
     for row, values in enumerate(points):
         scenario, status[row], message[row] = _build(apply_point(base, paths, values))
         if scenario is not None:
             built.append((row, scenario))
+    if is_spatial(base):
+        rows = [row for row, _ in built]
+        pressing = [False] * size
+        for row, scenario in built:
+            pressing[row] = scenario.presses_table
+        groups = [(rows, [scenario for _, scenario in built])] if built else []
+        return _Prepared(size, status, message, groups, pressing, spatial=True)
     groups: list[tuple[list[int], Any]] = []
     scenarios = [scenario for _, scenario in built]
     for indices in by_dof(scenarios).values():
@@ -94,6 +110,10 @@ def _prepare(
 
 def _execute(prepared: _Prepared, threads: int) -> dict[str, Any]:
     """Run a prepared chunk (metrics only) and return its columns."""
+    if prepared.spatial:
+        return execute_spatial(
+            prepared.size, prepared.status, prepared.message, prepared.groups, threads
+        )
     metrics = np.full((prepared.size, len(METRIC_NAMES)), np.nan)
     t_end = np.full(prepared.size, np.nan)
     status = list(prepared.status)
@@ -130,17 +150,18 @@ def run_chunk(
     Builds each point's scenario and runs the chunk on ``threads`` C++ threads (1 in a Dask
     worker, so a worker process uses one core). Never raises for a bad point: its status says
     what happened. Returns the columns ``status``, ``message``, ``t_end_s`` (K,) and ``metrics``
-    (K, 11) in the order of :data:`nsforce.simulation.METRIC_NAMES`.
+    (K, 11) in the order of :data:`nsforce.simulation.METRIC_NAMES` (a spatial base's: (K, 15),
+    :data:`nsforce.spatial_simulation.SPATIAL_METRIC_NAMES`).
     """
     return _execute(_prepare(base, paths, points), threads)
 
 
-def _lost(size: int, status: str, reason: str) -> dict[str, Any]:
+def _lost(size: int, status: str, reason: str, metric_count: int) -> dict[str, Any]:
     return {
         "status": [status] * size,
         "message": [reason] * size,
         "t_end_s": np.full(size, np.nan),
-        "metrics": np.full((size, len(METRIC_NAMES)), np.nan),
+        "metrics": np.full((size, metric_count), np.nan),
     }
 
 
@@ -388,7 +409,8 @@ def _run_dask(
                     part = future.result()
                 except (Exception, asyncio.CancelledError) as error:
                     status = "worker_lost" if _is_worker_loss(error) else "error"
-                    part = _lost(len(chunk), status, f"{type(error).__name__}: {error}")
+                    reason = f"{type(error).__name__}: {error}"
+                    part = _lost(len(chunk), status, reason, len(sweep.metric_names))
                 finally:
                     future.release()
                 yield chunk, part
@@ -503,7 +525,7 @@ def run_sweep(
     status: list[str] = [""] * total
     message: list[str] = [""] * total
     t_end = np.full(total, np.nan)
-    metrics = np.full((total, len(METRIC_NAMES)), np.nan)
+    metrics = np.full((total, len(sweep.metric_names)), np.nan)
     store = None if checkpoint is None else Checkpoint(checkpoint, sweep, resume)
     done: set[int] = set()
     for index, row in ({} if store is None else store.rows).items():

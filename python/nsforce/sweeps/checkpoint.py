@@ -19,7 +19,6 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from nsforce.simulation import METRIC_NAMES
 from nsforce.sweeps.spec import Sweep, load_sweep
 
 if TYPE_CHECKING:
@@ -72,7 +71,7 @@ def _header(sweep: Sweep) -> dict[str, Any]:
         "format": _FORMAT,
         "version": _VERSION,
         "scenarios": len(sweep),
-        "metric_names": list(METRIC_NAMES),
+        "metric_names": list(sweep.metric_names),
     }
 
 
@@ -133,7 +132,7 @@ def read_checkpoint(directory: str | os.PathLike[str], sweep: Sweep) -> dict[int
             row = Row(str(item["status"]), str(item["message"]), float(item["t_end_s"]), metrics)
         except (json.JSONDecodeError, KeyError, TypeError, ValueError) as error:
             raise ValueError(f"{path}, line {number}: not a checkpoint row ({error})") from None
-        if not 0 <= index < len(sweep) or len(metrics) != len(METRIC_NAMES):
+        if not 0 <= index < len(sweep) or len(metrics) != len(sweep.metric_names):
             raise ValueError(f"{path}, line {number}: not a row of this sweep")
         rows.setdefault(index, row)
     return rows

@@ -12,8 +12,6 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from nsforce.simulation import METRIC_NAMES
-
 if TYPE_CHECKING:
     import pandas as pd
 
@@ -51,7 +49,7 @@ def results_frame(
     t_end: np.ndarray,
     metrics: np.ndarray,
 ) -> pd.DataFrame:
-    """The result table of ``sweep`` from its columns (``metrics``: (K, 11), all metrics).
+    """The result table of ``sweep`` from its columns (``metrics``: (K, M), all its metrics).
 
     The axis columns (vectors split into ``name[i]``), ``status``, the sweep's kept metrics
     (``stable`` as a nullable boolean), ``t_end_s`` and ``message``; indexed ``0..K-1`` (index
@@ -62,7 +60,7 @@ def results_frame(
     columns: dict[str, Any] = dict(sweep.axis_table())
     columns["status"] = status
     for metric in sweep.metrics:
-        values = metrics[:, METRIC_NAMES.index(metric)]
+        values = metrics[:, sweep.metric_names.index(metric)]
         if metric == "stable":
             columns[metric] = pd.array(
                 [None if np.isnan(v) else bool(v) for v in values], dtype="boolean"

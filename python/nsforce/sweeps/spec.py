@@ -21,8 +21,10 @@ from typing import Any
 import numpy as np
 
 from nsforce.scenarios import Scenario, load_scenario, paper_scenario
+from nsforce.scenarios.panda import panda_scenario
 from nsforce.scenarios.schema import read_toml
-from nsforce.simulation import METRIC_NAMES
+from nsforce.scenarios.spatial import SpatialScenario
+from nsforce.scenarios.spatial_schema import spatial_scenario_from_dict
 from nsforce.sweeps._paths import (
     apply_point,
     deep_merge,
@@ -32,6 +34,7 @@ from nsforce.sweeps._paths import (
     plain,
     shape_of,
 )
+from nsforce.sweeps.kinds import is_spatial, metric_names
 
 COMBINE_MODES: tuple[str, ...] = ("grid", "zip")
 DISTRIBUTIONS: tuple[str, ...] = ("uniform", "normal", "loguniform")
@@ -260,15 +263,17 @@ def _random_values(name: str, spec: Mapping[str, Any], base_value: Any) -> list[
 def _base_dict(base: Any) -> dict[str, Any]:
     if base is None:
         return paper_scenario().to_dict()
-    if isinstance(base, Scenario):
+    if isinstance(base, (Scenario, SpatialScenario)):
         return base.to_dict()
     if isinstance(base, (str, os.PathLike)):
         return load_scenario(base).to_dict()
     if isinstance(base, Mapping):
+        if is_spatial(base):
+            return spatial_scenario_from_dict(base).to_dict()
         return Scenario.from_dict(base).to_dict()
     raise TypeError(
-        "base must be a Scenario, a scenario TOML file, a scenario dictionary or None (the "
-        f"paper's), got {type(base).__name__}"
+        "base must be a Scenario or SpatialScenario, a scenario TOML file, a scenario dictionary "
+        f"or None (the paper's), got {type(base).__name__}"
     )
 
 
@@ -288,7 +293,8 @@ class Sweep:
         Sweeping ``robot`` masses leaves the inertias as written in the base (they are explicit
         in the schema).
     metrics : sequence of str, optional
-        Metric columns to keep (names of :data:`nsforce.simulation.METRIC_NAMES`); default all.
+        Metric columns to keep (names of :data:`nsforce.simulation.METRIC_NAMES`, or of
+        :data:`nsforce.spatial_simulation.SPATIAL_METRIC_NAMES` for a spatial base); default all.
     combine : {"grid", "zip"}
         ``"grid"``: every combination of the axes (the first axis varies slowest); ``"zip"``: the
         axes advance together and must have the same length.
@@ -320,14 +326,15 @@ class Sweep:
         if combine == "zip" and len({len(axis) for axis in self.axes}) > 1:
             lengths = ", ".join(f"{axis.name}: {len(axis)}" for axis in self.axes)
             raise ValueError(f"combine = 'zip' needs axes of equal length, got {lengths}")
+        known = metric_names(data)
         if metrics is None:
-            metrics = METRIC_NAMES
+            metrics = known
         if isinstance(metrics, (str, bytes)):
             raise TypeError("metrics must be a list of metric names")
         metrics = tuple(metrics)
         for metric in metrics:
-            if metric not in METRIC_NAMES:
-                raise ValueError(f"unknown metric {metric!r} (known: {', '.join(METRIC_NAMES)})")
+            if metric not in known:
+                raise ValueError(f"unknown metric {metric!r} (known: {', '.join(known)})")
         if len(set(metrics)) != len(metrics):
             raise ValueError(f"metrics are listed twice: {list(metrics)}")
         self.metrics: tuple[str, ...] = metrics
@@ -377,9 +384,20 @@ class Sweep:
         """The scenario dictionary of point ``index``."""
         return apply_point(self.base, [axis.path for axis in self.axes], self.point(index))
 
-    def scenario(self, index: int) -> Scenario:
+    @property
+    def is_spatial(self) -> bool:
+        """Whether the base is a spatial scenario (its points are :class:`SpatialScenario`)."""
+        return is_spatial(self.base)
+
+    @property
+    def metric_names(self) -> tuple[str, ...]:
+        """Every metric a run of this sweep gives, in column order (planar or spatial)."""
+        return metric_names(self.base)
+
+    def scenario(self, index: int) -> Scenario | SpatialScenario:
         """The scenario of point ``index`` (may raise, e.g. :class:`~nsforce.InitialPoseError`)."""
-        return Scenario.from_dict(self.scenario_dict(index))
+        data = self.scenario_dict(index)
+        return spatial_scenario_from_dict(data) if self.is_spatial else Scenario.from_dict(data)
 
     def axis_table(self) -> dict[str, list[Any]]:
         """The axis columns of the result table (vectors split into ``name[i]`` columns)."""
@@ -452,6 +470,8 @@ def _toml_base(base: Any, directory: FilePath) -> Any:
         raise TypeError(f"base.file must be a string, got {spec!r}")
     if spec == "paper":
         data = paper_scenario().to_dict()
+    elif spec == "panda":
+        data = panda_scenario().to_dict()
     else:
         file = FilePath(spec)
         data = load_scenario(file if file.is_absolute() else directory / file).to_dict()
@@ -467,7 +487,8 @@ def load_sweep(path: str | FilePath) -> Sweep:
         metrics = ["obstacle_force_mean_contact_n", "null_space_error_rms"]  # default: all
 
         [base]                           # absent: the paper's experiment
-        file = "paper"                   # "paper", or a scenario TOML (relative to this file)
+        file = "paper"                   # "paper", "panda", or a scenario TOML (relative to
+                                         # this file; a spatial one sweeps spatial scenarios)
         [base.gains]                     # inline scenario tables, merged over the file
         kn = 5.0                         # (without 'file' they are the whole scenario)
 
