@@ -92,7 +92,8 @@ def compare_panda(args: argparse.Namespace) -> int:
         if not all(name in results for name in names):
             continue
         runs = {labels[name]: results[name] for name in names}
-        figure = plot_spatial_comparison(runs, title=title)
+        dashed = {labels[v.name]: {"linestyle": "--", "linewidth": 1.6} for v in MUJOCO_VARIANTS}
+        figure = plot_spatial_comparison(runs, title=title, styles=dashed)
         written.append(plotting.save_figure(figure, out / file_name))
     print(table)
     not_ok = [f"{name} ({run.status})" for name, run in results.items() if run.status != "ok"]

@@ -310,17 +310,23 @@ def animate_spatial(
 
 
 def plot_spatial_comparison(
-    results: Mapping[str, SpatialSimulationResult], title: str | None = None
+    results: Mapping[str, SpatialSimulationResult],
+    title: str | None = None,
+    styles: Mapping[str, Mapping[str, Any]] | None = None,
 ) -> Figure:
-    """Path error, orientation error, normal force and pole force of several runs, by name."""
+    """Path error, orientation error, normal force and pole force of several runs, by name.
+
+    ``styles`` maps a run's name to extra line keywords (e.g. ``{"linestyle": "--"}``).
+    """
     figure = new_figure((7.5, 8.0))
     axes = figure.subplots(4, 1, sharex=True)
     for name, result in results.items():
         t = np.asarray(result.t)
-        axes[0].plot(t, path_error_mm(result), linewidth=1.0, label=name)
-        axes[1].plot(t, orientation_error_mrad(result), linewidth=1.0)
-        axes[2].plot(t, result.normal_force, linewidth=1.0)
-        axes[3].plot(t, pole_force_magnitude(result), linewidth=1.0)
+        style = {"linewidth": 1.0, **dict((styles or {}).get(name, {}))}
+        axes[0].plot(t, path_error_mm(result), label=name, **style)
+        axes[1].plot(t, orientation_error_mrad(result), **style)
+        axes[2].plot(t, result.normal_force, **style)
+        axes[3].plot(t, pole_force_magnitude(result), **style)
     labels = ("path error (mm)", "orientation error (mrad)", "normal force (N)", "pole force (N)")
     for ax, ylabel in zip(axes, labels, strict=True):
         ax.set_ylabel(ylabel)
