@@ -27,7 +27,12 @@ from nsforce.mujoco_scene import (
 )
 from nsforce.run_status import run_status
 from nsforce.scenarios.spatial import SpatialScenario
-from nsforce.spatial_simulation import SpatialSimulationResult, simulate_spatial, spatial_metrics
+from nsforce.spatial_simulation import (
+    LOGGED_ARRAYS,
+    SpatialSimulationResult,
+    simulate_spatial,
+    spatial_metrics,
+)
 
 
 class Plant(Protocol):
@@ -152,23 +157,6 @@ class MujocoPlant:
         return scene_contacts(self._mujoco, self.model, self.data, self.ids)
 
 
-_LOGGED = (
-    "t",
-    "q",
-    "dq",
-    "torque",
-    "x",
-    "x_desired",
-    "orientation_error",
-    "wrench",
-    "obstacle_force",
-    "null_space_error",
-    "manipulability",
-    "task_conditioning",
-    "controller_status",
-)
-
-
 def reference_function(scenario: SpatialScenario) -> Callable[[float], Any]:
     """The scenario's reference at ``t`` for its task: the path's pose or position reference."""
     path = scenario.path._core
@@ -204,7 +192,7 @@ def closed_loop(
     widths = {"q": n, "dq": n, "torque": n, "x": 3, "x_desired": 3, "orientation_error": 3}
     widths |= {"wrench": 6, "obstacle_force": 3}
     log: dict[str, Any] = {
-        name: np.zeros((rows, widths[name]) if name in widths else rows) for name in _LOGGED
+        name: np.zeros((rows, widths[name]) if name in widths else rows) for name in LOGGED_ARRAYS
     }
     log["controller_status"] = np.zeros(rows, dtype=np.uint32)
     torque = np.zeros(n)
@@ -245,7 +233,7 @@ def closed_loop(
         if not (healthy and speed < scenario.max_joint_speed and np.isfinite(q).all()):
             diverged = True  # a NaN speed fails the comparison too
             break
-    for name in _LOGGED:
+    for name in LOGGED_ARRAYS:
         log[name] = log[name][:row]
     log["diverged"] = diverged
     log["plant_steps"] = step
@@ -282,7 +270,7 @@ def result_from_arrays(
         scenario=description,
         _metrics=metrics,
         plant_steps=int(log["plant_steps"]),
-        **{name: log[name] for name in _LOGGED},
+        **{name: log[name] for name in LOGGED_ARRAYS},
     )
 
 

@@ -61,8 +61,44 @@ def _wrench(value: ArrayLike) -> FloatArray:
     return array
 
 
+class _PosePath:
+    """What both pose references give: duration, start and the reference at a time.
+
+    Subclasses hold ``positions`` (K, 3), ``orientations`` (K, 3, 3) and the compiled ``_core``.
+    """
+
+    positions: Any
+    orientations: Any
+    _core: Any
+
+    @property
+    def duration(self) -> float:
+        """The reference's duration (s)."""
+        return float(self._core.duration())
+
+    @property
+    def start_position(self) -> FloatArray:
+        """The first position (m)."""
+        return np.array(self.positions[0])
+
+    @property
+    def start_orientation(self) -> FloatArray:
+        """The first orientation."""
+        return np.array(self.orientations[0])
+
+    def reference(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """``(position (3,), rotation (3, 3), (v; omega) (6,), (a; omegadot) (6,))`` at t (s)."""
+        ref = self._core.reference(as_float("t", t))
+        return (
+            np.array(ref.position),
+            np.array(ref.orientation),
+            np.array(ref.velocity),
+            np.array(ref.acceleration),
+        )
+
+
 @dataclass(frozen=True, eq=False)
-class PoseWaypoints:
+class PoseWaypoints(_PosePath):
     """Waypoints of the TCP pose, each segment travelled rest to rest.
 
     Parameters
@@ -114,31 +150,6 @@ class PoseWaypoints:
         )
         object.__setattr__(self, "_core", core)
 
-    @property
-    def duration(self) -> float:
-        """The duration (s): wait, the segments, the dwells and hold."""
-        return float(self._core.duration())
-
-    @property
-    def start_position(self) -> FloatArray:
-        """The first waypoint (m)."""
-        return np.array(self.positions[0])
-
-    @property
-    def start_orientation(self) -> FloatArray:
-        """The first orientation."""
-        return np.array(self.orientations[0])
-
-    def reference(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-        """``(position (3,), rotation (3, 3), (v; omega) (6,), (a; omegadot) (6,))`` at t (s)."""
-        ref = self._core.reference(as_float("t", t))
-        return (
-            np.array(ref.position),
-            np.array(ref.orientation),
-            np.array(ref.velocity),
-            np.array(ref.acceleration),
-        )
-
     def to_dict(self) -> dict[str, Any]:
         """The path as plain values (the scenario files' ``[path]``, ``kind = "waypoints"``)."""
         return {
@@ -156,7 +167,7 @@ class PoseWaypoints:
 
 
 @dataclass(frozen=True, eq=False)
-class SampledPoseTrajectory:
+class SampledPoseTrajectory(_PosePath):
     """A TCP pose sampled at given times, interpolated in C++.
 
     Parameters
@@ -200,31 +211,6 @@ class SampledPoseTrajectory:
             force=force,
         )
         object.__setattr__(self, "_core", core)
-
-    @property
-    def duration(self) -> float:
-        """The last time (s)."""
-        return float(self._core.duration())
-
-    @property
-    def start_position(self) -> FloatArray:
-        """The first position (m)."""
-        return np.array(self.positions[0])
-
-    @property
-    def start_orientation(self) -> FloatArray:
-        """The first orientation."""
-        return np.array(self.orientations[0])
-
-    def reference(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-        """``(position (3,), rotation (3, 3), (v; omega) (6,), (a; omegadot) (6,))`` at t (s)."""
-        ref = self._core.reference(as_float("t", t))
-        return (
-            np.array(ref.position),
-            np.array(ref.orientation),
-            np.array(ref.velocity),
-            np.array(ref.acceleration),
-        )
 
     def to_dict(self) -> dict[str, Any]:
         """The path as plain values (``kind = "samples"``)."""

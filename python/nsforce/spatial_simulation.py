@@ -36,7 +36,7 @@ SPATIAL_METRIC_NAMES: tuple[str, ...] = (
 the planar names, with the table for the wall and the poles for the bars, plus the orientation
 error and the closest approach to the joint limits."""
 
-_ARRAYS = (
+LOGGED_ARRAYS: tuple[str, ...] = (
     "t",
     "q",
     "dq",
@@ -51,6 +51,7 @@ _ARRAYS = (
     "task_conditioning",
     "controller_status",
 )
+"""The arrays of a :class:`SpatialSimulationResult` (what a spatial closed loop logs), in order."""
 _KEY_METRICS = (
     "tangential_error_max_mm",
     "orientation_error_max_mrad",
@@ -231,7 +232,7 @@ class SpatialSimulationResult:
         """Save as a compressed ``.npz`` (arrays, status, metrics and scenario as JSON)."""
         np.savez_compressed(
             FilePath(path),
-            **{name: getattr(self, name) for name in _ARRAYS},
+            **{name: getattr(self, name) for name in LOGGED_ARRAYS},
             kind=np.array("spatial"),
             status=np.array(self.status),
             plant_steps=np.array(self.plant_steps),
@@ -243,7 +244,7 @@ class SpatialSimulationResult:
 def load_spatial_result(path: str | FilePath) -> SpatialSimulationResult:
     """Read a result written by :meth:`SpatialSimulationResult.save`."""
     with np.load(FilePath(path), allow_pickle=False) as data:
-        missing = [name for name in (*_ARRAYS, "status", "metrics_json") if name not in data]
+        missing = [name for name in (*LOGGED_ARRAYS, "status", "metrics_json") if name not in data]
         if missing or str(data.get("kind", "")) != "spatial":
             raise ValueError(f"{path} is not an nsforce spatial result (missing {missing})")
         return SpatialSimulationResult(
@@ -251,7 +252,7 @@ def load_spatial_result(path: str | FilePath) -> SpatialSimulationResult:
             scenario=json.loads(str(data["scenario_json"])),
             _metrics=json.loads(str(data["metrics_json"])),
             plant_steps=int(data["plant_steps"]),
-            **{name: np.array(data[name]) for name in _ARRAYS},
+            **{name: np.array(data[name]) for name in LOGGED_ARRAYS},
         )
 
 
@@ -324,6 +325,7 @@ def simulate_spatial(scenario: SpatialScenario) -> SpatialSimulationResult:
 
 
 __all__ = [
+    "LOGGED_ARRAYS",
     "SPATIAL_METRIC_NAMES",
     "SpatialSimulationResult",
     "load_spatial_result",
