@@ -292,9 +292,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog=PROG,
         description=(
-            "Force control of a redundant planar arm along a wall, with an unknown obstacle "
-            "(Nemec and Zlajpah): run the paper's experiment or a scenario file, compare the "
-            "variants, run parameter sweeps and time the library."
+            "Force control of a redundant arm along a wall or a table, with an unknown obstacle "
+            "(Nemec and Zlajpah): run the paper's experiment, the same on a Franka Panda, or a "
+            "scenario file, compare the variants, run parameter sweeps and time the library."
         ),
         epilog=(
             "exit codes: 0 success, 1 the run diverged (outputs still written), "
@@ -310,7 +310,8 @@ def build_parser() -> argparse.ArgumentParser:
         description=(
             "Simulate one scenario and write fig2_tcp_error.png, fig3_tcp_force.png, "
             "fig4_obstacle_force.png, fig5_poses.png, log.npz, metrics.json, scenario.toml "
-            "and animation.gif; print the metrics."
+            "and animation.gif; print the metrics. 'panda' (or a spatial scenario file) writes "
+            "tcp_error.png, tcp_force.png, obstacle_force.png, poses.png and the same others."
         ),
     )
     run.add_argument(
@@ -347,7 +348,8 @@ def build_parser() -> argparse.ArgumentParser:
             + ", ".join(variant.name for variant in VARIANTS)
             + ") and write metrics.csv, metrics.md and the figures "
             + ", ".join(COMPARISON_FIGURES)
-            + "; print the table."
+            + "; print the table. 'compare panda' runs the Panda experiment's variants "
+            + "(pole, projection, kn, null-space law, task, and MuJoCo's plant when installed)."
         ),
     )
     compare.add_argument(
