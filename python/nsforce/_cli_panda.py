@@ -9,10 +9,10 @@ from pathlib import Path as FilePath
 from nsforce._cli_support import (
     DEFAULT_PANDA_COMPARE_OUT,
     DEFAULT_PANDA_OUT,
-    EXIT_OK,
     PROG,
     CliError,
     progress,
+    report_comparison,
     report_status,
     write_comparison_tables,
     write_metrics_json,
@@ -45,7 +45,7 @@ def run_spatial(scenario: SpatialScenario, label: str, out: FilePath, *, animati
     result.save(out / "log.npz")
     write_metrics_json(metrics, out / "metrics.json")
     written += [out / "log.npz", out / "metrics.json"]
-    if scenario.controller_robot is None and scenario.to_dict()["robot"].get("model"):
+    if scenario.has_file_form:
         scenario.to_toml(out / "scenario.toml")
         written.append(out / "scenario.toml")
     if animation:
@@ -88,19 +88,14 @@ def compare_panda(args: argparse.Namespace) -> int:
     rows = [{"variant": name, **result.metrics()} for name, result in results.items()]
     table, written = write_comparison_tables(rows, ("variant", *SPATIAL_METRIC_NAMES), out)
     labels = {variant.name: variant.label for variant in variants}
+    dashed = {v.label: {"linestyle": "--", "linewidth": 1.6} for v in MUJOCO_VARIANTS}
     for file_name, (title, names) in PANDA_COMPARISON_FIGURES.items():
         if not all(name in results for name in names):
             continue
         runs = {labels[name]: results[name] for name in names}
-        dashed = {labels[v.name]: {"linestyle": "--", "linewidth": 1.6} for v in MUJOCO_VARIANTS}
         figure = plot_spatial_comparison(runs, title=title, styles=dashed)
         written.append(plotting.save_figure(figure, out / file_name))
-    print(table)
-    not_ok = [f"{name} ({run.status})" for name, run in results.items() if run.status != "ok"]
-    if not_ok:
-        print(f"{PROG}: warning: not ok: {', '.join(not_ok)}", file=sys.stderr)
-    print(f"wrote {len(written)} files to {out}: {', '.join(path.name for path in written)}")
-    return EXIT_OK
+    return report_comparison(table, results, written, out)
 
 
 __all__ = ["compare_panda", "run_panda", "run_spatial"]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 import json
 import sys
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path as FilePath
 from typing import Any, TextIO
 
@@ -70,3 +70,15 @@ def write_comparison_tables(
     table = markdown_table(rows, columns)
     (out / "metrics.md").write_text(table + "\n", encoding="utf-8")
     return table, [out / "metrics.csv", out / "metrics.md"]
+
+
+def report_comparison(
+    table: str, results: Mapping[str, Any], written: Sequence[FilePath], out: FilePath
+) -> int:
+    """Print a comparison's table, warn about the runs that are not ``ok``, list the files."""
+    print(table)
+    not_ok = [f"{name} ({run.status})" for name, run in results.items() if run.status != "ok"]
+    if not_ok:
+        print(f"{PROG}: warning: not ok: {', '.join(not_ok)}", file=sys.stderr)
+    print(f"wrote {len(written)} files to {out}: {', '.join(path.name for path in written)}")
+    return EXIT_OK

@@ -49,6 +49,7 @@ from nsforce._cli_support import (
     PROG,
     CliError,
     progress,
+    report_comparison,
     report_status,
     write_comparison_tables,
     write_metrics_json,
@@ -134,12 +135,7 @@ def _compare(args: argparse.Namespace) -> int:
         title, selected, styles = figure_runs(file_name, results)
         figure = plotting.plot_comparison(selected, title=title, styles=styles)
         written.append(plotting.save_figure(figure, out / file_name))
-    print(table)
-    not_ok = [f"{name} ({run.status})" for name, run in results.items() if run.status != "ok"]
-    if not_ok:
-        print(f"{PROG}: warning: not ok: {', '.join(not_ok)}", file=sys.stderr)
-    print(f"wrote {len(written)} files to {out}: {', '.join(path.name for path in written)}")
-    return EXIT_OK
+    return report_comparison(table, results, written, out)
 
 
 def _sweep(args: argparse.Namespace) -> int:

@@ -25,13 +25,12 @@ from nsforce.mujoco_scene import (
     scene_contacts,
     sensed_forces,
 )
-from nsforce.run_status import run_status
 from nsforce.scenarios.spatial import SpatialScenario
 from nsforce.spatial_simulation import (
     LOGGED_ARRAYS,
     SpatialSimulationResult,
     simulate_spatial,
-    spatial_metrics,
+    spatial_result,
 )
 
 
@@ -244,33 +243,12 @@ def result_from_arrays(
     scenario: SpatialScenario, log: dict[str, Any], plant: str
 ) -> SpatialSimulationResult:
     """The :class:`SpatialSimulationResult` of a :func:`closed_loop` log, with its metrics."""
-    table = scenario.table
-    diverged = bool(log["diverged"])
-    metrics = spatial_metrics(
-        log["t"],
-        log["x"],
-        log["x_desired"],
-        log["orientation_error"],
-        log["wrench"],
-        log["obstacle_force"],
-        log["null_space_error"],
-        log["manipulability"],
-        log["q"],
-        normal=None if table is None else table.unit_normal,
-        desired_normal_force=scenario.desired_normal_force,
-        lower_limits=scenario.robot.lower_limits,
-        upper_limits=scenario.robot.upper_limits,
-        metrics_start=scenario.metrics_start,
-        diverged=diverged,
-    )
-    description = scenario.to_dict()
-    description["plant"] = plant
-    return SpatialSimulationResult(
-        status=run_status(diverged, metrics, scenario.presses_table),
-        scenario=description,
-        _metrics=metrics,
+    return spatial_result(
+        scenario,
+        log,
+        diverged=bool(log["diverged"]),
         plant_steps=int(log["plant_steps"]),
-        **{name: log[name] for name in LOGGED_ARRAYS},
+        plant=plant,
     )
 
 

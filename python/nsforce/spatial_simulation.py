@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path as FilePath
 from typing import Any
@@ -256,6 +257,49 @@ def load_spatial_result(path: str | FilePath) -> SpatialSimulationResult:
         )
 
 
+def spatial_result(
+    scenario: SpatialScenario,
+    arrays: Mapping[str, Any],
+    *,
+    diverged: bool,
+    plant_steps: int,
+    plant: str | None = None,
+) -> SpatialSimulationResult:
+    """The result of a spatial run from its logged arrays (:data:`LOGGED_ARRAYS`).
+
+    With its metrics, its status (the one rule of :func:`~nsforce.run_status.run_status`) and the
+    scenario's record, whose ``plant`` is ``plant`` when given (the plant that really ran it).
+    """
+    table = scenario.table
+    metrics = spatial_metrics(
+        arrays["t"],
+        arrays["x"],
+        arrays["x_desired"],
+        arrays["orientation_error"],
+        arrays["wrench"],
+        arrays["obstacle_force"],
+        arrays["null_space_error"],
+        arrays["manipulability"],
+        arrays["q"],
+        normal=None if table is None else table.unit_normal,
+        desired_normal_force=scenario.desired_normal_force,
+        lower_limits=scenario.robot.lower_limits,
+        upper_limits=scenario.robot.upper_limits,
+        metrics_start=scenario.metrics_start,
+        diverged=diverged,
+    )
+    description = scenario.to_dict()
+    if plant is not None:
+        description["plant"] = plant
+    return SpatialSimulationResult(
+        status=run_status(diverged, metrics, scenario.presses_table),
+        scenario=description,
+        _metrics=metrics,
+        plant_steps=plant_steps,
+        **{name: arrays[name] for name in LOGGED_ARRAYS},
+    )
+
+
 def simulate_spatial(scenario: SpatialScenario) -> SpatialSimulationResult:
     """Run a spatial scenario's closed loop in C++ (one call; the GIL is released).
 
@@ -297,30 +341,8 @@ def simulate_spatial(scenario: SpatialScenario) -> SpatialSimulationResult:
         "task_conditioning": np.array(log.task_conditioning),
         "controller_status": np.array(log.status, dtype=np.uint32),
     }
-    table = scenario.table
-    metrics = spatial_metrics(
-        arrays["t"],
-        arrays["x"],
-        arrays["x_desired"],
-        arrays["orientation_error"],
-        arrays["wrench"],
-        arrays["obstacle_force"],
-        arrays["null_space_error"],
-        arrays["manipulability"],
-        arrays["q"],
-        normal=None if table is None else table.unit_normal,
-        desired_normal_force=scenario.desired_normal_force,
-        lower_limits=scenario.robot.lower_limits,
-        upper_limits=scenario.robot.upper_limits,
-        metrics_start=scenario.metrics_start,
-        diverged=bool(log.diverged),
-    )
-    return SpatialSimulationResult(
-        status=run_status(bool(log.diverged), metrics, scenario.presses_table),
-        scenario=scenario.to_dict(),
-        _metrics=metrics,
-        plant_steps=int(log.plant_steps),
-        **arrays,
+    return spatial_result(
+        scenario, arrays, diverged=bool(log.diverged), plant_steps=int(log.plant_steps)
     )
 
 
@@ -331,4 +353,5 @@ __all__ = [
     "load_spatial_result",
     "simulate_spatial",
     "spatial_metrics",
+    "spatial_result",
 ]

@@ -41,6 +41,13 @@ struct SimulationSettings {
     detail::require(std::isfinite(metrics_start), detail::field_name(name, "metrics_start"), -1,
                     "finite", metrics_start);
   }
+
+  /// The closed loops' one divergence rule: a state that is not finite, or a joint speed at
+  /// max_joint_speed or above, stops a run (the planar and the spatial loop alike).
+  template <typename Vector>
+  bool diverged(const Vector& q, const Vector& dq) const noexcept {
+    return !(q.allFinite() && dq.allFinite()) || dq.cwiseAbs().maxCoeff() >= max_joint_speed;
+  }
 };
 
 /// Number of plant steps `floor(duration / dt + 1e-9)` (the 1e-9 absorbs the round-off of
@@ -118,8 +125,7 @@ void closed_loop(Controller<N>& controller, Plant<M>& plant, const Trajectory& p
       ++row;
     }
     plant.step(q, dq, torque);
-    if (!(q.allFinite() && dq.allFinite()) ||
-        dq.cwiseAbs().maxCoeff() >= settings.max_joint_speed) {
+    if (settings.diverged(q, dq)) {
       log.diverged = true;
       ++step;
       break;

@@ -133,8 +133,7 @@ void spatial_closed_loop(RobotTaskController<SpatialRobot, N, M>& controller,
       ++row;
     }
     plant.step(q, dq, torque);
-    if (!(q.allFinite() && dq.allFinite()) ||
-        dq.cwiseAbs().maxCoeff() >= settings.max_joint_speed) {
+    if (settings.diverged(q, dq)) {
       log.diverged = true;
       ++step;
       break;

@@ -452,7 +452,7 @@ class SpatialScenario:
         gains, secondary = self.gains, self.secondary
         assert gains is not None
         assert secondary is not None
-        robot: dict[str, Any] = {"model": "panda"} if self._is_panda() else {"dof": self.dof}
+        robot: dict[str, Any] = {"model": "panda"} if self.has_file_form else {"dof": self.dof}
         robot.update(
             gravity=self.robot.gravity.tolist(),
             link_radii=self.link_radii.tolist(),
@@ -497,7 +497,7 @@ class SpatialScenario:
 
     def to_toml(self, path: str | FilePath) -> None:
         """Write the scenario as a spatial scenario file (the built-in Panda only)."""
-        if not self._is_panda():
+        if not self.has_file_form:
             raise ValueError(
                 "only a scenario of the built-in Panda has a file form (robot.model); an arm "
                 "from a URDF or MJCF file is written by naming that file in [robot]"
@@ -506,7 +506,9 @@ class SpatialScenario:
 
         FilePath(path).write_text(tomli_w.dumps(self.to_dict()), encoding="utf-8")
 
-    def _is_panda(self) -> bool:
+    @property
+    def has_file_form(self) -> bool:
+        """Whether the scenario can be written as a file (the built-in Panda, its own model)."""
         panda = SpatialRobot.panda(self.robot.gravity)
         return self.controller_robot is None and all(
             np.array_equal(getattr(self.robot, name), getattr(panda, name))
