@@ -179,4 +179,19 @@ inline int joint_count_argument(py::handle value, const char* name) {
   return static_cast<int>(entries);
 }
 
+/// A getter and a setter of a per-joint vector field of a struct (the controller's options, a
+/// drive's parameters): the new value must have as many entries as the struct was made for
+/// (ValueError naming `name` otherwise); finiteness is the struct's validate()'s check.
+template <typename Options, typename Vector>
+auto joint_vector_getter(Vector Options::* member) {
+  return [member](const Options& options) -> Vector { return options.*member; };
+}
+template <typename Options, typename Vector>
+auto joint_vector_setter(Vector Options::* member, const char* name) {
+  return [member, name](Options& options, py::handle value) {
+    Vector& target = options.*member;
+    target = vector_argument<Vector>(value, name, Finite::allowed, static_cast<int>(target.size()));
+  };
+}
+
 }  // namespace nsforce::bindings

@@ -21,7 +21,10 @@
 #include "nsforce/controller.hpp"
 #include "nsforce/controller_options.hpp"
 #include "nsforce/decomposition.hpp"
+#include "nsforce/drive.hpp"
+#include "nsforce/drive_plant.hpp"
 #include "nsforce/environment.hpp"
+#include "nsforce/friction.hpp"
 #include "nsforce/initial_pose.hpp"
 #include "nsforce/jacobian_derivatives.hpp"
 #include "nsforce/metrics.hpp"
@@ -33,6 +36,7 @@
 #include "nsforce/planar_robot.hpp"
 #include "nsforce/plant.hpp"
 #include "nsforce/pose_trajectory.hpp"
+#include "nsforce/real_robot_simulation.hpp"
 #include "nsforce/robot_task_controller.hpp"
 #include "nsforce/robot_task_model.hpp"
 #include "nsforce/simulation.hpp"
@@ -57,6 +61,7 @@ NSFORCE_MODEL_INSTANCES(extern);
 NSFORCE_CONTROL_INSTANCES(extern);
 NSFORCE_TASK_INSTANCES(extern);
 NSFORCE_SPATIAL_INSTANCES(extern);
+NSFORCE_REAL_ROBOT_INSTANCES(extern);
 
 namespace nsforce::bindings {
 
@@ -94,6 +99,7 @@ void bind_spatial_robot(py::module_& module);
 void bind_task_control(py::module_& module);
 // The table, poles, spatial plant, pose references and closed loop (spatial_simulation.cpp).
 void bind_spatial_simulation(py::module_& module);
+void bind_real_robot(py::module_& module);
 
 // The bindings that depend on the joint count, compiled once for kRuntimeJoints: the model
 // (joints_model.cpp) and the controller with the closed loop (joints_control.cpp), called in

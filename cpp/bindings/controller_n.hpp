@@ -9,21 +9,6 @@
 
 namespace nsforce::bindings {
 
-/// A setter of a per-joint vector of the options: the new value must have as many entries as the
-/// options were made for (ValueError naming `name` otherwise); finiteness is the controller's
-/// check.
-template <typename Options, typename Vector>
-auto joint_vector_getter(Vector Options::* member) {
-  return [member](const Options& options) -> Vector { return options.*member; };
-}
-template <typename Options, typename Vector>
-auto joint_vector_setter(Vector Options::* member, const char* name) {
-  return [member, name](Options& options, py::handle value) {
-    Vector& target = options.*member;
-    target = vector_argument<Vector>(value, name, Finite::allowed, static_cast<int>(target.size()));
-  };
-}
-
 template <int N>
 void bind_controller_n(py::module_& module) {
   using Ctrl = Controller<N>;

@@ -109,3 +109,11 @@
       RobotTaskController<SpatialRobot, kRuntimeJoints, 6>&, SpatialPlant<kRuntimeJoints>&,        \
       const PoseTrajectory&, const VectorN<kRuntimeJoints>&, const VectorN<kRuntimeJoints>&,       \
       const SimulationSettings&, SpatialSimulationLog<kRuntimeJoints>&)
+
+#define NSFORCE_REAL_ROBOT_INSTANCES(KEYWORD)                                                      \
+  KEYWORD template class nsforce::DrivePlant<nsforce::kRuntimeJoints>;                             \
+  KEYWORD template struct nsforce::RealRobotLog<nsforce::kRuntimeJoints>;                          \
+  KEYWORD template void nsforce::simulate_real_robot(                                              \
+      Controller<kRuntimeJoints>&, const Plant<kRuntimeJoints>&,                                   \
+      const RealRobotEffects<kRuntimeJoints>&, const Trajectory&,                                  \
+      const VectorN<kRuntimeJoints>&, const SimulationSettings&, RealRobotLog<kRuntimeJoints>&)

@@ -3,10 +3,13 @@
 #include "instances.hpp"
 #include "nsforce/cholesky.hpp"
 #include "nsforce/decomposition.hpp"
+#include "nsforce/drive_plant.hpp"
 #include "nsforce/initial_pose.hpp"
 #include "nsforce/null_space_reference.hpp"
 #include "nsforce/objectives.hpp"
 #include "nsforce/planar_robot.hpp"
+#include "nsforce/real_robot_simulation.hpp"
 #include "nsforce/spatial_robot.hpp"
 
 NSFORCE_MODEL_INSTANCES();
+NSFORCE_REAL_ROBOT_INSTANCES();

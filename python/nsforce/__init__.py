@@ -26,6 +26,7 @@ from nsforce.decomposition import Decomposition, decompose
 from nsforce.environment import Environment, Obstacle, Wall
 from nsforce.path import SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Contacts, Plant
+from nsforce.real_robot import Drive, ForceSensor, Friction, FrictionCompensator, StiffDriveWarning
 from nsforce.pose_path import PoseWaypoints, SampledPoseTrajectory
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios import (
@@ -69,6 +70,11 @@ __all__ = [
     "SpatialSimulationResult",
     "Status",
     "StiffContactWarning",
+    "StiffDriveWarning",
+    "Drive",
+    "ForceSensor",
+    "Friction",
+    "FrictionCompensator",
     "Sweep",
     "SweepAxis",
     "SweepInterrupted",

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path as FilePath
 from typing import Any
 
@@ -46,6 +46,8 @@ _ARRAYS = (
     "manipulability",
     "controller_status",
 )
+# What a real-robot run adds (docs/real_robot.md): what the controller and the sensors saw.
+_REAL_ROBOT_ARRAYS = ("measured_force", "measured_obstacle_force", "motor_torque", "measured_q")
 _KEY_METRICS = (  # shown by the repr
     "tangential_error_rms_mm",
     "force_error_rms_n",
@@ -82,6 +84,13 @@ class SimulationResult:
         The controller's status bits at each sample.
     scenario : dict
         The scenario (TOML schema) that produced the run.
+    measured_force, measured_obstacle_force : ndarray (K, 2) or None
+        A real-robot run's filtered sensor readings (N): the TCP force the controller used and
+        the bar's (``force`` and ``obstacle_force`` are the true ones); ``None`` for an ideal run.
+    motor_torque : ndarray (K, n) or None
+        A real-robot run with a drive: the motor torques applied at the samples (N m, motor side).
+    measured_q : ndarray (K, n) or None
+        A real-robot run's joint angles as the controller read them (rad).
     """
 
     status: str
@@ -99,6 +108,10 @@ class SimulationResult:
     scenario: dict[str, Any] = field(repr=False)
     _metrics: dict[str, Any] = field(repr=False)
     plant_steps: int = 0
+    measured_force: FloatArray | None = None
+    measured_obstacle_force: FloatArray | None = None
+    motor_torque: FloatArray | None = None
+    measured_q: FloatArray | None = None
 
     def __repr__(self) -> str:
         """A one-line summary: status, samples, duration, joints and the key metrics."""
@@ -132,6 +145,9 @@ class SimulationResult:
     def save(self, path: str | FilePath) -> None:
         """Save as a compressed ``.npz`` (arrays, status, metrics and scenario as JSON)."""
         arrays = {name: getattr(self, name) for name in _ARRAYS}
+        for name in _REAL_ROBOT_ARRAYS:
+            if getattr(self, name) is not None:
+                arrays[name] = getattr(self, name)
         np.savez_compressed(
             FilePath(path),
             **arrays,
@@ -151,6 +167,7 @@ def load_result(path: str | FilePath) -> SimulationResult:
         if missing:
             raise ValueError(f"{path} is not an nsforce result (missing {missing})")
         arrays = {name: np.array(data[name]) for name in _ARRAYS}
+        arrays.update({name: np.array(data[name]) for name in _REAL_ROBOT_ARRAYS if name in data})
         return SimulationResult(
             status=str(data["status"]),
             scenario=json.loads(str(data["scenario_json"])) if "scenario_json" in data else {},
@@ -182,10 +199,18 @@ def simulate(scenario: Scenario) -> SimulationResult:
             f"scenario must be a nsforce.Scenario or SpatialScenario, got {type(scenario).__name__}"
         )
     job = scenario._core_job()
-    log = _core.simulate(*job)
-    _, _, path, _, _, settings = job
-    metrics = _core.compute_metrics(log, path, settings)
-    return result_from_log(scenario, log, metrics.as_dict())
+    controller, plant, path, q0, _, settings = job
+    effects = scenario._effects
+    if effects is None:
+        log = _core.simulate(*job)
+        return result_from_log(scenario, log, _core.compute_metrics(log, path, settings).as_dict())
+    real = _core.simulate_real_robot(controller, plant, effects, path, q0, settings)
+    metrics = _core.compute_metrics(real.base, path, settings).as_dict()
+    result = result_from_log(scenario, real.base, metrics)
+    extra = {name: np.array(getattr(real, name)) for name in _REAL_ROBOT_ARRAYS}
+    if effects.drive is None:
+        extra["motor_torque"] = None
+    return replace(result, **extra)
 
 
 def result_from_log(scenario: Scenario, log: Any, metrics: dict[str, Any]) -> SimulationResult:

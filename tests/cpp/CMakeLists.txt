@@ -63,6 +63,7 @@ set(NSFORCE_CHECK_OPTIONS_test_spatial_robot_alloc FORCE_INCLUDE realtime_eigen_
 set(NSFORCE_CHECK_OPTIONS_test_spatial_simulation FORCE_INCLUDE realtime_eigen_assert.hpp)
 set(NSFORCE_CHECK_OPTIONS_test_spatial_environment FORCE_INCLUDE realtime_eigen_assert.hpp)
 set(NSFORCE_CHECK_OPTIONS_test_spatial_plant FORCE_INCLUDE realtime_eigen_assert.hpp)
+set(NSFORCE_CHECK_OPTIONS_test_drive_plant FORCE_INCLUDE realtime_eigen_assert.hpp)
 set(NSFORCE_CHECK_OPTIONS_test_pose_trajectory FORCE_INCLUDE realtime_eigen_assert.hpp)
 
 file(GLOB NSFORCE_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)

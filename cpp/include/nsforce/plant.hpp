@@ -39,6 +39,23 @@ class Plant {
     return acceleration_from(data_, tau, qdd);
   }
 
+  /// qdd of the arm with `added_inertia` (e.g. a drive's reflected rotor inertia) added to H(q):
+  /// `(H + added_inertia) qdd = tau - C dq - g + tau_E`. False if it cannot be factorised.
+  bool acceleration(const Vector& q, const Vector& dq, const Vector& tau,
+                    const MatrixNN<N>& added_inertia, Vector& qdd) noexcept {
+    robot_.compute_forward_terms(q, dq, data_);
+    data_.mass_matrix += added_inertia;
+    return acceleration_from(data_, tau, qdd);
+  }
+
+  /// `g(q) - tau_E(q, 0)`: the joint torque that holds the arm at rest at q (N m).
+  const Vector& holding_torque(const Vector& q) noexcept {
+    robot_.compute_forward_terms(q, Vector::Zero(robot_.joint_count()), data_);
+    environment_.evaluate(robot_, data_, forces_);
+    holding_ = data_.gravity_torque - forces_.joint_torque;
+    return holding_;
+  }
+
   /// One RK4 step in place. Returns Status::ok; Status::invalid_input (nothing done) when a
   /// kRuntimeJoints vector does not have the robot's joint count; or Status::factorization_failed
   /// (state left as the non-finite result, for the caller to detect divergence) when a stage fails.
@@ -73,6 +90,7 @@ class Plant {
   RobotData<N> data_;
   RobotData<N> first_stage_;
   ContactForces<N> forces_;
+  Vector holding_ = Vector::Zero(default_joints<N>);
   Cholesky<N> factor_{};
 };
 

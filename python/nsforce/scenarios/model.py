@@ -27,8 +27,17 @@ from nsforce.environment import Environment, Obstacle, Wall
 from nsforce.initial_pose import InitialPoseError, InitialPoseSettings, find_initial_pose
 from nsforce.path import PathLike, SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Plant
+from nsforce.real_robot import (
+    Drive,
+    ForceSensor,
+    Friction,
+    FrictionCompensator,
+    RealRobot,
+    check_control_delay,
+    drive_step_check,
+)
 from nsforce.robot import PlanarRobot
-from nsforce.scenarios.schema import read_toml, scenario_arguments
+from nsforce.scenarios.schema import path_table, read_toml, robot_table, scenario_arguments
 from nsforce.scenarios.spatial import SpatialScenario
 from nsforce.scenarios.spatial_schema import spatial_scenario_from_dict
 from nsforce.scenarios.warnings import StiffContactWarning
@@ -72,6 +81,10 @@ class Scenario:
     initial : InitialPoseSettings
     max_joint_speed : float
         A run whose joint speed reaches it is ``diverged`` (rad/s).
+    drive, friction, compensator, sensor : Drive, Friction, FrictionCompensator, ForceSensor
+        The real robot's effects (``docs/real_robot.md``); ``None``: that effect is off.
+    control_delay : int
+        Whole control periods between a measurement and its torque (0: none).
 
     Building a scenario validates it (every value in C++: ``ValueError`` naming the field and the
     value), finds the initial pose (``initial_q``; raises :class:`InitialPoseError`), builds the
@@ -97,10 +110,16 @@ class Scenario:
     regularization_onset: float = _OPTIONS.regularization_onset
     initial: InitialPoseSettings = field(default_factory=InitialPoseSettings)
     max_joint_speed: float = _SETTINGS.max_joint_speed
+    drive: Drive | None = None
+    friction: Friction | None = None
+    compensator: FrictionCompensator | None = None
+    sensor: ForceSensor | None = None
+    control_delay: int = 0
     initial_q: FloatArray = field(init=False, repr=False, compare=False)
     initial_pose_iterations: int = field(init=False, repr=False, compare=False)
     _job: tuple[Any, ...] = field(init=False, repr=False, compare=False)
     _plant: Plant = field(init=False, repr=False, compare=False)
+    _effects: Any = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         _check_type("robot", self.robot, PlanarRobot)
@@ -156,6 +175,16 @@ class Scenario:
             ) from error
         if self.initial.q is not None and len(self.initial.q) != self.dof:
             raise ValueError(f"initial.q must have {self.dof} entries, got {len(self.initial.q)}")
+        for name, kind in (("drive", Drive), ("friction", Friction), ("sensor", ForceSensor)):
+            if getattr(self, name) is not None:
+                _check_type(name, getattr(self, name), kind)
+        if self.compensator is not None:
+            _check_type("compensator", self.compensator, FrictionCompensator)
+        object.__setattr__(self, "control_delay", check_control_delay(self.control_delay))
+        real = self.real_robot
+        effects = real.effects(self.dof, self.control_rate) if real.any else None
+        if self.drive is not None:
+            drive_step_check(self.drive, self.dof, self.plant_dt)
         self._seed()  # checks the length of initial.seed
         self._check_reach()
         self._check_stiffness()
@@ -170,6 +199,7 @@ class Scenario:
         dq0 = np.zeros(self.dof)
         dq0.setflags(write=False)
         object.__setattr__(self, "_plant", plant)
+        object.__setattr__(self, "_effects", effects)
         object.__setattr__(
             self, "_job", (controller, plant._core, self.path._core, q0, dq0, settings)
         )
@@ -179,6 +209,11 @@ class Scenario:
     def dof(self) -> int:
         """Number of joints."""
         return self.robot.dof
+
+    @property
+    def real_robot(self) -> RealRobot:
+        """The real robot's effects of this scenario (``.any``: whether one is on)."""
+        return RealRobot(self.drive, self.friction, self.compensator, self.sensor, self.control_delay)
 
     @property
     def control_period(self) -> float:
@@ -417,9 +452,9 @@ class Scenario:
     # ---- files ----
     def to_dict(self) -> dict[str, Any]:
         """The scenario as a plain dictionary (the TOML schema)."""
-        data: dict[str, Any] = {"robot": _robot_dict(self.robot)}
+        data: dict[str, Any] = {"robot": robot_table(self.robot)}
         if self.controller_robot is not None:
-            data["controller_robot"] = _robot_dict(self.controller_robot)
+            data["controller_robot"] = robot_table(self.controller_robot)
         if self.wall is not None:
             data["wall"] = {
                 "y": self.wall.y,
@@ -438,7 +473,7 @@ class Scenario:
                 }
                 for bar in self.obstacles
             ]
-        data["path"] = _path_dict(self.path)
+        data["path"] = path_table(self.path)
         data["gains"] = {
             "kp": self.gains.kp.tolist(),
             "kv": self.gains.kv.tolist(),
@@ -460,6 +495,12 @@ class Scenario:
             "max_joint_speed": self.max_joint_speed,
         }
         data["rates"] = {"control_rate": self.control_rate, "plant_dt": self.plant_dt}
+        if self.control_delay:
+            data["rates"]["control_delay"] = self.control_delay
+        for name in ("drive", "friction", "compensator", "sensor"):
+            table = getattr(self, name)
+            if table is not None:
+                data[name] = table.to_dict()
         initial: dict[str, Any] = {
             "gain": self.initial.gain,
             "tolerance": self.initial.tolerance,
@@ -515,49 +556,6 @@ def _check_type(name: str, value: Any, expected: type | tuple[type, ...]) -> Non
         kinds = expected if isinstance(expected, tuple) else (expected,)
         names = " or ".join(kind.__name__ for kind in kinds)
         raise TypeError(f"{name} must be a {names}, got {type(value).__name__}")
-
-
-def _path_dict(p: PathLike) -> dict[str, Any]:
-    """The ``[path]`` table of a path (``kind`` only for the waypoints and the samples)."""
-    if isinstance(p, TaskPath):
-        return {
-            "x_start": p.x_start,
-            "x_end": p.x_end,
-            "y": p.y,
-            "speed": p.speed,
-            "ramp_time": p.ramp_time,
-            "wait": p.wait,
-            "hold": p.hold,
-            "force": p.force.tolist(),
-        }
-    if isinstance(p, Waypoints):
-        return {
-            "kind": "waypoints",
-            "points": p.points.tolist(),
-            "speed": p.speed,
-            "ramp_time": p.ramp_time,
-            "wait": p.wait,
-            "hold": p.hold,
-            "dwell": p.dwell,
-            "force": p.force.tolist(),
-        }
-    data: dict[str, Any] = {"kind": "samples", "times": p.times.tolist()}
-    for name in ("positions", "velocities", "accelerations", "forces"):
-        value = getattr(p, name)
-        if value is not None:
-            data[name] = value.tolist()
-    data["force"] = p.force.tolist()
-    return data
-
-
-def _robot_dict(robot: PlanarRobot) -> dict[str, Any]:
-    return {
-        "lengths": robot.lengths.tolist(),
-        "masses": robot.masses.tolist(),
-        "com_distances": robot.com_distances.tolist(),
-        "inertias": robot.inertias.tolist(),
-        "gravity": robot.gravity.tolist(),
-    }
 
 
 __all__ = [

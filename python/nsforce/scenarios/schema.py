@@ -15,6 +15,7 @@ from nsforce.control import ControllerGains, SecondaryTask
 from nsforce.environment import Obstacle, Wall
 from nsforce.initial_pose import InitialPoseSettings
 from nsforce.path import PathLike, SampledTrajectory, TaskPath, Waypoints
+from nsforce.real_robot import Drive, ForceSensor, Friction, FrictionCompensator
 from nsforce.robot import PlanarRobot
 
 if sys.version_info >= (3, 11):
@@ -87,7 +88,31 @@ _SCHEMA: dict[str, dict[str, str]] = {
         "regularization_onset": "number",
         "max_joint_speed": "number",
     },
-    "rates": {"control_rate": "number", "plant_dt": "number"},
+    "rates": {"control_rate": "number", "plant_dt": "number", "control_delay": "number"},
+    "drive": {
+        "gear_ratio": "joint",
+        "motor_inertia": "joint",
+        "stiffness": "joint",
+        "damping": "joint",
+        "torque_limit": "joint",
+        "transmission": "string",
+        "measure": "string",
+    },
+    "friction": {
+        "coulomb": "joint",
+        "viscous": "joint",
+        "stribeck": "joint",
+        "stribeck_velocity": "joint",
+        "smoothing_velocity": "joint",
+    },
+    "compensator": {"coulomb": "joint", "viscous": "joint", "smoothing_velocity": "joint"},
+    "sensor": {
+        "noise_std": "number",
+        "resolution": "number",
+        "cutoff_hz": "number",
+        "order": "integer",
+        "seed": "integer",
+    },
     "initial": {
         "seed": "vector",
         "q": "vector",
@@ -107,6 +132,10 @@ _TOP_LEVEL = (
     "controller",
     "rates",
     "initial",
+    "drive",
+    "friction",
+    "compensator",
+    "sensor",
 )
 
 
@@ -131,6 +160,12 @@ def _check_value(key: str, kind: str, value: Any) -> Any:
         if not isinstance(value, list) or not all(_is_number(v) for v in value):
             raise TypeError(f"{key} must be a list of numbers, got {value!r}")
         return [float(v) for v in value]
+    if kind == "joint":  # one value for every joint, or one per joint
+        if _is_number(value):
+            return float(value)
+        if isinstance(value, list) and value and all(_is_number(v) for v in value):
+            return tuple(float(v) for v in value)
+        raise TypeError(f"{key} must be a number or a list of one number per joint, got {value!r}")
     if kind == "matrix":
         if (
             not isinstance(value, list)
@@ -348,6 +383,15 @@ def scenario_arguments(
     kwargs.update(controller)
     rates = _table(data, "rates", "rates")
     kwargs.update(rates)
+    for name, kind in (
+        ("drive", Drive),
+        ("friction", Friction),
+        ("compensator", FrictionCompensator),
+        ("sensor", ForceSensor),
+    ):
+        if name in data:
+            table = _table(data, name, name)
+            kwargs[name] = _named(name, lambda table=table, kind=kind: kind(**table))
     if "initial" in data:
         initial = _table(data, "initial", "initial")
         for key in ("seed", "q"):
@@ -355,6 +399,50 @@ def scenario_arguments(
                 initial[key] = tuple(initial[key])
         kwargs["initial"] = _named("initial", lambda: InitialPoseSettings(**initial))
     return kwargs
+
+
+def path_table(p: PathLike) -> dict[str, Any]:
+    """The ``[path]`` table of a path (``kind`` only for the waypoints and the samples)."""
+    if isinstance(p, TaskPath):
+        return {
+            "x_start": p.x_start,
+            "x_end": p.x_end,
+            "y": p.y,
+            "speed": p.speed,
+            "ramp_time": p.ramp_time,
+            "wait": p.wait,
+            "hold": p.hold,
+            "force": p.force.tolist(),
+        }
+    if isinstance(p, Waypoints):
+        return {
+            "kind": "waypoints",
+            "points": p.points.tolist(),
+            "speed": p.speed,
+            "ramp_time": p.ramp_time,
+            "wait": p.wait,
+            "hold": p.hold,
+            "dwell": p.dwell,
+            "force": p.force.tolist(),
+        }
+    data: dict[str, Any] = {"kind": "samples", "times": p.times.tolist()}
+    for name in ("positions", "velocities", "accelerations", "forces"):
+        value = getattr(p, name)
+        if value is not None:
+            data[name] = value.tolist()
+    data["force"] = p.force.tolist()
+    return data
+
+
+def robot_table(robot: PlanarRobot) -> dict[str, Any]:
+    """The ``[robot]`` table of a robot."""
+    return {
+        "lengths": robot.lengths.tolist(),
+        "masses": robot.masses.tolist(),
+        "com_distances": robot.com_distances.tolist(),
+        "inertias": robot.inertias.tolist(),
+        "gravity": robot.gravity.tolist(),
+    }
 
 
 def read_toml(path: str | FilePath, what: str = "scenario") -> dict[str, Any]:
