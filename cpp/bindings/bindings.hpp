@@ -22,8 +22,10 @@
 #include "nsforce/controller_options.hpp"
 #include "nsforce/decomposition.hpp"
 #include "nsforce/environment.hpp"
+#include "nsforce/force_sensor.hpp"
 #include "nsforce/initial_pose.hpp"
 #include "nsforce/jacobian_derivatives.hpp"
+#include "nsforce/low_pass_filter.hpp"
 #include "nsforce/metrics.hpp"
 #include "nsforce/null_space_reference.hpp"
 #include "nsforce/objectives.hpp"
@@ -94,6 +96,9 @@ void bind_spatial_robot(py::module_& module);
 void bind_task_control(py::module_& module);
 // The table, poles, spatial plant, pose references and closed loop (spatial_simulation.cpp).
 void bind_spatial_simulation(py::module_& module);
+// The force sensor and the controller's low-pass filter of the real-robot simulation
+// (force_measurement.cpp).
+void bind_force_measurement(py::module_& module);
 
 // The bindings that depend on the joint count, compiled once for kRuntimeJoints: the model
 // (joints_model.cpp) and the controller with the closed loop (joints_control.cpp), called in

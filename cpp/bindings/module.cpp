@@ -37,4 +37,5 @@ PYBIND11_MODULE(_core, module) {
   nb::bind_spatial_robot(module);
   nb::bind_task_control(module);
   nb::bind_spatial_simulation(module);
+  nb::bind_force_measurement(module);
 }
