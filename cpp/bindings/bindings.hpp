@@ -27,6 +27,7 @@
 #include "nsforce/friction.hpp"
 #include "nsforce/initial_pose.hpp"
 #include "nsforce/jacobian_derivatives.hpp"
+#include "nsforce/low_pass_filter.hpp"
 #include "nsforce/metrics.hpp"
 #include "nsforce/null_space_reference.hpp"
 #include "nsforce/objectives.hpp"
@@ -99,6 +100,10 @@ void bind_spatial_robot(py::module_& module);
 void bind_task_control(py::module_& module);
 // The table, poles, spatial plant, pose references and closed loop (spatial_simulation.cpp).
 void bind_spatial_simulation(py::module_& module);
+// The force sensor and the controller's low-pass filter of the real-robot simulation
+// (force_measurement.cpp).
+void bind_force_measurement(py::module_& module);
+// The drive, friction, compensator and the real robot's closed loop (real_robot.cpp).
 void bind_real_robot(py::module_& module);
 
 // The bindings that depend on the joint count, compiled once for kRuntimeJoints: the model
