@@ -38,9 +38,9 @@ struct DriveParameters {
   /// The defaults for an arm of `joints` joints.
   explicit DriveParameters(int joints)
       : gear_ratio(Vector::Constant(joints, 6.0)),
-        motor_inertia(Vector::Constant(joints, 2e-4)),
+        motor_inertia(Vector::Constant(joints, 1e-3)),
         stiffness(Vector::Constant(joints, 300.0)),
-        damping(Vector::Constant(joints, 0.2)),
+        damping(Vector::Constant(joints, 0.5)),
         torque_limit(Vector::Constant(joints, 3.0)) {}
 
   Vector gear_ratio;     ///< r = motor angle / link angle (dimensionless, > 0)
