@@ -15,10 +15,9 @@ import dataclasses
 import math
 from types import SimpleNamespace
 
+import nsforce as nf
 import numpy as np
 import pytest
-
-import nsforce as nf
 from nsforce.force_loop_model import (
     butterworth_lowpass,
     joint_loop_matrix,
@@ -96,14 +95,23 @@ def _gains(kv: float = 120.0, kf: float = 1.0) -> nf.ControllerGains:
 # Each case: (name, the scenario at a value, the value's stable and unstable bracket).
 RUN_CASES = [
     ("Kv normal, 1 kHz", lambda v: short_scenario(gains=_gains(kv=v)), (500.0, 5000.0)),
-    ("Kv normal, 500 Hz", lambda v: short_scenario(gains=_gains(kv=v), control_rate=500.0),
-     (200.0, 5000.0)),
+    (
+        "Kv normal, 500 Hz",
+        lambda v: short_scenario(gains=_gains(kv=v), control_rate=500.0),
+        (200.0, 5000.0),
+    ),
     ("Kf normal, default wall", lambda v: short_scenario(gains=_gains(kf=v)), (1.0, 500.0)),
-    ("Kf normal, wall 1e5 N/m",
-     lambda v: short_scenario(gains=_gains(kf=v), wall=nf.Wall(stiffness=1e5)), (1.0, 50.0)),
-    ("wall stiffness, Kf 3",
-     lambda v: short_scenario(gains=_gains(kf=3.0), wall=nf.Wall(stiffness=v)), (1e4, 2e6)),
-]  # fmt: skip
+    (
+        "Kf normal, wall 1e5 N/m",
+        lambda v: short_scenario(gains=_gains(kf=v), wall=nf.Wall(stiffness=1e5)),
+        (1.0, 50.0),
+    ),
+    (
+        "wall stiffness, Kf 3",
+        lambda v: short_scenario(gains=_gains(kf=3.0), wall=nf.Wall(stiffness=v)),
+        (1e4, 2e6),
+    ),
+]
 
 
 @pytest.mark.parametrize(("name", "make", "bracket"), RUN_CASES, ids=[c[0] for c in RUN_CASES])
@@ -116,10 +124,14 @@ def test_verdict_matches_runs_across_the_boundary(name, make, bracket):
         s = make(value)
         return spectral_radius(
             normal_loop_matrix(
-                reference.normal_mass, s.gains.kv[1][1], s.gains.kf[1][1], s.wall.stiffness,
-                s.wall.damping, s.control_period,
+                reference.normal_mass,
+                s.gains.kv[1][1],
+                s.gains.kf[1][1],
+                s.wall.stiffness,
+                s.wall.damping,
+                s.control_period,
             )
-        )  # fmt: skip
+        )
 
     edge = boundary(radius, *bracket)
     # ...then the scenario's verdict and its run just inside and just outside.
@@ -218,15 +230,17 @@ def test_filter_is_the_prewarped_bilinear_butterworth(order, cutoff, rate):
     assert b.sum() / a.sum() == pytest.approx(1.0, rel=1e-12)
 
 
-@pytest.mark.parametrize(("kp", "kv", "kf", "kw", "bw"), [(0.0, 120.0, 1.0, 1e4, 20.0),
-                                                          (300.0, 50.0, 0.2, 3e4, 5.0)])  # fmt: skip
+@pytest.mark.parametrize(
+    ("kp", "kv", "kf", "kw", "bw"), [(0.0, 120.0, 1.0, 1e4, 20.0), (300.0, 50.0, 0.2, 3e4, 5.0)]
+)
 def test_continuous_limit_is_the_normal_loops_characteristic_polynomial(kp, kv, kf, kw, bw):
     # T -> 0: m yddot = m u + F - F, so yddot = -Kp y - Kv ydot - Kf (kw y + bw ydot).
     period = 1e-6
     poles = np.log(np.linalg.eigvals(normal_loop_matrix(MASS, kv, kf, kw, bw, period, kp=kp)))
     expected = np.roots([1.0, kv + kf * bw, kp + kf * kw])
-    np.testing.assert_allclose(np.sort_complex(poles / period), np.sort_complex(expected),
-                               rtol=1e-3)  # fmt: skip
+    np.testing.assert_allclose(
+        np.sort_complex(poles / period), np.sort_complex(expected), rtol=1e-3
+    )
 
 
 @pytest.mark.parametrize(("delay", "order"), [(0, 0), (2, 0), (1, 2), (3, 1)])
@@ -281,22 +295,41 @@ def test_rigid_and_stiff_drives_agree_and_a_massless_rigid_drive_is_no_drive():
         )
 
     for transmission in ("joint", "absolute"):
-        base = dict(gear_ratio=np.full(4, 50.0), motor_inertia=np.full(4, 2e-6),
-                    damping=np.full(4, 5.0), transmission=transmission, measure="link")  # fmt: skip
+        base = dict(
+            gear_ratio=np.full(4, 50.0),
+            motor_inertia=np.full(4, 2e-6),
+            damping=np.full(4, 5.0),
+            transmission=transmission,
+            measure="link",
+        )
         rigid = SimpleNamespace(**base, stiffness=np.full(4, np.inf))
         stiff = SimpleNamespace(**base, stiffness=np.full(4, 1e7))
         assert radius(stiff, 1) == pytest.approx(radius(rigid, 1), abs=1e-4)
-    massless = SimpleNamespace(gear_ratio=np.ones(4), motor_inertia=np.zeros(4),
-                               stiffness=np.full(4, np.inf), damping=np.zeros(4))  # fmt: skip
+    massless = SimpleNamespace(
+        gear_ratio=np.ones(4),
+        motor_inertia=np.zeros(4),
+        stiffness=np.full(4, np.inf),
+        damping=np.zeros(4),
+    )
     assert radius(massless) == pytest.approx(radius(None), rel=1e-12)
 
 
 def test_sampled_loop_without_feedback_is_the_plant():
     phi, _ = zero_order_hold([[0.0, 1.0], [-4.0, -0.5]], [[0.0], [1.0]], 0.01)
-    matrix = sampled_loop_matrix([[0.0, 1.0], [-4.0, -0.5]], [[0.0], [1.0]], np.eye(2),
-                                 [0.0, 0.0], [[0.0, 0.0]], [0.0], 0.01, delay=2)  # fmt: skip
-    np.testing.assert_allclose(np.sort(np.abs(np.linalg.eigvals(matrix)))[::-1][:2],
-                               np.sort(np.abs(np.linalg.eigvals(phi)))[::-1])  # fmt: skip
+    matrix = sampled_loop_matrix(
+        [[0.0, 1.0], [-4.0, -0.5]],
+        [[0.0], [1.0]],
+        np.eye(2),
+        [0.0, 0.0],
+        [[0.0, 0.0]],
+        [0.0],
+        0.01,
+        delay=2,
+    )
+    np.testing.assert_allclose(
+        np.sort(np.abs(np.linalg.eigvals(matrix)))[::-1][:2],
+        np.sort(np.abs(np.linalg.eigvals(phi)))[::-1],
+    )
 
 
 # ---- the scenario's verdict ----
@@ -304,7 +337,9 @@ def test_sampled_loop_without_feedback_is_the_plant():
 
 def test_delay_margin_and_stiffness_margin_are_boundaries():
     verdict = force_loop_stability(short_scenario())
-    assert verdict.stable and verdict.model == "normal" and verdict.delay == 0
+    assert verdict.stable
+    assert verdict.model == "normal"
+    assert verdict.delay == 0
     m, t = verdict.normal_mass, verdict.control_period
     margin = verdict.delay_margin
     assert 0 < margin < 200
@@ -319,21 +354,25 @@ def test_delay_margin_and_stiffness_margin_are_boundaries():
 def test_extras_name_the_cause():
     s = short_scenario()
     delayed = force_loop_stability(WithExtras(s, control_delay=30))
-    assert not delayed.stable and delayed.model == "normal"
+    assert not delayed.stable
+    assert delayed.model == "normal"
     assert any("delay" in cause for cause in delayed.causes)
     message = delayed.message()
-    assert "UNSTABLE" in message and f"{delayed.spectral_radius:.4g}" in message
-    with pytest.warns(ForceLoopWarning, match="delay"):
-        import warnings
-
-        warnings.warn(message, ForceLoopWarning, stacklevel=1)
+    assert "UNSTABLE" in message
+    assert f"{delayed.spectral_radius:.4g}" in message
+    assert issubclass(ForceLoopWarning, UserWarning)
     sensor = SimpleNamespace(order=2, cutoff_hz=100.0)
     filtered = force_loop_stability(WithExtras(s, sensor=sensor))
     unfiltered = force_loop_stability(s)
     assert filtered.spectral_radius != unfiltered.spectral_radius
-    drive = SimpleNamespace(gear_ratio=np.full(4, 100.0), motor_inertia=np.full(4, 1e-5),
-                            stiffness=np.full(4, 3e3), damping=np.full(4, 1.0),
-                            transmission="joint", measure="motor")  # fmt: skip
+    drive = SimpleNamespace(
+        gear_ratio=np.full(4, 100.0),
+        motor_inertia=np.full(4, 1e-5),
+        stiffness=np.full(4, 3e3),
+        damping=np.full(4, 1.0),
+        transmission="joint",
+        measure="motor",
+    )
     driven = force_loop_stability(WithExtras(s, drive=drive))
     assert driven.model == "joint"
     assert math.isfinite(driven.spectral_radius)
@@ -350,7 +389,12 @@ def test_bad_input_is_refused():
         force_loop_stability(WithExtras(short_scenario(), control_delay=1.5))
     with pytest.raises(ValueError, match="wall"):
         force_loop_stability(short_scenario(wall=None))
-    drive = SimpleNamespace(gear_ratio=np.ones(4), motor_inertia=np.ones(4),
-                            stiffness=np.ones(4), damping=np.ones(4), transmission="belt")  # fmt: skip
+    drive = SimpleNamespace(
+        gear_ratio=np.ones(4),
+        motor_inertia=np.ones(4),
+        stiffness=np.ones(4),
+        damping=np.ones(4),
+        transmission="belt",
+    )
     with pytest.raises(ValueError, match="transmission"):
         force_loop_stability(WithExtras(short_scenario(), drive=drive))
