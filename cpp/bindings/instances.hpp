@@ -115,5 +115,5 @@
   KEYWORD template struct nsforce::RealRobotLog<nsforce::kRuntimeJoints>;                          \
   KEYWORD template void nsforce::simulate_real_robot(                                              \
       Controller<kRuntimeJoints>&, const Plant<kRuntimeJoints>&,                                   \
-      const RealRobotEffects<kRuntimeJoints>&, const Trajectory&,                                  \
-      const VectorN<kRuntimeJoints>&, const SimulationSettings&, RealRobotLog<kRuntimeJoints>&)
+      const RealRobotEffects<kRuntimeJoints>&, const Trajectory&, const VectorN<kRuntimeJoints>&,  \
+      const SimulationSettings&, RealRobotLog<kRuntimeJoints>&)

@@ -54,8 +54,8 @@ void bind_real_robot(py::module_& module) {
       .def(
           "torque",
           [](const Friction& self, py::handle velocity) {
-            const Vector w = vector_argument<Vector>(velocity, "velocity", Finite::required,
-                                                     self.joint_count());
+            const Vector w =
+                vector_argument<Vector>(velocity, "velocity", Finite::required, self.joint_count());
             Vector out = Vector::Zero(self.joint_count());
             self.torque(w, out);
             return out;
@@ -77,8 +77,8 @@ void bind_real_robot(py::module_& module) {
       .def(
           "torque",
           [](const Compensator& self, py::handle velocity) {
-            const Vector w = vector_argument<Vector>(velocity, "velocity", Finite::allowed,
-                                                     self.joint_count());
+            const Vector w =
+                vector_argument<Vector>(velocity, "velocity", Finite::allowed, self.joint_count());
             Vector out = Vector::Zero(self.joint_count());
             self.torque(w, out);
             return out;

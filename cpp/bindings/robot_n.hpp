@@ -44,6 +44,24 @@ void bind_robot_n(py::module_& module) {
       .def_property_readonly("com_distances", &Robot::com_distances)
       .def_property_readonly("inertias", &Robot::inertias)
       .def_property_readonly("gravity", &Robot::gravity)
+      .def_property_readonly("rotor_inertia",
+                             [](const Robot& robot) -> typename Robot::Matrix {
+                               if (robot.has_rotor_inertia()) return robot.rotor_inertia();
+                               const int n = robot.joint_count();
+                               return Robot::Matrix::Zero(n, n);
+                             })
+      .def(
+          "with_rotor_inertia",
+          [](const Robot& robot, const Eigen::MatrixXd& inertia) {
+            const int n = robot.joint_count();
+            detail::require_entries(inertia.rows() == n && inertia.cols() == n, "rotor_inertia",
+                                    std::to_string(n) + " x " + std::to_string(n) +
+                                        " entries (joints x joints)",
+                                    inertia.size());
+            return robot.with_rotor_inertia(typename Robot::Matrix(inertia));
+          },
+          py::arg("rotor_inertia"),
+          "A copy whose mass matrix adds the constant rotor_inertia (n x n, kg m^2).")
       .def(
           "tcp_position",
           [](const Robot& robot, py::handle q) { return robot.tcp_position(angles(robot, q)); },

@@ -26,8 +26,8 @@ from nsforce.decomposition import Decomposition, decompose
 from nsforce.environment import Environment, Obstacle, Wall
 from nsforce.path import SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Contacts, Plant
-from nsforce.real_robot import Drive, ForceSensor, Friction, FrictionCompensator, StiffDriveWarning
 from nsforce.pose_path import PoseWaypoints, SampledPoseTrajectory
+from nsforce.real_robot import Drive, ForceSensor, Friction, FrictionCompensator, StiffDriveWarning
 from nsforce.robot import PlanarRobot
 from nsforce.scenarios import (
     InitialPoseError,
@@ -52,7 +52,11 @@ __all__ = [
     "Controller",
     "ControllerGains",
     "Decomposition",
+    "Drive",
     "Environment",
+    "ForceSensor",
+    "Friction",
+    "FrictionCompensator",
     "InitialPoseError",
     "InitialPoseSettings",
     "Obstacle",
@@ -71,10 +75,6 @@ __all__ = [
     "Status",
     "StiffContactWarning",
     "StiffDriveWarning",
-    "Drive",
-    "ForceSensor",
-    "Friction",
-    "FrictionCompensator",
     "Sweep",
     "SweepAxis",
     "SweepInterrupted",

@@ -38,7 +38,7 @@ class StiffDriveWarning(StiffContactWarning):
 
 def _joint_value(name: str, value: Any) -> JointValue:
     """A scalar or a tuple of floats (``TypeError`` naming ``name`` otherwise)."""
-    if isinstance(value, bool) or isinstance(value, str):
+    if isinstance(value, bool | str):
         raise TypeError(f"{name} must be a number or one number per joint, got {value!r}")
     if np.ndim(value) == 0:
         try:
@@ -69,7 +69,9 @@ class _JointTable:
 
     def _coerce(self) -> None:
         for name in self._fields:
-            object.__setattr__(self, name, _joint_value(f"{self._table}.{name}", getattr(self, name)))
+            object.__setattr__(
+                self, name, _joint_value(f"{self._table}.{name}", getattr(self, name))
+            )
 
     def core(self, joints: int) -> Any:
         """The C++ struct for an arm of ``joints`` joints, validated under the table's name."""
@@ -139,6 +141,18 @@ class Drive(_JointTable):
     def _set_extra(self, out: Any) -> None:
         out.transmission = _core.Transmission.__members__[self.transmission]
         out.measure = _core.EncoderSide.__members__[self.measure]
+
+    def reflected_inertia(self, joints: int) -> np.ndarray:
+        """``T^T diag(r^2 B) T`` (kg m^2), shape (joints, joints): the motors seen by the links."""
+        reflected = _per_joint("drive.gear_ratio", self.gear_ratio, joints) ** 2 * _per_joint(
+            "drive.motor_inertia", self.motor_inertia, joints
+        )
+        t = (
+            np.tril(np.ones((joints, joints)))
+            if self.transmission == "absolute"
+            else np.eye(joints)
+        )
+        return t.T @ np.diag(reflected) @ t
 
     @property
     def rigid(self) -> bool:

@@ -117,11 +117,32 @@ class PlanarRobot:
         """In-plane gravity vector (m/s^2), shape (2,)."""
         return np.array(self._core.gravity)
 
+    @property
+    def rotor_inertia(self) -> FloatArray:
+        """The constant joint-space inertia added to ``H(q)`` (kg m^2), shape (n, n).
+
+        Zeros unless :meth:`with_rotor_inertia` gave it.
+        """
+        return np.array(self._core.rotor_inertia)
+
+    def with_rotor_inertia(self, rotor_inertia: ArrayLike) -> PlanarRobot:
+        """A copy whose mass matrix adds the constant ``rotor_inertia`` (kg m^2, shape (n, n)).
+
+        The motors' inertia reflected through their gears (symmetric, non-negative diagonal),
+        which a controller of a geared arm models (``docs/real_robot.md#the-controllers-model``);
+        ``ValueError`` naming ``rotor_inertia`` otherwise.
+        """
+        matrix = as_array("rotor_inertia", rotor_inertia, (self._n, self._n))
+        return PlanarRobot._from_core(self._core.with_rotor_inertia(matrix))
+
     def __repr__(self) -> str:
+        extra = (
+            f", rotor_inertia={self.rotor_inertia.tolist()}" if np.any(self.rotor_inertia) else ""
+        )
         return (
             f"PlanarRobot(lengths={self.lengths.tolist()}, masses={self.masses.tolist()}, "
             f"com_distances={self.com_distances.tolist()}, inertias={self.inertias.tolist()}, "
-            f"gravity={self.gravity.tolist()})"
+            f"gravity={self.gravity.tolist()}{extra})"
         )
 
     def __eq__(self, other: object) -> bool:
@@ -129,7 +150,14 @@ class PlanarRobot:
             return NotImplemented
         return self._n == other._n and all(
             np.array_equal(getattr(self, name), getattr(other, name))
-            for name in ("lengths", "masses", "com_distances", "inertias", "gravity")
+            for name in (
+                "lengths",
+                "masses",
+                "com_distances",
+                "inertias",
+                "gravity",
+                "rotor_inertia",
+            )
         )
 
     __hash__ = None  # type: ignore[assignment]

@@ -21,9 +21,9 @@
 #include <stdexcept>
 
 #include "check.hpp"
+#include "new_counter.hpp"
 #include "nsforce/drive_plant.hpp"
 #include "nsforce/real_robot_simulation.hpp"
-#include "new_counter.hpp"
 
 template class nsforce::DrivePlant<4>;
 template class nsforce::DrivePlant<nsforce::kRuntimeJoints>;
@@ -35,8 +35,8 @@ using nsforce::DrivePlant;
 using nsforce::DriveState;
 using nsforce::FrictionCompensator;
 using nsforce::FrictionParameters;
-using nsforce::Plant;
 using nsforce::PlanarRobot;
+using nsforce::Plant;
 using nsforce::Status;
 using nsforce::Transmission;
 using Vector4 = Eigen::Vector4d;
@@ -73,7 +73,8 @@ double total_energy(const DrivePlant<4>& plant, const DriveState<4>& state) {
 
 /// Runs `steps` steps at a constant motor torque and returns (work in - stored energy change -
 /// dissipated) relative to the work in, the dissipation integrated by the trapezoid rule.
-double energy_residual(DrivePlant<4>& plant, DriveState<4> state, const Vector4& torque, int steps) {
+double energy_residual(DrivePlant<4>& plant, DriveState<4> state, const Vector4& torque,
+                       int steps) {
   const double dt = plant.dt();
   const double start_energy = total_energy(plant, state);
   const Vector4 start_angle = state.motor_angle;
@@ -83,8 +84,7 @@ double energy_residual(DrivePlant<4>& plant, DriveState<4> state, const Vector4&
     plant.belt_torque(s, belt);
     plant.friction_torque(s, friction);
     const Matrix4 t = transmission_matrix(plant.drive().transmission);
-    const Vector4 slip =
-        s.motor_velocity.cwiseQuotient(plant.drive().gear_ratio) - t * s.dq;
+    const Vector4 slip = s.motor_velocity.cwiseQuotient(plant.drive().gear_ratio) - t * s.dq;
     return slip.dot(plant.drive().damping.cwiseProduct(slip)) + friction.dot(s.motor_velocity);
   };
   double dissipated = 0.0;
@@ -168,8 +168,8 @@ TEST(Drive, RestStateHoldsTheArmOnAWall) {
   nsforce::Wall wall;
   wall.y = robot.tcp_position(q)(1) - 1e-3;  // 1 mm deep: 10 N
   nsforce::Environment environment(true, wall, {});
-  DrivePlant<4> plant(Plant<4>(robot, environment, 1e-4),
-                      test_drive(Transmission::absolute), std::nullopt);
+  DrivePlant<4> plant(Plant<4>(robot, environment, 1e-4), test_drive(Transmission::absolute),
+                      std::nullopt);
   DriveState<4> state = plant.rest_state(q);
   Vector4 hold;
   plant.holding_motor_torque(q, hold);
@@ -251,7 +251,7 @@ TEST(Drive, RefusesBadParametersByName) {
 
 TEST(Drive, StepDoesNotAllocate) {
   static_assert(noexcept(std::declval<DrivePlant<4>&>().step(std::declval<DriveState<4>&>(),
-                                                              std::declval<const Vector4&>())));
+                                                             std::declval<const Vector4&>())));
   for (const bool rigid : {false, true}) {
     DriveParameters<4> drive = test_drive(Transmission::absolute);
     if (rigid) drive.stiffness.setConstant(kInf);

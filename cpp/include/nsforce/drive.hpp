@@ -95,7 +95,7 @@ struct DriveParameters {
   /// out = T^-1 in (link angles of motor-axis angles).
   void from_motor_axes(const Vector& in, Vector& out) const noexcept {
     for (Eigen::Index i = 0; i < in.size(); ++i) {
-      out(i) = transmission == Transmission::absolute && i > 0 ? in(i) - in(i - 1) : in(i);
+      out(i) = transmission == Transmission::absolute && i > 0 ? in(i)-in(i - 1) : in(i);
     }
   }
   /// out = T^T in (joint torques of motor-axis torques).
@@ -110,7 +110,7 @@ struct DriveParameters {
   void from_joint_torques(const Vector& in, Vector& out) const noexcept {
     const Eigen::Index n = in.size();
     for (Eigen::Index i = 0; i < n; ++i) {
-      out(i) = transmission == Transmission::absolute && i + 1 < n ? in(i) - in(i + 1) : in(i);
+      out(i) = transmission == Transmission::absolute && i + 1 < n ? in(i)-in(i + 1) : in(i);
     }
   }
 };

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "nsforce/drive.hpp"
 #include "nsforce/friction.hpp"
@@ -109,8 +110,8 @@ DrivePlant<N>::DrivePlant(const Plant<N>& plant, const DriveParameters<N>& drive
     : plant_(plant),
       drive_(drive),
       friction_(friction),
-      reflected_inertia_(MatrixNN<N>::Zero(plant.robot().joint_count(),
-                                           plant.robot().joint_count())),
+      reflected_inertia_(
+          MatrixNN<N>::Zero(plant.robot().joint_count(), plant.robot().joint_count())),
       scratch_(Vector::Zero(plant.robot().joint_count())),
       scratch2_(Vector::Zero(plant.robot().joint_count())),
       k1_(plant.robot().joint_count()),
@@ -119,6 +120,11 @@ DrivePlant<N>::DrivePlant(const Plant<N>& plant, const DriveParameters<N>& drive
       k4_(plant.robot().joint_count()),
       work_(plant.robot().joint_count()) {
   const int n = plant.robot().joint_count();
+  if (plant.robot().has_rotor_inertia()) {
+    throw std::invalid_argument(
+        "plant: its robot has a rotor_inertia, but the drive models the motors itself (give the "
+        "plant the links alone; the controller's model may have it)");
+  }
   drive_.validate(n, "drive");
   if (friction_) friction_->validate(n, "friction");
   // T^T diag(r^2 B) T: entry (i, j) sums r_k^2 B_k over the motors k that move both joints.
@@ -171,10 +177,10 @@ void DrivePlant<N>::belt_torque(const DriveState<N>& state, Vector& torque) cons
   }
   drive_.to_motor_axes(state.q, scratch_);
   drive_.to_motor_axes(state.dq, scratch2_);
-  torque = drive_.stiffness.cwiseProduct(state.motor_angle.cwiseQuotient(drive_.gear_ratio) -
-                                         scratch_) +
-           drive_.damping.cwiseProduct(state.motor_velocity.cwiseQuotient(drive_.gear_ratio) -
-                                       scratch2_);
+  torque =
+      drive_.stiffness.cwiseProduct(state.motor_angle.cwiseQuotient(drive_.gear_ratio) - scratch_) +
+      drive_.damping.cwiseProduct(state.motor_velocity.cwiseQuotient(drive_.gear_ratio) -
+                                  scratch2_);
 }
 
 template <int N>
@@ -211,8 +217,9 @@ bool DrivePlant<N>::derivative(const DriveState<N>& state, const Vector& motor_t
   belt_torque(state, belt);
   friction_torque(state, work_.motor_velocity);
   rate.motor_angle = state.motor_velocity;
-  rate.motor_velocity = (motor_torque - work_.motor_velocity - belt.cwiseQuotient(drive_.gear_ratio))
-                            .cwiseQuotient(drive_.motor_inertia);
+  rate.motor_velocity =
+      (motor_torque - work_.motor_velocity - belt.cwiseQuotient(drive_.gear_ratio))
+          .cwiseQuotient(drive_.motor_inertia);
   drive_.to_joint_torques(belt, scratch2_);
   return plant_.acceleration(state.q, state.dq, scratch2_, rate.dq);
 }

@@ -41,9 +41,10 @@ struct FrictionParameters {
   void validate(int joints, const std::string& name = "friction") const {
     const auto each = [&](const Vector& values, const char* field, bool positive) {
       detail::require_joint_entries(values, joints, detail::field_name(name, field));
-      detail::require_each(
-          values, positive ? detail::is_positive_finite : detail::is_non_negative_finite,
-          detail::field_name(name, field), positive ? "positive and finite" : "finite and non-negative");
+      detail::require_each(values,
+                           positive ? detail::is_positive_finite : detail::is_non_negative_finite,
+                           detail::field_name(name, field),
+                           positive ? "positive and finite" : "finite and non-negative");
     };
     each(coulomb, "coulomb", false);
     each(viscous, "viscous", false);
@@ -90,9 +91,10 @@ struct FrictionCompensator {
   void validate(int joints, const std::string& name = "compensator") const {
     const auto each = [&](const Vector& values, const char* field, bool positive) {
       detail::require_joint_entries(values, joints, detail::field_name(name, field));
-      detail::require_each(
-          values, positive ? detail::is_positive_finite : detail::is_non_negative_finite,
-          detail::field_name(name, field), positive ? "positive and finite" : "finite and non-negative");
+      detail::require_each(values,
+                           positive ? detail::is_positive_finite : detail::is_non_negative_finite,
+                           detail::field_name(name, field),
+                           positive ? "positive and finite" : "finite and non-negative");
     };
     each(coulomb, "coulomb", false);
     each(viscous, "viscous", false);

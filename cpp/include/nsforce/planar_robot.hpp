@@ -153,6 +153,33 @@ class PlanarRobot {
   const Vector& com_distances() const noexcept { return com_distances_; }
   const Vector& inertias() const noexcept { return inertias_; }
   const Vector2& gravity() const noexcept { return gravity_; }
+  /// The constant joint-space inertia added to H(q) (kg m^2): zero unless with_rotor_inertia().
+  const Matrix& rotor_inertia() const noexcept { return rotor_inertia_; }
+  bool has_rotor_inertia() const noexcept { return has_rotor_inertia_; }
+
+  /// A copy whose mass matrix adds the constant `rotor_inertia` (kg m^2, symmetric positive
+  /// semi-definite, n x n): the motors' inertia reflected through their gears, which a controller
+  /// of a geared arm models (docs/real_robot.md#the-controllers-model). Throws
+  /// std::invalid_argument naming `rotor_inertia`.
+  PlanarRobot with_rotor_inertia(const Matrix& rotor_inertia) const {
+    const int n = joint_count();
+    detail::require_entries(rotor_inertia.rows() == n && rotor_inertia.cols() == n, "rotor_inertia",
+                            std::to_string(n) + " x " + std::to_string(n) +
+                                " entries (joints x joints)",
+                            rotor_inertia.size());
+    detail::require(rotor_inertia.allFinite(), "rotor_inertia", -1, "finite", rotor_inertia.sum());
+    const double asymmetry = (rotor_inertia - rotor_inertia.transpose()).cwiseAbs().maxCoeff();
+    detail::require(asymmetry <= 1e-12 * (1.0 + rotor_inertia.cwiseAbs().maxCoeff()),
+                    "rotor_inertia", -1, "symmetric", asymmetry);
+    for (int i = 0; i < n; ++i) {
+      detail::require(rotor_inertia(i, i) >= 0.0, "rotor_inertia", i,
+                      "non-negative on the diagonal", rotor_inertia(i, i));
+    }
+    PlanarRobot out = *this;
+    out.rotor_inertia_ = rotor_inertia;
+    out.has_rotor_inertia_ = true;
+    return out;
+  }
 
   /// Fills every quantity of `data` at (q, dq): kinematics, J, Jdot, H, C, C dq, g. One sin/cos
   /// per joint.
@@ -241,6 +268,7 @@ class PlanarRobot {
       absolute_coriolis_torque(a) = torque;
     }
     suffix_sandwich(absolute_mass, data.mass_matrix);
+    if (has_rotor_inertia_) data.mass_matrix += rotor_inertia_;
     // C dq = S F S^T dq = S (F thd): suffix sums.
     double accumulated = 0.0;
     for (int j = n - 1; j >= 0; --j) {
@@ -350,6 +378,7 @@ class PlanarRobot {
       absolute_mass(b, b) += inertias_(b);
     }
     suffix_sandwich(absolute_mass, data.mass_matrix);
+    if (has_rotor_inertia_) data.mass_matrix += rotor_inertia_;
     suffix_sandwich(absolute_coriolis, data.coriolis_matrix);
     data.coriolis_torque.noalias() = data.coriolis_matrix * data.joint_velocities;
     compute_gravity(data);
@@ -582,6 +611,8 @@ class PlanarRobot {
   Vector2 gravity_;
   Matrix coupling_;      ///< P_ab = sum_{i >= max(a,b)} m_i L^i_a L^i_b (kg m^2)
   Vector first_moment_;  ///< G_a = sum_{i >= a} m_i L^i_a (kg m)
+  Matrix rotor_inertia_ = Matrix::Zero(max_joints<N>, max_joints<N>);  ///< added to H (kg m^2)
+  bool has_rotor_inertia_ = false;
 };
 
 }  // namespace nsforce

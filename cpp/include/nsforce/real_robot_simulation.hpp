@@ -29,11 +29,11 @@ inline constexpr int kMaxControlDelay = 100;
 /// simulate()'s, to the bit.
 template <int N>
 struct RealRobotEffects {
-  std::optional<DriveParameters<N>> drive;          ///< motors and belts
-  std::optional<FrictionParameters<N>> friction;    ///< gear friction (needs the drive)
+  std::optional<DriveParameters<N>> drive;            ///< motors and belts
+  std::optional<FrictionParameters<N>> friction;      ///< gear friction (needs the drive)
   std::optional<FrictionCompensator<N>> compensator;  ///< the controller's (needs the drive)
-  std::optional<ForceSensorSettings> sensor;        ///< noise of both force sensors
-  std::optional<LowPassFilterSettings> filter;      ///< the controller's filter of both readings
+  std::optional<ForceSensorSettings> sensor;          ///< noise of both force sensors
+  std::optional<LowPassFilterSettings> filter;        ///< the controller's filter of both readings
   int control_delay = 0;  ///< whole control periods from measurement to applied torque
 
   /// Throws std::invalid_argument naming the field (`drive.gear_ratio[0]`, `sensor.cutoff_hz`,
@@ -56,11 +56,10 @@ struct RealRobotEffects {
     }
     if (sensor) sensor->validate("sensor");
     if (filter) filter->validate(1.0 / control_period, "sensor");
-    detail::require(control_delay >= 0 && control_delay <= kMaxControlDelay,
-                    "rates.control_delay", -1,
-                    "a whole number of control periods from 0 to " +
-                        std::to_string(kMaxControlDelay),
-                    control_delay);
+    detail::require(
+        control_delay >= 0 && control_delay <= kMaxControlDelay, "rates.control_delay", -1,
+        "a whole number of control periods from 0 to " + std::to_string(kMaxControlDelay),
+        control_delay);
   }
 };
 
@@ -70,11 +69,11 @@ template <int N>
 struct RealRobotLog {
   using RowsN = typename SimulationLog<N>::RowsN;
   using Rows2 = typename SimulationLog<N>::Rows2;
-  SimulationLog<N> base;           ///< the true state and forces, the commanded joint torques
-  Rows2 measured_force;            ///< the TCP force the controller used (filtered reading) (N)
-  Rows2 measured_obstacle_force;   ///< the bar sensor's filtered reading (N)
-  RowsN motor_torque;              ///< tau_m applied at the sample (N m, motor side)
-  RowsN measured_q;                ///< q the controller used (rad)
+  SimulationLog<N> base;          ///< the true state and forces, the commanded joint torques
+  Rows2 measured_force;           ///< the TCP force the controller used (filtered reading) (N)
+  Rows2 measured_obstacle_force;  ///< the bar sensor's filtered reading (N)
+  RowsN motor_torque;             ///< tau_m applied at the sample (N m, motor side)
+  RowsN measured_q;               ///< q the controller used (rad)
 
   void allocate(std::size_t rows, int joints) {
     base.allocate(rows, joints);
@@ -131,7 +130,9 @@ struct DriveLoopPlant {
   Vector scratch;
   const Vector& link_q() const noexcept { return state.q; }
   const Vector& link_dq() const noexcept { return state.dq; }
-  void measure(Vector& q_out, Vector& dq_out) const noexcept { plant.measure(state, q_out, dq_out); }
+  void measure(Vector& q_out, Vector& dq_out) const noexcept {
+    plant.measure(state, q_out, dq_out);
+  }
   const ContactForces<N>& contacts() noexcept { return plant.contacts(state); }
   bool command(const Vector& joint_torque, Vector& applied) noexcept {
     plant.motor_torque_of(joint_torque, applied);
@@ -148,9 +149,7 @@ struct DriveLoopPlant {
     }
     return limited;
   }
-  void holding_command(Vector& applied) noexcept {
-    plant.holding_motor_torque(state.q, applied);
-  }
+  void holding_command(Vector& applied) noexcept { plant.holding_motor_torque(state.q, applied); }
   void step(const Vector& applied) noexcept { plant.step(state, applied); }
   const PlanarRobot<N>& robot() const noexcept { return plant.plant().robot(); }
   double dt() const noexcept { return plant.dt(); }
@@ -161,8 +160,8 @@ struct DriveLoopPlant {
 template <int N, typename LoopPlant>
 void real_robot_loop(Controller<N>& controller, LoopPlant& plant,
                      const RealRobotEffects<N>& effects, const Trajectory& path,
-                     const SimulationSettings& settings, std::size_t steps,
-                     std::size_t decimation, RealRobotLog<N>& log) {
+                     const SimulationSettings& settings, std::size_t steps, std::size_t decimation,
+                     RealRobotLog<N>& log) {
   using Vector = VectorN<N>;
   const int n = controller.joint_count();
   const auto delay = static_cast<std::size_t>(effects.control_delay);

@@ -153,9 +153,12 @@ bool closed_loop_on_fixed_plant(Controller<kRuntimeJoints>& controller,
                                 std::size_t decimation, SimulationLog<kRuntimeJoints>& log) {
   const PlanarRobot<kRuntimeJoints>& robot = plant.robot();
   if (robot.joint_count() != M) return false;
-  Plant<M> fixed(PlanarRobot<M>(robot.lengths(), robot.masses(), robot.com_distances(),
-                                robot.inertias(), robot.gravity()),
-                 plant.environment(), plant.dt());
+  PlanarRobot<M> fixed_robot(robot.lengths(), robot.masses(), robot.com_distances(),
+                             robot.inertias(), robot.gravity());
+  if (robot.has_rotor_inertia()) {
+    fixed_robot = fixed_robot.with_rotor_inertia(MatrixNN<M>(robot.rotor_inertia()));
+  }
+  Plant<M> fixed(fixed_robot, plant.environment(), plant.dt());
   closed_loop(controller, fixed, path, q0, dq0, settings, steps, decimation, log);
   return true;
 }

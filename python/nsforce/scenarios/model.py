@@ -213,7 +213,9 @@ class Scenario:
     @property
     def real_robot(self) -> RealRobot:
         """The real robot's effects of this scenario (``.any``: whether one is on)."""
-        return RealRobot(self.drive, self.friction, self.compensator, self.sensor, self.control_delay)
+        return RealRobot(
+            self.drive, self.friction, self.compensator, self.sensor, self.control_delay
+        )
 
     @property
     def control_period(self) -> float:
@@ -232,8 +234,16 @@ class Scenario:
 
     @property
     def model(self) -> PlanarRobot:
-        """The controller's model (``controller_robot`` or the plant's robot)."""
-        return self.controller_robot if self.controller_robot is not None else self.robot
+        """The controller's model: ``controller_robot``, else the plant's robot.
+
+        With a drive and no ``controller_robot``, the plant's robot with the drive's reflected
+        motor inertia (``docs/real_robot.md#the-controllers-model``).
+        """
+        if self.controller_robot is not None:
+            return self.controller_robot
+        if self.drive is not None:
+            return self.robot.with_rotor_inertia(self.drive.reflected_inertia(self.dof))
+        return self.robot
 
     @property
     def desired_force(self) -> FloatArray:

@@ -32,6 +32,7 @@ _SCHEMA: dict[str, dict[str, str]] = {
         "com_distances": "vector",
         "inertias": "vector",
         "gravity": "vector",
+        "rotor_inertia": "square",
     },
     "wall": {
         "y": "number",
@@ -166,6 +167,12 @@ def _check_value(key: str, kind: str, value: Any) -> Any:
         if isinstance(value, list) and value and all(_is_number(v) for v in value):
             return tuple(float(v) for v in value)
         raise TypeError(f"{key} must be a number or a list of one number per joint, got {value!r}")
+    if kind == "square":  # a joints x joints matrix (its size is checked with the robot)
+        if not isinstance(value, list) or not all(
+            isinstance(row, list) and all(_is_number(v) for v in row) for row in value
+        ):
+            raise TypeError(f"{key} must be a list of rows of numbers, got {value!r}")
+        return [[float(v) for v in row] for row in value]
     if kind == "matrix":
         if (
             not isinstance(value, list)
@@ -223,14 +230,21 @@ def _robot_from(table: dict[str, Any], name: str) -> PlanarRobot:
         raise ValueError(f"{name} needs the keys '{name}.lengths' and '{name}.masses'")
     return _named(
         name,
-        lambda: PlanarRobot(
-            table["lengths"],
-            table["masses"],
-            table.get("com_distances"),
-            table.get("inertias"),
-            table.get("gravity", (0.0, 0.0)),
+        lambda: _with_rotor_inertia(
+            PlanarRobot(
+                table["lengths"],
+                table["masses"],
+                table.get("com_distances"),
+                table.get("inertias"),
+                table.get("gravity", (0.0, 0.0)),
+            ),
+            table.get("rotor_inertia"),
         ),
     )
+
+
+def _with_rotor_inertia(robot: PlanarRobot, rotor_inertia: Any) -> PlanarRobot:
+    return robot if rotor_inertia is None else robot.with_rotor_inertia(rotor_inertia)
 
 
 PATH_KINDS: tuple[str, ...] = ("line", "waypoints", "samples")
@@ -442,6 +456,7 @@ def robot_table(robot: PlanarRobot) -> dict[str, Any]:
         "com_distances": robot.com_distances.tolist(),
         "inertias": robot.inertias.tolist(),
         "gravity": robot.gravity.tolist(),
+        **({"rotor_inertia": robot.rotor_inertia.tolist()} if robot.rotor_inertia.any() else {}),
     }
 
 
