@@ -4,9 +4,12 @@
 
     nsforce run paper [--out DIR] [--no-animation]     the paper's experiment (Figs. 2-5)
     nsforce run panda [--task pose|position] [--out DIR] [--no-animation]
+    nsforce run real-robot [--out DIR]                 the paper's real robot (Figs. 6-8)
                                                        the experiment on a Franka Panda
     nsforce run FILE.toml [--out DIR] [--no-animation] a scenario file
-    nsforce compare [paper | panda] [--out DIR]        the variants side by side
+    nsforce compare [paper | panda | real-robot] [--out DIR]
+                                                       the variants side by side (real-robot:
+                                                       the ablation of its effects)
     nsforce sweep FILE [--out DIR | --resume DIR] [--threads N | --dask-workers N | ...]
                                                        a parameter sweep (table and plots)
     nsforce bench [--quick] [--json FILE] [--cpp-json FILE] [--rounds N] [--min-time S]
@@ -35,10 +38,13 @@ from pathlib import Path as FilePath
 from typing import TYPE_CHECKING, Any, TextIO
 
 from nsforce._cli_panda import compare_panda, run_panda, run_spatial
+from nsforce._cli_real_robot import compare_real_robot, run_real_robot
 from nsforce._cli_support import (
     DEFAULT_COMPARE_OUT,
     DEFAULT_PANDA_COMPARE_OUT,
     DEFAULT_PANDA_OUT,
+    DEFAULT_REAL_ROBOT_COMPARE_OUT,
+    DEFAULT_REAL_ROBOT_OUT,
     DEFAULT_RUN_OUT,
     DEFAULT_SWEEP_OUT,
     EXIT_DIVERGED,
@@ -100,6 +106,8 @@ def _run(args: argparse.Namespace) -> int:
         return run_panda(args)
     if args.task is not None or args.plant != "nsforce":
         raise CliError("--task and --plant apply to 'nsforce run panda' only")
+    if args.scenario == "real-robot":
+        return run_real_robot(args)
     scenario = _load(args.scenario)
     out = FilePath(args.out if args.out is not None else DEFAULT_RUN_OUT)
     if isinstance(scenario, SpatialScenario):
@@ -126,6 +134,8 @@ def _compare(args: argparse.Namespace) -> int:
 
     if args.experiment == "panda":
         return compare_panda(args)
+    if args.experiment == "real-robot":
+        return compare_real_robot(args)
     out = FilePath(args.out if args.out is not None else DEFAULT_COMPARE_OUT)
     out.mkdir(parents=True, exist_ok=True)
     results = run_variants(progress=lambda items: progress(items, sys.stderr))
@@ -307,17 +317,26 @@ def build_parser() -> argparse.ArgumentParser:
             "Simulate one scenario and write fig2_tcp_error.png, fig3_tcp_force.png, "
             "fig4_obstacle_force.png, fig5_poses.png, log.npz, metrics.json, scenario.toml "
             "and animation.gif; print the metrics. 'panda' (or a spatial scenario file) writes "
-            "tcp_error.png, tcp_force.png, obstacle_force.png, poses.png and the same others."
+            "tcp_error.png, tcp_force.png, obstacle_force.png, poses.png and the same others. "
+            "'real-robot' (the paper's Figs. 6-8: belts, friction and its compensator, noisy "
+            "filtered sensors, 500 Hz with one period of delay) writes fig6_tcp_error.png, "
+            "fig7_tcp_force.png, fig8_obstacle_force.png (each over the ideal run), log.npz, "
+            "metrics.json and scenario.toml."
         ),
     )
     run.add_argument(
-        "scenario", metavar="SCENARIO", help="'paper', 'panda' or a scenario TOML file"
+        "scenario",
+        metavar="SCENARIO",
+        help="'paper', 'panda', 'real-robot' or a scenario TOML file",
     )
     run.add_argument(
         "--out",
         default=None,
         metavar="DIR",
-        help=f"output directory ({DEFAULT_RUN_OUT}; {DEFAULT_PANDA_OUT} for panda)",
+        help=(
+            f"output directory ({DEFAULT_RUN_OUT}; {DEFAULT_PANDA_OUT} for panda, "
+            f"{DEFAULT_REAL_ROBOT_OUT} for real-robot)"
+        ),
     )
     run.add_argument(
         "--no-animation", action="store_true", help="do not write animation.gif (faster)"
@@ -345,21 +364,26 @@ def build_parser() -> argparse.ArgumentParser:
             + ") and write metrics.csv, metrics.md and the figures "
             + ", ".join(COMPARISON_FIGURES)
             + "; print the table. 'compare panda' runs the Panda experiment's variants "
-            + "(pole, projection, kn, null-space law, task, and MuJoCo's plant when installed)."
+            + "(pole, projection, kn, null-space law, task, and MuJoCo's plant when installed); "
+            + "'compare real-robot' the ablation of the real robot's effects (each alone and all, "
+            + "at 0.5x, 1x and 2x their defaults: metrics.csv, metrics.md, ablation.png)."
         ),
     )
     compare.add_argument(
         "experiment",
         nargs="?",
-        choices=("paper", "panda"),
+        choices=("paper", "panda", "real-robot"),
         default="paper",
-        help="the planar paper experiment (default) or the Panda experiment",
+        help="the planar paper experiment (default), the Panda experiment or the real robot",
     )
     compare.add_argument(
         "--out",
         default=None,
         metavar="DIR",
-        help=f"output directory ({DEFAULT_COMPARE_OUT}; {DEFAULT_PANDA_COMPARE_OUT} for panda)",
+        help=(
+            f"output directory ({DEFAULT_COMPARE_OUT}; {DEFAULT_PANDA_COMPARE_OUT} for panda, "
+            f"{DEFAULT_REAL_ROBOT_COMPARE_OUT} for real-robot)"
+        ),
     )
     compare.set_defaults(handler=_compare)
 

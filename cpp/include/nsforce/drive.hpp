@@ -38,7 +38,7 @@ struct DriveParameters {
   /// The defaults for an arm of `joints` joints.
   explicit DriveParameters(int joints)
       : gear_ratio(Vector::Constant(joints, 6.0)),
-        motor_inertia(Vector::Constant(joints, 1e-3)),
+        motor_inertia(Vector::Constant(joints, 3e-3)),
         stiffness(Vector::Constant(joints, 300.0)),
         damping(Vector::Constant(joints, 0.5)),
         torque_limit(Vector::Constant(joints, 3.0)) {}
