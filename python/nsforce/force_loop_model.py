@@ -17,6 +17,7 @@ from nsforce._validation import FloatArray
 
 __all__ = [
     "butterworth_lowpass",
+    "friction_slope",
     "joint_loop_matrix",
     "normal_loop_matrix",
     "sampled_loop_matrix",
@@ -260,6 +261,8 @@ def joint_loop_matrix(
     delay: int = 0,
     filt: tuple[ArrayLike, ArrayLike] | None = None,
     drive: Any = None,
+    friction: ArrayLike = 0.0,
+    compensation: ArrayLike = 0.0,
 ) -> FloatArray:
     """The one-period map of the joint-space model (the ``"joint"`` model).
 
@@ -269,7 +272,9 @@ def joint_loop_matrix(
     q) + d (pdot - T qd)``, ``tau_link = T^T tau_s`` (T = I for ``"joint"``, the lower-triangular
     ones for ``"absolute"``); an infinite stiffness is a rigid drive, ``H + T^T r^2 B T``. The
     controller ``tau_cmd = K_q q_m + K_dq qd_m + k_F F_m`` reads ``q_m = T^-1 p`` (``"motor"``) or
-    ``q`` (``"link"``).
+    ``q`` (``"link"``). The gear friction and the compensator enter by their slopes at rest
+    (motor side, ``c_f = f'(0)``, ``c_c = fhat'(0)``): the motors feel ``- r^2 c_f pdot``
+    (link side) and the command, sampled and delayed with it, adds ``r^2 c_c pdot(t_k)``.
 
     Parameters
     ----------
@@ -292,6 +297,9 @@ def joint_loop_matrix(
     drive : object or None
         ``gear_ratio``, ``motor_inertia`` (kg m^2), ``stiffness`` (N m/rad), ``damping`` (N m
         s/rad): shape (n,) each; ``transmission``, ``measure``.
+    friction, compensation : float or array_like, shape (n,)
+        ``c_f``, ``c_c``: the slopes at zero velocity of the gear friction and of the controller's
+        compensator (N m s/rad, motor side; :func:`friction_slope`); only with a drive.
 
     Returns
     -------
@@ -309,15 +317,23 @@ def joint_loop_matrix(
     wall_k = kw * np.outer(jn, jn) + g
     wall_b = bw * np.outer(jn, jn)
     eye, zero = np.eye(n), np.zeros((n, n))
+    gains = np.hstack([kq, kd])
     if drive is None or _rigid_drive(drive, n):
         inertia = h if drive is None else h + _reflected_inertia(drive, n)
         hi = np.linalg.inv(inertia)
-        a = np.block([[zero, eye], [-hi @ wall_k, -hi @ wall_b]])
+        # The friction and the compensator reflected through the gear: T^T r^2 c T qd.
+        reflect = zero if drive is None else _reflected(drive, n, friction)
+        a = np.block([[zero, eye], [-hi @ wall_k, -hi @ (wall_b + reflect)]])
         b = np.vstack([zero, hi])
         measured = np.eye(2 * n)
+        if drive is not None:
+            gains = np.hstack([kq, kd + _reflected(drive, n, compensation)])
         force = np.concatenate([kw * jn, bw * jn])
     else:
         t, r2b, k, d = _drive_matrices(drive, n)
+        r2 = _drive_field(drive, "gear_ratio", n) ** 2
+        c_f = r2 * _slope("friction", friction, n)
+        c_c = r2 * _slope("compensation", compensation, n)
         hi = np.linalg.inv(h)
         mi = np.linalg.inv(r2b)
         tt = t.T
@@ -331,7 +347,7 @@ def joint_loop_matrix(
                     hi @ tt @ d,
                 ],
                 [zero, zero, zero, eye],
-                [mi @ k @ t, mi @ d @ t, -mi @ k, -mi @ d],
+                [mi @ k @ t, mi @ d @ t, -mi @ k, -mi @ (d + np.diag(c_f))],
             ]
         )
         b = np.vstack([zero, zero, zero, mi @ np.linalg.inv(tt)])
@@ -341,8 +357,42 @@ def joint_loop_matrix(
             measured = np.block([[zero, zero, ti, zero], [zero, zero, zero, ti]])
         else:
             measured = np.block([[eye, zero, zero, zero], [zero, eye, zero, zero]])
-    gains = np.hstack([kq, kd])
+        # The compensator reads the motor velocities: a command T^T r^2 c_c pdot (as tau_cmd).
+        measured = np.vstack([measured, np.block([[zero, zero, zero, eye]])])
+        gains = np.hstack([gains, tt @ np.diag(c_c)])
     return sampled_loop_matrix(a, b, measured, force, gains, kfv, period, delay, filt)
+
+
+def friction_slope(friction: Any = None, compensator: Any = None, joints: int = 1) -> FloatArray:
+    """The slope at zero velocity of a gear friction or of a compensator (motor side).
+
+    ``f'(0) = (coulomb + stribeck) / smoothing_velocity + viscous`` (the smoothed sign's slope;
+    a compensator has no ``stribeck``).
+
+    Parameters
+    ----------
+    friction : object or None
+        ``coulomb`` (N m), ``viscous`` (N m s/rad), ``smoothing_velocity`` (rad/s) and, for a
+        friction, ``stribeck`` (N m): scalars or shape (joints,).
+    compensator : object or None
+        Used when ``friction`` is None (the same fields without ``stribeck``).
+    joints : int
+
+    Returns
+    -------
+    ndarray, shape (joints,)
+        N m s/rad; zeros for None.
+    """
+    table = friction if friction is not None else compensator
+    if table is None:
+        return np.zeros(joints)
+    peak = _drive_field(table, "coulomb", joints)
+    if hasattr(table, "stribeck"):
+        peak = peak + _drive_field(table, "stribeck", joints)
+    smoothing = _drive_field(table, "smoothing_velocity", joints)
+    if np.any(smoothing <= 0.0):
+        raise ValueError(f"smoothing_velocity must be positive, got {smoothing}")
+    return peak / smoothing + _drive_field(table, "viscous", joints)
 
 
 # ---- the drive's fields ----
@@ -369,6 +419,20 @@ def _measure(drive: Any) -> str:
     if kind not in ("motor", "link"):
         raise ValueError(f"drive.measure must be 'motor' or 'link', got {kind!r}")
     return str(kind)
+
+
+def _slope(name: str, value: ArrayLike, n: int) -> FloatArray:
+    slope = np.array(np.broadcast_to(np.asarray(value, dtype=float), (n,)))
+    if not np.all(np.isfinite(slope)):
+        raise ValueError(f"{name} slope must be finite, got {slope}")
+    return slope
+
+
+def _reflected(drive: Any, n: int, slope: ArrayLike) -> FloatArray:
+    """``T^T diag(r^2 c) T``: a motor-side damping ``c`` as a joint-side one (rigid drive)."""
+    t = _transmission(drive, n)
+    r = _drive_field(drive, "gear_ratio", n)
+    return t.T @ np.diag(r**2 * _slope("friction", slope, n)) @ t
 
 
 def _rigid_drive(drive: Any, n: int) -> bool:

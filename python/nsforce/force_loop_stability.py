@@ -35,6 +35,7 @@ from nsforce.force_loop_model import (
     _reflected_inertia,
     _rigid_drive,
     butterworth_lowpass,
+    friction_slope,
     joint_loop_matrix,
     normal_loop_matrix,
     spectral_radius,
@@ -135,6 +136,7 @@ class _Loop:
     normal_mass: float
     gains: tuple[float, float, float]  # kp, kv, kf of the normal row
     joint: tuple[FloatArray, ...] | None  # H, j_n, G, K_q, K_dq, k_F; None: the normal model
+    slopes: tuple[FloatArray, FloatArray] | None = None  # friction's, compensator's at rest
 
     def radius(
         self, delay: int | None = None, factor: float = 1.0, filt: bool = True, drive: bool = True
@@ -163,6 +165,7 @@ class _Loop:
                 d,
                 f,
                 self.drive if drive else None,
+                *((0.0, 0.0) if self.slopes is None else self.slopes),
             )
         return spectral_radius(matrix)
 
@@ -316,6 +319,12 @@ def force_loop_stability(scenario: Any) -> ForceLoopStability:
             lambda q: np.asarray(robot.jacobian(q))[1], q0, 1e-6
         ) + _central_difference(lambda q: np.asarray(robot.gravity_torque(q)), q0, 1e-6)
         joint = (h, jn, geometric, *controller_linearisation(scenario, q0, force))
+    slopes = None
+    if drive is not None:
+        slopes = (
+            friction_slope(getattr(scenario, "friction", None), joints=n),
+            friction_slope(compensator=getattr(scenario, "compensator", None), joints=n),
+        )
     loop = _Loop(
         period=1.0 / rate,
         delay=delay,
@@ -326,5 +335,6 @@ def force_loop_stability(scenario: Any) -> ForceLoopStability:
         normal_mass=normal_mass,
         gains=normal,
         joint=joint,
+        slopes=slopes,
     )
     return loop_stability(loop)

@@ -56,13 +56,14 @@ class WithExtras:
 # ---- the closed-loop runs ----
 
 
-def run_is_stable(scenario: nf.Scenario, kick: float = 0.2) -> bool:
+def run_is_stable(scenario: nf.Scenario, kick: float = -0.2) -> bool:
     """Whether the closed-loop run of `scenario` is stable.
 
     The run starts off its equilibrium by `kick` N of wall force (the pose moved along the
     normal), so that an unstable mode starts well above round-off. Stable: status "ok" and the
-    force error's envelope over the last 0.1 s below half of that over the first 0.05 s (it
-    decays); an unstable loop diverges, leaves the wall or keeps its error growing.
+    force's envelope about its mean over the last 0.1 s below half of that over the first 0.05 s
+    (it decays; about the final mean, not F_d, because a drive leaves a static force error of its
+    own); an unstable loop diverges, leaves the wall or keeps oscillating.
     """
     q0 = np.asarray(scenario.initial_q)
     jn = scenario.robot.jacobian(q0)[1]
@@ -73,9 +74,11 @@ def run_is_stable(scenario: nf.Scenario, kick: float = 0.2) -> bool:
     result = nf.simulate(kicked)
     if result.status != "ok":
         return False
-    error = np.abs(result.force[:, 1] - scenario.desired_force[1])
+    force = result.force[:, 1]
+    last = result.t > result.t[-1] - 0.1
+    error = np.abs(force - force[last].mean())
     early = error[result.t < result.t[0] + 0.05].max()
-    late = error[result.t > result.t[-1] - 0.1].max()
+    late = error[last].max()
     return bool(late < 0.5 * early)
 
 
