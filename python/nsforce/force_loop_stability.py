@@ -49,7 +49,8 @@ __all__ = [
     "loop_stability",
 ]
 
-_MAX_DELAY_SEARCHED = 200  # periods: the delay margin's search stops there
+_MAX_DELAY_SEARCHED = 100  # periods: the delay margin's search stops there (the loop's limit)
+_MAX_JOINT_DELAY_SEARCHED = 16  # in the joint model (its state grows by n a period: kept fast)
 _MAX_STIFFNESS_FACTOR = 2.0**20  # the wall-stiffness margin's search stops there
 
 
@@ -78,7 +79,8 @@ class ForceLoopStability:
         D, whole control periods.
     delay_margin : int
         The largest delay (periods) still stable with everything else as given; -1 when not even
-        D = 0 is; capped at 200 (searched up to there).
+        D = 0 is; capped at 100 (the loop's largest), at 16 in the joint model (searched up to
+        there).
     stiffness_margin : float
         Factor on the wall stiffness at which the loop becomes unstable (> 1 while stable, < 1
         when unstable; ``inf`` when none up to 2^20 (resp. none below) was found).
@@ -199,11 +201,12 @@ def _delay_margin(loop: _Loop) -> int:
     """The largest stable delay: doubling, then bisection (instability taken as persisting)."""
     if loop.radius(delay=0) >= 1.0:
         return -1
+    cap = _MAX_DELAY_SEARCHED if loop.joint is None else _MAX_JOINT_DELAY_SEARCHED
     good, bad = 0, 1
     while loop.radius(delay=bad) < 1.0:
-        good, bad = bad, 2 * bad
-        if good >= _MAX_DELAY_SEARCHED:
-            return _MAX_DELAY_SEARCHED
+        if bad >= cap:
+            return cap
+        good, bad = bad, min(2 * bad, cap)
     while bad - good > 1:
         mid = (good + bad) // 2
         good, bad = (mid, bad) if loop.radius(delay=mid) < 1.0 else (good, mid)

@@ -31,10 +31,12 @@ from nsforce.force_loop_stability import (
     controller_linearisation,
     force_loop_stability,
 )
+from nsforce.status import Status
 
 # A stroke of 0.1 mm, held: the loop stays at the start pose, where the model is linearised (along
 # the paper's 0.6 m the normal mass, and with it the boundary, changes).
 SHORT_PATH = nf.TaskPath(x_end=-0.3499, speed=1e-3, ramp_time=0.05, wait=0.05, hold=0.4)
+SATURATED = int(Status.SATURATED)
 MASS = 0.41  # kg, about the paper arm's normal mass at its start pose
 
 
@@ -63,7 +65,8 @@ def run_is_stable(scenario: nf.Scenario, kick: float = -0.2) -> bool:
     normal), so that an unstable mode starts well above round-off. Stable: status "ok" and the
     force's envelope about its mean over the last 0.1 s below half of that over the first 0.05 s
     (it decays; about the final mean, not F_d, because a drive leaves a static force error of its
-    own); an unstable loop diverges, leaves the wall or keeps oscillating.
+    own), and the same of the motor torques with a drive, and no torque limit reached; an unstable
+    loop diverges, leaves the wall, keeps oscillating or buzzes its motors at their limit.
     """
     q0 = np.asarray(scenario.initial_q)
     jn = scenario.robot.jacobian(q0)[1]
@@ -74,12 +77,18 @@ def run_is_stable(scenario: nf.Scenario, kick: float = -0.2) -> bool:
     result = nf.simulate(kicked)
     if result.status != "ok":
         return False
-    force = result.force[:, 1]
+    if np.any(result.controller_status & SATURATED):
+        return False
     last = result.t > result.t[-1] - 0.1
-    error = np.abs(force - force[last].mean())
-    early = error[result.t < result.t[0] + 0.05].max()
-    late = error[last].max()
-    return bool(late < 0.5 * early)
+    first = result.t < result.t[0] + 0.05
+    signals = [result.force[:, 1:2]]
+    if result.motor_torque is not None:  # a motor mode barely moves the links
+        signals.append(result.motor_torque)
+    for signal in signals:
+        error = np.abs(signal - signal[last].mean(axis=0)).max(axis=1)
+        if not error[last].max() < 0.5 * error[first].max():
+            return False
+    return True
 
 
 def boundary(radius_of: object, low: float, high: float) -> float:
@@ -143,6 +152,84 @@ def test_verdict_matches_runs_across_the_boundary(name, make, bracket):
     assert not force_loop_stability(outside).stable
     assert run_is_stable(inside), f"{name}: the run at 0.8 x the boundary {edge:.4g} is unstable"
     assert not run_is_stable(outside), f"{name}: the run at 1.25 x {edge:.4g} is stable"
+
+
+# ---- the real robot's loop: delay, drive, filter (the verdict against runs) ----
+
+
+def _quiet(cutoff_hz: float) -> nf.ForceSensor:
+    return nf.ForceSensor(noise_std=0.0, resolution=0.0, cutoff_hz=cutoff_hz)
+
+
+@pytest.mark.parametrize(
+    ("name", "scenario", "lowest_unstable"),
+    [
+        # The drive's motor mode (the Kv rows on the motor encoders through r^2 B): D = 3.
+        ("default drive, 1 kHz", short_scenario(drive=nf.Drive()), 3),
+        # The rigid normal loop: unstable from D = 12 (0.8 x / 1.25 x: 9 and 14).
+        ("rigid, 1 kHz", short_scenario(), 12),
+    ],
+)
+def test_delay_boundary_matches_runs(name, scenario, lowest_unstable):
+    verdict = force_loop_stability(scenario)
+    assert verdict.delay_margin == lowest_unstable - 1
+    sides = (2, 3) if lowest_unstable == 3 else (9, 14)
+    stable, unstable = (scenario.with_changes(control_delay=d) for d in sides)
+    assert force_loop_stability(stable).stable
+    assert not force_loop_stability(unstable).stable
+    assert run_is_stable(stable), f"{name}: the run at delay {sides[0]} is unstable"
+    assert not run_is_stable(unstable), f"{name}: the run at delay {sides[1]} is stable"
+
+
+def test_wall_stiffness_boundary_with_delay_and_filter_matches_runs():
+    s = short_scenario(control_delay=2, sensor=_quiet(100.0))
+    edge = s.wall.stiffness * force_loop_stability(s).stiffness_margin
+    assert 1e5 < edge < 1.5e5  # 1.20e5 N/m
+    inside, outside = (s.with_changes(wall=nf.Wall(stiffness=f * edge)) for f in (0.8, 1.25))
+    assert force_loop_stability(inside).stable
+    assert not force_loop_stability(outside).stable
+    assert run_is_stable(inside)
+    assert not run_is_stable(outside)
+
+
+def test_filter_cutoff_window_matches_runs():
+    """At Kf 3 and a 3e5 N/m wall the loop is unstable for cutoffs between about 164 and 261 Hz
+    (the filter's lag meets the wall's resonance); the runs agree on both edges."""
+
+    def make(cutoff: float) -> nf.Scenario:
+        return short_scenario(
+            gains=_gains(kf=3.0), wall=nf.Wall(stiffness=3e5), sensor=_quiet(cutoff)
+        )
+
+    def radius(cutoff: float) -> float:
+        return force_loop_stability(make(cutoff)).spectral_radius
+
+    low = boundary(radius, 100.0, 200.0)
+    high = 1.0 / boundary(lambda inverse: radius(1.0 / inverse), 1.0 / 400.0, 1.0 / 200.0)
+    assert 150.0 < low < 180.0
+    assert 240.0 < high < 280.0
+    for cutoff, stable in ((0.8 * low, True), (1.25 * low, False)):
+        assert force_loop_stability(make(cutoff)).stable == stable
+        assert run_is_stable(make(cutoff)) == stable, f"cutoff {cutoff:.4g} Hz"
+    for cutoff, stable in ((0.8 * high, False), (1.25 * high, True)):
+        assert force_loop_stability(make(cutoff)).stable == stable
+        assert run_is_stable(make(cutoff)) == stable, f"cutoff {cutoff:.4g} Hz"
+
+
+def test_real_robot_at_rest_is_stable_by_its_friction():
+    """The paper's real robot (500 Hz, one period of delay): without friction the drive's motor
+    mode grows (radius 1.021, the motor torques buzz at their limit); the gear friction's slope at
+    rest damps it, and the run held at the start pose settles."""
+    real = nf.paper_scenario(real_robot=True, obstacle=False).with_changes(
+        path=SHORT_PATH, sensor=_quiet(31.25)
+    )
+    assert force_loop_stability(real).stable
+    assert run_is_stable(real)
+    bare = real.with_changes(friction=None, compensator=None)
+    verdict = force_loop_stability(bare)
+    assert not verdict.stable
+    assert verdict.spectral_radius == pytest.approx(1.0213, abs=2e-3)
+    assert not run_is_stable(bare)
 
 
 def test_joint_model_matches_the_codes_own_linearisation():
