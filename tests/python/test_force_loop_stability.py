@@ -6,7 +6,8 @@
   the joint-space model against the normal one and against the one-period linearisation of the
   C++ controller and plant themselves;
 - the verdict against closed-loop runs on both sides of the model's boundary: run_is_stable()
-  takes any scenario (delay, filter and drive runs are added to RUN_CASES once the loop has them).
+  takes any scenario (the gains in RUN_CASES; the delay with and without a drive, the wall
+  stiffness with a delay and a filter, the filter's cutoff and the real robot's friction below).
 """
 
 from __future__ import annotations
