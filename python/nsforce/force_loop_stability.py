@@ -35,6 +35,7 @@ from nsforce.force_loop_model import (
     _reflected_inertia,
     _rigid_drive,
     butterworth_lowpass,
+    friction_slope,
     joint_loop_matrix,
     normal_loop_matrix,
     spectral_radius,
@@ -48,7 +49,8 @@ __all__ = [
     "loop_stability",
 ]
 
-_MAX_DELAY_SEARCHED = 200  # periods: the delay margin's search stops there
+_MAX_DELAY_SEARCHED = 100  # periods: the delay margin's search stops there (the loop's limit)
+_MAX_JOINT_DELAY_SEARCHED = 16  # in the joint model (its state grows by n a period: kept fast)
 _MAX_STIFFNESS_FACTOR = 2.0**20  # the wall-stiffness margin's search stops there
 
 
@@ -77,7 +79,8 @@ class ForceLoopStability:
         D, whole control periods.
     delay_margin : int
         The largest delay (periods) still stable with everything else as given; -1 when not even
-        D = 0 is; capped at 200 (searched up to there).
+        D = 0 is; capped at 100 (the loop's largest), at 16 in the joint model (searched up to
+        there).
     stiffness_margin : float
         Factor on the wall stiffness at which the loop becomes unstable (> 1 while stable, < 1
         when unstable; ``inf`` when none up to 2^20 (resp. none below) was found).
@@ -135,6 +138,7 @@ class _Loop:
     normal_mass: float
     gains: tuple[float, float, float]  # kp, kv, kf of the normal row
     joint: tuple[FloatArray, ...] | None  # H, j_n, G, K_q, K_dq, k_F; None: the normal model
+    slopes: tuple[FloatArray, FloatArray] | None = None  # friction's, compensator's at rest
 
     def radius(
         self, delay: int | None = None, factor: float = 1.0, filt: bool = True, drive: bool = True
@@ -163,6 +167,7 @@ class _Loop:
                 d,
                 f,
                 self.drive if drive else None,
+                *((0.0, 0.0) if self.slopes is None else self.slopes),
             )
         return spectral_radius(matrix)
 
@@ -196,11 +201,12 @@ def _delay_margin(loop: _Loop) -> int:
     """The largest stable delay: doubling, then bisection (instability taken as persisting)."""
     if loop.radius(delay=0) >= 1.0:
         return -1
+    cap = _MAX_DELAY_SEARCHED if loop.joint is None else _MAX_JOINT_DELAY_SEARCHED
     good, bad = 0, 1
     while loop.radius(delay=bad) < 1.0:
-        good, bad = bad, 2 * bad
-        if good >= _MAX_DELAY_SEARCHED:
-            return _MAX_DELAY_SEARCHED
+        if bad >= cap:
+            return cap
+        good, bad = bad, min(2 * bad, cap)
     while bad - good > 1:
         mid = (good + bad) // 2
         good, bad = (mid, bad) if loop.radius(delay=mid) < 1.0 else (good, mid)
@@ -316,6 +322,12 @@ def force_loop_stability(scenario: Any) -> ForceLoopStability:
             lambda q: np.asarray(robot.jacobian(q))[1], q0, 1e-6
         ) + _central_difference(lambda q: np.asarray(robot.gravity_torque(q)), q0, 1e-6)
         joint = (h, jn, geometric, *controller_linearisation(scenario, q0, force))
+    slopes = None
+    if drive is not None:
+        slopes = (
+            friction_slope(getattr(scenario, "friction", None), joints=n),
+            friction_slope(compensator=getattr(scenario, "compensator", None), joints=n),
+        )
     loop = _Loop(
         period=1.0 / rate,
         delay=delay,
@@ -326,5 +338,6 @@ def force_loop_stability(scenario: Any) -> ForceLoopStability:
         normal_mass=normal_mass,
         gains=normal,
         joint=joint,
+        slopes=slopes,
     )
     return loop_stability(loop)
