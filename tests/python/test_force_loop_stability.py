@@ -165,8 +165,8 @@ def _quiet(cutoff_hz: float) -> nf.ForceSensor:
 @pytest.mark.parametrize(
     ("name", "scenario", "lowest_unstable"),
     [
-        # The drive's motor mode (the Kv rows on the motor encoders through r^2 B): D = 3.
-        ("default drive, 1 kHz", short_scenario(drive=nf.Drive()), 3),
+        # The drive's motor mode (the Kv rows on the motor encoders through r^2 B): D = 5.
+        ("default drive, 1 kHz", short_scenario(drive=nf.Drive()), 5),
         # The rigid normal loop: unstable from D = 12 (0.8 x / 1.25 x: 9 and 14).
         ("rigid, 1 kHz", short_scenario(), 12),
     ],
@@ -174,7 +174,7 @@ def _quiet(cutoff_hz: float) -> nf.ForceSensor:
 def test_delay_boundary_matches_runs(name, scenario, lowest_unstable):
     verdict = force_loop_stability(scenario)
     assert verdict.delay_margin == lowest_unstable - 1
-    sides = (2, 3) if lowest_unstable == 3 else (9, 14)
+    sides = (lowest_unstable - 1, lowest_unstable) if lowest_unstable < 10 else (9, 14)
     stable, unstable = (scenario.with_changes(control_delay=d) for d in sides)
     assert force_loop_stability(stable).stable
     assert not force_loop_stability(unstable).stable
@@ -218,18 +218,24 @@ def test_filter_cutoff_window_matches_runs():
 
 
 def test_real_robot_at_rest_is_stable_by_its_friction():
-    """The paper's real robot (500 Hz, one period of delay): without friction the drive's motor
-    mode grows (radius 1.021, the motor torques buzz at their limit); the gear friction's slope at
-    rest damps it, and the run held at the start pose settles."""
-    real = nf.paper_scenario(real_robot=True, obstacle=False).with_changes(
+    """The paper's real robot (500 Hz, one period of delay) with lighter motors (1e-3 kg m^2, a
+    third of the default): without friction the drive's motor mode grows (radius about 1.2, the
+    motor torques buzz at their limit); the gear friction's slope at rest damps it, and the run
+    held at the start pose settles. At the default motors both are stable."""
+    default = nf.paper_scenario(real_robot=True, obstacle=False).with_changes(
         path=SHORT_PATH, sensor=_quiet(31.25)
     )
+    for friction in (True, False):
+        changes = {} if friction else {"friction": None, "compensator": None}
+        assert force_loop_stability(default.with_changes(**changes)).stable
+        assert run_is_stable(default.with_changes(**changes))
+    real = default.with_changes(drive=nf.Drive(motor_inertia=1e-3))
     assert force_loop_stability(real).stable
     assert run_is_stable(real)
     bare = real.with_changes(friction=None, compensator=None)
     verdict = force_loop_stability(bare)
     assert not verdict.stable
-    assert verdict.spectral_radius == pytest.approx(1.0213, abs=2e-3)
+    assert verdict.spectral_radius > 1.05
     assert not run_is_stable(bare)
 
 

@@ -25,6 +25,7 @@
 #include "nsforce/plant.hpp"
 #include "nsforce/pose_trajectory.hpp"
 #include "nsforce/real_robot_simulation.hpp"
+#include "nsforce/robot_data.hpp"
 #include "nsforce/robot_task_controller.hpp"
 #include "nsforce/robot_task_model.hpp"
 #include "nsforce/simulation.hpp"

@@ -11,53 +11,11 @@
 #include <type_traits>
 
 #include "nsforce/cholesky.hpp"
+#include "nsforce/robot_data.hpp"
 #include "nsforce/types.hpp"
 #include "nsforce/validation.hpp"
 
 namespace nsforce {
-
-/// Per-state workspace of a PlanarRobot: every kinematic and dynamic quantity at one (q, dq).
-/// Filled by PlanarRobot::compute(); reused every step, never reallocated.
-template <int N>
-struct RobotData {
-  RobotData() : RobotData(default_joints<N>) {}
-  /// Zeros (ones for the cosines, H = I) for an arm of `joints` joints: N, or any count up to
-  /// kMaxRuntimeJoints for kRuntimeJoints.
-  explicit RobotData(int joints)
-      : joint_angles(VectorN<N>::Zero(joints)),
-        joint_velocities(VectorN<N>::Zero(joints)),
-        absolute_angles(VectorN<N>::Zero(joints)),
-        absolute_rates(VectorN<N>::Zero(joints)),
-        cos_absolute(VectorN<N>::Ones(joints)),
-        sin_absolute(VectorN<N>::Zero(joints)),
-        cos_relative(MatrixNN<N>::Ones(joints, joints)),
-        sin_relative(MatrixNN<N>::Zero(joints, joints)),
-        jacobian(Matrix2N<N>::Zero(kTaskDim, joints)),
-        jacobian_dot(Matrix2N<N>::Zero(kTaskDim, joints)),
-        mass_matrix(MatrixNN<N>::Identity(joints, joints)),
-        coriolis_matrix(MatrixNN<N>::Zero(joints, joints)),
-        coriolis_torque(VectorN<N>::Zero(joints)),
-        gravity_torque(VectorN<N>::Zero(joints)) {}
-
-  VectorN<N> joint_angles;                 ///< q (rad)
-  VectorN<N> joint_velocities;             ///< dq (rad/s)
-  VectorN<N> absolute_angles;              ///< th_i = q_1 + ... + q_i (rad)
-  VectorN<N> absolute_rates;               ///< thd_i (rad/s)
-  VectorN<N> cos_absolute;                 ///< cos th_i
-  VectorN<N> sin_absolute;                 ///< sin th_i
-  MatrixNN<N> cos_relative;                ///< cos(th_a - th_b)
-  MatrixNN<N> sin_relative;                ///< sin(th_a - th_b)
-  Vector2 tcp_position = Vector2::Zero();  ///< x (m)
-  Matrix2N<N> jacobian;                    ///< J = dx/dq (m/rad)
-  Matrix2N<N> jacobian_dot;                ///< dJ/dt (m/(rad s))
-  MatrixNN<N> mass_matrix;                 ///< H(q) (kg m^2)
-  MatrixNN<N> coriolis_matrix;             ///< Christoffel C(q, dq) (kg m^2/s)
-  VectorN<N> coriolis_torque;              ///< C(q, dq) dq (N m)
-  VectorN<N> gravity_torque;               ///< g(q) (N m)
-
-  /// The joint count this workspace is sized for.
-  int joints() const noexcept { return joint_count_of<N>(joint_angles.size()); }
-};
 
 /// Planar serial arm: N revolute joints about z moving in the x-y plane
 /// (docs/method.md#conventions). N is a compile-time count, or kRuntimeJoints for a count taken
@@ -153,28 +111,13 @@ class PlanarRobot {
   const Vector& com_distances() const noexcept { return com_distances_; }
   const Vector& inertias() const noexcept { return inertias_; }
   const Vector2& gravity() const noexcept { return gravity_; }
-  /// The constant joint-space inertia added to H(q) (kg m^2): zero unless with_rotor_inertia().
+  /// The constant inertia added to H(q) (kg m^2; only with has_rotor_inertia()).
   const Matrix& rotor_inertia() const noexcept { return rotor_inertia_; }
   bool has_rotor_inertia() const noexcept { return has_rotor_inertia_; }
-
-  /// A copy whose mass matrix adds the constant `rotor_inertia` (kg m^2, symmetric positive
-  /// semi-definite, n x n): the motors' inertia reflected through their gears, which a controller
-  /// of a geared arm models (docs/real_robot.md#the-controllers-model). Throws
-  /// std::invalid_argument naming `rotor_inertia`.
+  /// A copy whose H adds the constant `rotor_inertia` (n x n, kg m^2): motors reflected through
+  /// their gears (docs/real_robot.md#the-controllers-model). Throws naming `rotor_inertia`.
   PlanarRobot with_rotor_inertia(const Matrix& rotor_inertia) const {
-    const int n = joint_count();
-    detail::require_entries(rotor_inertia.rows() == n && rotor_inertia.cols() == n, "rotor_inertia",
-                            std::to_string(n) + " x " + std::to_string(n) +
-                                " entries (joints x joints)",
-                            rotor_inertia.size());
-    detail::require(rotor_inertia.allFinite(), "rotor_inertia", -1, "finite", rotor_inertia.sum());
-    const double asymmetry = (rotor_inertia - rotor_inertia.transpose()).cwiseAbs().maxCoeff();
-    detail::require(asymmetry <= 1e-12 * (1.0 + rotor_inertia.cwiseAbs().maxCoeff()),
-                    "rotor_inertia", -1, "symmetric", asymmetry);
-    for (int i = 0; i < n; ++i) {
-      detail::require(rotor_inertia(i, i) >= 0.0, "rotor_inertia", i,
-                      "non-negative on the diagonal", rotor_inertia(i, i));
-    }
+    detail::require_joint_inertia(rotor_inertia, joint_count(), "rotor_inertia");
     PlanarRobot out = *this;
     out.rotor_inertia_ = rotor_inertia;
     out.has_rotor_inertia_ = true;
@@ -491,11 +434,7 @@ class PlanarRobot {
   }
 
   /// Joint-space inertia H(q) (N x N, kg m^2), symmetric positive definite.
-  Matrix mass_matrix(const Vector& q) const noexcept {
-    RobotData<N> data(joint_count());
-    compute(q, Vector::Zero(joint_count()), data);
-    return data.mass_matrix;
-  }
+  Matrix mass_matrix(const Vector& q) const noexcept { return at_rest(q).mass_matrix; }
 
   /// Christoffel Coriolis/centrifugal matrix C(q, dq) (N x N): `Hdot = C + C^T`.
   Matrix coriolis_matrix(const Vector& q, const Vector& dq) const noexcept {
@@ -505,10 +444,13 @@ class PlanarRobot {
   }
 
   /// Gravity torque g(q) (N m), `g = -sum_i m_i Jc_i^T g_vec`.
-  Vector gravity_torque(const Vector& q) const noexcept {
+  Vector gravity_torque(const Vector& q) const noexcept { return at_rest(q).gravity_torque; }
+
+  /// compute() at (q, 0), in a new workspace.
+  RobotData<N> at_rest(const Vector& q) const noexcept {
     RobotData<N> data(joint_count());
     compute(q, Vector::Zero(joint_count()), data);
-    return data.gravity_torque;
+    return data;
   }
 
   /// Forward dynamics `qdd = H^-1 (tau - C dq - g)` (paper eq. 9 without contacts), rad/s^2.

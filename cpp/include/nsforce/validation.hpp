@@ -120,6 +120,23 @@ void require_each(const Vector& values, Predicate&& accepted, const std::string&
   }
 }
 
+/// A constant joint-space inertia (`joints` x `joints`, kg m^2): finite, symmetric, with a
+/// non-negative diagonal; throws std::invalid_argument naming `field` otherwise.
+template <typename Matrix>
+void require_joint_inertia(const Matrix& inertia, int joints, const std::string& field) {
+  require_entries(inertia.rows() == joints && inertia.cols() == joints, field,
+                  std::to_string(joints) + " x " + std::to_string(joints) +
+                      " entries (joints x joints)",
+                  inertia.size());
+  require(inertia.allFinite(), field, -1, "finite", inertia.sum());
+  const double asymmetry = (inertia - inertia.transpose()).cwiseAbs().maxCoeff();
+  require(asymmetry <= 1e-12 * (1.0 + inertia.cwiseAbs().maxCoeff()), field, -1, "symmetric",
+          asymmetry);
+  for (int i = 0; i < joints; ++i) {
+    require(inertia(i, i) >= 0.0, field, i, "non-negative on the diagonal", inertia(i, i));
+  }
+}
+
 /// Predicates shared by the validate() functions.
 inline bool is_finite(double v) noexcept { return std::isfinite(v); }
 inline bool is_positive_finite(double v) noexcept { return std::isfinite(v) && v > 0.0; }
