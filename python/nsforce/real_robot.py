@@ -322,13 +322,22 @@ def check_control_delay(value: Any) -> int:
     return int(value)
 
 
-def drive_step_check(drive: Drive, joints: int, plant_dt: float, stacklevel: int = 4) -> None:
-    """Warn (:class:`StiffDriveWarning`) when a belt's mode is too fast for the RK4 step.
+def drive_step_check(drive: Drive, robot: Any, plant_dt: float, stacklevel: int = 4) -> None:
+    """Check the plant of a drive: no rotor inertia of its own, a step that suits the belts.
+
+    Raises ``ValueError`` for a plant robot with a rotor inertia (the drive models the motors);
+    warns (:class:`StiffDriveWarning`) when a belt's mode is too fast for the RK4 step.
 
     The motor on its belt is a spring-mass of frequency ``sqrt(k / (r^2 B))`` (the link side is
     heavier); RK4 loses accuracy well before its limit ``omega dt = 2.78``, so the warning fires at
     ``omega dt > 0.5`` or ``(d / (r^2 B)) dt > 0.5``.
     """
+    if np.any(robot.rotor_inertia):
+        raise ValueError(
+            "robot.rotor_inertia: the plant's robot has one, but the drive models the motors "
+            "itself (give the plant the links alone; the controller's model gets the drive's)"
+        )
+    joints = robot.dof
     if drive.rigid:
         return
     reflected = _per_joint("drive.gear_ratio", drive.gear_ratio, joints) ** 2 * _per_joint(

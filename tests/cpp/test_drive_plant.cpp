@@ -3,8 +3,10 @@
 // work = the links' and motors' kinetic energy + the belts' potential energy + what damping and
 // friction dissipated) with damping and friction off and on; the rigid drive's acceleration
 // against (H + T^T r^2 B T)^-1 T^T r tau_m computed here; the rest state holding the arm on a wall;
-// the friction and the compensator against hand computations; every refused field; and no
-// allocation in step().
+// the friction and the compensator against hand computations; every refused field; no
+// allocation in step(); and the closed loop simulate_real_robot(): its allocations do not grow
+// with its length (none in its loop), its delay line applies the command of k at k + delay, and a
+// diverging drive stops the run with a finite log.
 //
 // Built with EIGEN_RUNTIME_NO_MALLOC and an aborting eigen_assert (realtime_eigen_assert.hpp,
 // force-included: see tests/cpp/CMakeLists.txt), and with a counter of operator new.
@@ -22,6 +24,7 @@
 
 #include "check.hpp"
 #include "new_counter.hpp"
+#include "nsforce/task_path.hpp"
 #include "nsforce/drive_plant.hpp"
 #include "nsforce/real_robot_simulation.hpp"
 
@@ -265,4 +268,107 @@ TEST(Drive, StepDoesNotAllocate) {
     CHECK_EQ(nsforce_check::g_news.load() - before, std::uint64_t{0});
     CHECK(state.q.allFinite());
   }
+}
+
+namespace {
+
+/// The paper's arm on a wall, every effect on, for `duration` s at 500 Hz with `delay` periods.
+struct RealRobotRun {
+  PlanarRobot<4> robot = PlanarRobot<4>::paper();
+  Vector4 q0 = Vector4(1.2, 0.9, -0.6, -0.9);
+  nsforce::Environment environment;
+  nsforce::RealRobotEffects<4> effects;
+  nsforce::TaskPath path;
+  nsforce::SimulationSettings settings;
+
+  explicit RealRobotRun(double duration, int delay = 1) {
+    nsforce::Wall wall;
+    wall.y = robot.tcp_position(q0)(1) - 1e-3;
+    environment = nsforce::Environment(true, wall, {nsforce::Obstacle{}});
+    effects.drive = DriveParameters<4>();
+    effects.friction = FrictionParameters<4>();
+    effects.compensator = FrictionCompensator<4>();
+    effects.sensor = nsforce::ForceSensorSettings();
+    effects.filter = nsforce::LowPassFilterSettings();
+    effects.control_delay = delay;
+    path.x_start = robot.tcp_position(q0)(0);
+    path.x_end = path.x_start + 0.1;
+    path.y = wall.y;
+    path.speed = 0.2;
+    path.ramp_time = 0.05;
+    path.wait = 0.05;
+    path.hold = 0.1;
+    path.force = nsforce::Vector2(0.0, 10.0);
+    settings.duration = duration;
+    settings.control_period = 2e-3;
+  }
+
+  /// Runs it; returns the operator new calls the run made.
+  std::uint64_t run(nsforce::RealRobotLog<4>& log) const {
+    nsforce::Controller<4> controller(robot, nsforce::ControllerGains{}, nsforce::SecondaryTask{},
+                                      nsforce::ControllerOptions<4>{});
+    const Plant<4> plant(robot, environment, 1e-4);
+    const std::uint64_t before = nsforce_check::g_news.load();
+    nsforce::simulate_real_robot(controller, plant, effects, path, q0, settings, log);
+    return nsforce_check::g_news.load() - before;
+  }
+};
+
+}  // namespace
+
+TEST(RealRobotLoop, AllocatesOnlyBeforeItsLoop) {
+  // The allocations of a run (its log, its delay line, its copies) do not grow with its length:
+  // the loop itself allocates nothing, with every effect and a delay on.
+  for (const int delay : {0, 1, 3}) {
+    nsforce::RealRobotLog<4> short_log;
+    nsforce::RealRobotLog<4> long_log;
+    const std::uint64_t short_run = RealRobotRun(0.1, delay).run(short_log);
+    const std::uint64_t long_run = RealRobotRun(0.5, delay).run(long_log);
+    CHECK(short_run > 0U);  // the counter counts
+    CHECK_EQ(short_run, long_run);
+    CHECK_EQ(long_log.base.samples, std::size_t{250});
+    CHECK(!long_log.base.diverged);
+  }
+}
+
+TEST(RealRobotLoop, DelayShiftsTheAppliedTorque) {
+  // The motor torque applied at sample k is the one commanded at sample k - delay (the first ones
+  // the holding torque), with the same effects otherwise.
+  for (const int delay : {1, 3}) {
+    RealRobotRun setup(0.05, delay);
+    setup.effects.compensator.reset();
+    nsforce::RealRobotLog<4> log;
+    setup.run(log);
+    Vector4 hold;
+    DrivePlant<4> plant(Plant<4>(setup.robot, setup.environment, 1e-4), *setup.effects.drive,
+                        setup.effects.friction);
+    plant.holding_motor_torque(setup.q0, hold);
+    for (int k = 0; k < delay; ++k) {
+      EXPECT_EIGEN_NEAR(Vector4(log.motor_torque.row(k).transpose()), hold, 1e-12);
+    }
+    // Later: the command of sample k (joint torques, logged), mapped to the motors and clipped,
+    // is what sample k + delay applies (no compensator here, so the map is the drive's alone).
+    const auto rows = static_cast<int>(log.base.samples);
+    REQUIRE(rows > delay + 10);
+    const Vector4 limit = setup.effects.drive->torque_limit;
+    for (int k = 0; k + delay < rows; ++k) {
+      Vector4 expected;
+      plant.motor_torque_of(Vector4(log.base.torque.row(k).transpose()), expected);
+      expected = expected.cwiseMax(-limit).cwiseMin(limit);
+      EXPECT_EIGEN_NEAR(Vector4(log.motor_torque.row(k + delay).transpose()), expected, 1e-12);
+    }
+  }
+}
+
+TEST(RealRobotLoop, NonFiniteStateStopsTheRun) {
+  // A drive whose belts are far too stiff for the step diverges: the run stops, flagged, with a
+  // finite log up to there and no NaN torque applied before it.
+  RealRobotRun setup(0.5, 1);
+  setup.effects.drive->stiffness.setConstant(1e9);
+  setup.effects.drive->damping.setZero();
+  nsforce::RealRobotLog<4> log;
+  setup.run(log);
+  CHECK(log.base.diverged);
+  CHECK(log.base.samples < 250U);
+  CHECK(log.motor_torque.topRows(static_cast<Eigen::Index>(log.base.samples)).allFinite());
 }

@@ -184,7 +184,7 @@ class Scenario:
         real = self.real_robot
         effects = real.effects(self.dof, self.control_rate) if real.any else None
         if self.drive is not None:
-            drive_step_check(self.drive, self.dof, self.plant_dt)
+            drive_step_check(self.drive, self.robot, self.plant_dt)
         self._seed()  # checks the length of initial.seed
         self._check_reach()
         self._check_stiffness()
