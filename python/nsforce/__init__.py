@@ -24,6 +24,7 @@ from nsforce.control import (
 )
 from nsforce.decomposition import Decomposition, decompose
 from nsforce.environment import Environment, Obstacle, Wall
+from nsforce.force_loop_stability import ForceLoopStability, ForceLoopWarning, force_loop_stability
 from nsforce.path import SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Contacts, Plant
 from nsforce.pose_path import PoseWaypoints, SampledPoseTrajectory
@@ -54,6 +55,8 @@ __all__ = [
     "Decomposition",
     "Drive",
     "Environment",
+    "ForceLoopStability",
+    "ForceLoopWarning",
     "ForceSensor",
     "Friction",
     "FrictionCompensator",
@@ -85,6 +88,7 @@ __all__ = [
     "Waypoints",
     "__version__",
     "decompose",
+    "force_loop_stability",
     "load_result",
     "load_scenario",
     "load_sweep",

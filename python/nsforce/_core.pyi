@@ -8,8 +8,9 @@ Compiled core of nsforce (C++17, Eigen). Use the public names of the nsforce pac
 """
 from __future__ import annotations
 import numpy
+import pybind11_stubgen.typing_ext
 import typing
-__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'ControlCommand3', 'ControlCommand6', 'Controller', 'ControllerGains', 'ControllerGains3', 'ControllerGains6', 'ControllerOptions', 'DEFAULT_CHARACTERISTIC_LENGTH', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Decomposition3', 'Decomposition6', 'Environment', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'POSE_REGULARIZATION_ONSET', 'POSE_SINGULARITY_WARNING', 'PlanarPoseController', 'PlanarRobot', 'Plant', 'Pole', 'PoseTrajectory', 'PoseWaypoints', 'STATUS_FLAGS', 'SafeMode', 'SampledPoseTrajectory', 'SampledTrajectory', 'SecondaryTask', 'SecondaryTask3', 'SecondaryTask6', 'SimulationLog', 'SimulationSettings', 'SpatialContactForces', 'SpatialEnvironment', 'SpatialPlant', 'SpatialPoseController', 'SpatialPositionController', 'SpatialRobot', 'SpatialSimulationLog', 'Table', 'TaskPath', 'TaskReference', 'TaskReference3', 'TaskReference6', 'Trajectory', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'decompose_task3', 'decompose_task6', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'orientation_error', 'plant_step_count', 'rotation_exp', 'simulate', 'simulate_spatial', 'torque_cost', 'torque_cost_gradient']
+__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'ControlCommand3', 'ControlCommand6', 'Controller', 'ControllerGains', 'ControllerGains3', 'ControllerGains6', 'ControllerOptions', 'DEFAULT_CHARACTERISTIC_LENGTH', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Decomposition3', 'Decomposition6', 'DriveParameters', 'EncoderSide', 'Environment', 'ForceSensor', 'ForceSensorSettings', 'FrictionCompensator', 'FrictionParameters', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'LowPassFilter', 'LowPassFilterSettings', 'MAX_CONTROL_DELAY', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'POSE_REGULARIZATION_ONSET', 'POSE_SINGULARITY_WARNING', 'PlanarPoseController', 'PlanarRobot', 'Plant', 'Pole', 'PoseTrajectory', 'PoseWaypoints', 'RealRobotEffects', 'RealRobotLog', 'STATUS_FLAGS', 'SafeMode', 'SampledPoseTrajectory', 'SampledTrajectory', 'SecondaryTask', 'SecondaryTask3', 'SecondaryTask6', 'SimulationLog', 'SimulationSettings', 'SpatialContactForces', 'SpatialEnvironment', 'SpatialPlant', 'SpatialPoseController', 'SpatialPositionController', 'SpatialRobot', 'SpatialSimulationLog', 'Table', 'TaskPath', 'TaskReference', 'TaskReference3', 'TaskReference6', 'Trajectory', 'Transmission', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'decompose_task3', 'decompose_task6', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'orientation_error', 'plant_step_count', 'rotation_exp', 'simulate', 'simulate_real_robot', 'simulate_spatial', 'torque_cost', 'torque_cost_gradient']
 M = typing.TypeVar("M", bound=int)
 N = typing.TypeVar("N", bound=int)
 class InverseType:
@@ -585,6 +586,10 @@ class PlanarRobot:
         ...
     def tcp_position(self, q: numpy.typing.ArrayLike) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
         ...
+    def with_rotor_inertia(self, rotor_inertia: numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]) -> PlanarRobot:
+        """
+        A copy whose mass matrix adds the constant rotor_inertia (n x n, kg m^2).
+        """
     @property
     def com_distances(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
         ...
@@ -602,6 +607,9 @@ class PlanarRobot:
         ...
     @property
     def masses(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def rotor_inertia(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
         ...
 class Decomposition:
     """
@@ -1586,6 +1594,317 @@ class SpatialSimulationLog:
     @property
     def wrench(self) -> numpy.ndarray[tuple[M, typing.Literal[6]], numpy.dtype[numpy.float64]]:
         ...
+class LowPassFilterSettings:
+    """
+    The controller's Butterworth low-pass filter on the measured force: cutoff_hz (Hz), order (1 or 2).
+    """
+    cutoff_hz: float
+    order: int
+    def __init__(self) -> None:
+        ...
+    def validate(self, sample_rate_hz: float, name: str = 'sensor') -> None:
+        """
+        Raises ValueError naming the field (`<name>.cutoff_hz`: positive, finite and below half of sample_rate_hz; `<name>.order`: 1 or 2) and the value.
+        """
+class ForceSensorSettings:
+    """
+    The simulated force sensor: noise_std (N, per axis), resolution (N, 0 = none), seed.
+    """
+    noise_std: float
+    resolution: float
+    seed: int
+    def __init__(self) -> None:
+        ...
+    def validate(self, name: str = 'sensor') -> None:
+        """
+        Raises ValueError naming the field (`<name>.noise_std`, `<name>.resolution`: finite and non-negative) and the value.
+        """
+class LowPassFilter:
+    """
+    Butterworth low-pass filter of a 2-vector (compiled): bilinear transform pre-warped at the cutoff, direct form II transposed.
+    """
+    def __init__(self, settings: LowPassFilterSettings, sample_period: float) -> None:
+        """
+        Validates the settings as 'sensor' at the rate 1 / sample_period and sample_period (s). The output starts at zero.
+        """
+    def reset(self, value: typing.Any) -> None:
+        """
+        The state as if `value` had always been the input.
+        """
+    def response(self, frequency_hz: float) -> complex:
+        """
+        H(exp(j 2 pi f T)): the complex gain at frequency_hz (Hz).
+        """
+    def update(self, value: typing.Any) -> int:
+        """
+        One sample: returns the status bits (invalid_input, nothing changed, for a non-finite value).
+        """
+    @property
+    def denominator(self) -> typing.Annotated[list[float], pybind11_stubgen.typing_ext.FixedSize(3)]:
+        """
+        [1, a1, a2].
+        """
+    @property
+    def numerator(self) -> typing.Annotated[list[float], pybind11_stubgen.typing_ext.FixedSize(3)]:
+        """
+        [b0, b1, b2].
+        """
+    @property
+    def output(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        The filtered value.
+        """
+    @property
+    def sample_period(self) -> float:
+        ...
+    @property
+    def settings(self) -> LowPassFilterSettings:
+        ...
+class ForceSensor:
+    """
+    Simulated sensor of a 2-vector force (compiled): the true force plus white Gaussian noise, quantised.
+    """
+    def __init__(self, settings: ForceSensorSettings, stream: int = 0) -> None:
+        """
+        Validates the settings as 'sensor'. `stream` tells apart sensors of one settings (the TCP's 0, the obstacle's 1).
+        """
+    def measure(self, force: typing.Any) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        The reading (N) of the true force (N).
+        """
+    @property
+    def settings(self) -> ForceSensorSettings:
+        ...
+class Transmission:
+    """
+    How the motors reach the joints.
+    
+    Members:
+    
+      joint
+    
+      absolute
+    """
+    __members__: typing.ClassVar[dict[str, Transmission]]
+    absolute: typing.ClassVar[Transmission]
+    joint: typing.ClassVar[Transmission]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class EncoderSide:
+    """
+    Which side the controller's encoders read.
+    
+    Members:
+    
+      motor
+    
+      link
+    """
+    __members__: typing.ClassVar[dict[str, EncoderSide]]
+    link: typing.ClassVar[EncoderSide]
+    motor: typing.ClassVar[EncoderSide]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class DriveParameters:
+    """
+    The drives (compiled) of an arm of `joints` joints, at the defaults; set the fields, validate().
+    """
+    measure: EncoderSide
+    transmission: Transmission
+    def __init__(self, joints: int) -> None:
+        ...
+    def validate(self, joints: int, name: str = 'drive') -> None:
+        """
+        Raises ValueError naming the field (`<name>.stiffness[0]`) and the value.
+        """
+    @property
+    def damping(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @damping.setter
+    def damping(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def gear_ratio(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @gear_ratio.setter
+    def gear_ratio(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def motor_inertia(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @motor_inertia.setter
+    def motor_inertia(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def rigid(self) -> bool:
+        ...
+    @property
+    def stiffness(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @stiffness.setter
+    def stiffness(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def torque_limit(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @torque_limit.setter
+    def torque_limit(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+class FrictionParameters:
+    """
+    Gear friction per motor (compiled), at the defaults.
+    """
+    def __init__(self, joints: int) -> None:
+        ...
+    def torque(self, velocity: typing.Any) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        f(w) (N m) at the motor velocities w (rad/s).
+        """
+    def validate(self, joints: int, name: str = 'friction') -> None:
+        ...
+    @property
+    def coulomb(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @coulomb.setter
+    def coulomb(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def smoothing_velocity(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @smoothing_velocity.setter
+    def smoothing_velocity(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def stribeck(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @stribeck.setter
+    def stribeck(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def stribeck_velocity(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @stribeck_velocity.setter
+    def stribeck_velocity(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def viscous(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @viscous.setter
+    def viscous(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+class FrictionCompensator:
+    """
+    The controller's friction compensator (compiled), at the defaults.
+    """
+    def __init__(self, joints: int) -> None:
+        ...
+    def torque(self, velocity: typing.Any) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        fhat(w) (N m) at the motor velocities w (rad/s).
+        """
+    def validate(self, joints: int, name: str = 'compensator') -> None:
+        ...
+    @property
+    def coulomb(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @coulomb.setter
+    def coulomb(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def smoothing_velocity(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @smoothing_velocity.setter
+    def smoothing_velocity(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+    @property
+    def viscous(self) -> numpy.ndarray[tuple[M, typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @viscous.setter
+    def viscous(self, arg1: numpy.typing.ArrayLike) -> None:
+        ...
+class RealRobotEffects:
+    """
+    The real robot's effects (compiled), each None (off) or its parameters.
+    """
+    compensator: FrictionCompensator | None
+    control_delay: int
+    drive: DriveParameters | None
+    filter: LowPassFilterSettings | None
+    friction: FrictionParameters | None
+    sensor: ForceSensorSettings | None
+    def __init__(self) -> None:
+        ...
+    def validate(self, joints: int, control_period: float) -> None:
+        """
+        Raises ValueError naming the field (`drive.gear_ratio[0]`, `rates.control_delay`).
+        """
+class RealRobotLog:
+    """
+    The real robot's closed-loop log (compiled).
+    """
+    @property
+    def base(self) -> SimulationLog:
+        ...
+    @property
+    def measured_force(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def measured_obstacle_force(self) -> numpy.ndarray[tuple[M, typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def measured_q(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def motor_torque(self) -> numpy.ndarray[tuple[M, N], numpy.dtype[numpy.float64]]:
+        ...
 def as_array(name: str, value: typing.Any, shape: typing.Any, finite: bool = True) -> typing.Any:
     """
     `value` as a C-contiguous float64 array of `shape`. Raises TypeError for values that are not real numeric arrays (str, None, objects, complex, booleans) and ValueError for a ragged or other shape or, with `finite`, a non-finite entry; each message names `name`.
@@ -1653,6 +1972,10 @@ def simulate(controller: Controller, plant: Plant, path: Trajectory, q0: numpy.t
     """
     Runs the closed loop on copies of the controller and the plant (GIL released); raises ValueError for an invalid path ('path') or settings ('settings').
     """
+def simulate_real_robot(controller: Controller, plant: Plant, effects: RealRobotEffects, path: Trajectory, q0: numpy.typing.ArrayLike, settings: SimulationSettings) -> RealRobotLog:
+    """
+    Runs the closed loop on the real robot's effects from rest at q0 (GIL released); raises ValueError naming an invalid field.
+    """
 @typing.overload
 def simulate_spatial(controller: SpatialPositionController, plant: SpatialPlant, path: PoseTrajectory, q0: numpy.typing.ArrayLike, dq0: numpy.typing.ArrayLike, settings: SimulationSettings) -> SpatialSimulationLog:
     """
@@ -1669,6 +1992,7 @@ def torque_cost_gradient(robot: PlanarRobot, q: numpy.typing.ArrayLike, force: n
     ...
 DEFAULT_CHARACTERISTIC_LENGTH: float = 0.1
 DEFAULT_PLANT_STEP: float = 0.0001
+MAX_CONTROL_DELAY: int = 100
 MAX_JOINTS: int = 7
 METRIC_NAMES: tuple = ('tangential_error_rms_mm', 'tangential_error_max_mm', 'force_error_rms_n', 'force_error_max_n', 'obstacle_force_peak_n', 'obstacle_force_mean_contact_n', 'contact_time_s', 'wall_contact_lost_s', 'null_space_error_rms', 'min_manipulability', 'stable')
 MIN_JOINTS: int = 3

@@ -23,6 +23,7 @@ Two models, chosen by :func:`force_loop_stability`:
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -47,6 +48,7 @@ __all__ = [
     "controller_linearisation",
     "force_loop_stability",
     "loop_stability",
+    "warn_if_unstable",
 ]
 
 _MAX_DELAY_SEARCHED = 100  # periods: the delay margin's search stops there (the loop's limit)
@@ -341,3 +343,15 @@ def force_loop_stability(scenario: Any) -> ForceLoopStability:
         slopes=slopes,
     )
     return loop_stability(loop)
+
+
+def warn_if_unstable(scenario: Any, stacklevel: int = 5) -> ForceLoopStability:
+    """:func:`force_loop_stability` of ``scenario``, warning when the loop is unstable.
+
+    The warning is a :class:`ForceLoopWarning` with the verdict's message; a scenario with
+    real-robot effects calls it when it is built.
+    """
+    verdict = force_loop_stability(scenario)
+    if not verdict.stable:
+        warnings.warn(verdict.message(), ForceLoopWarning, stacklevel=stacklevel)
+    return verdict

@@ -58,10 +58,11 @@ def test_every_effect_off_is_the_ideal_loop_to_the_bit():
     assert real.base.plant_steps == ideal.plant_steps
 
 
-def _belt(stiffness: float, zeta: float = 0.076) -> tuple[nf.Drive, float]:
+def _belt(stiffness: float) -> tuple[nf.Drive, float]:
     """A drive of that stiffness at the default drive's damping ratio, and its plant step."""
     default = nf.Drive()
     reflected = default.gear_ratio**2 * default.motor_inertia
+    zeta = default.damping / (2.0 * math.sqrt(default.stiffness * reflected))
     damping = 2.0 * zeta * math.sqrt(stiffness * reflected)
     step = min(1e-4, 0.4 / math.sqrt(stiffness / reflected), 0.4 * reflected / damping)
     return nf.Drive(stiffness=stiffness, damping=damping), 1e-3 / math.ceil(1e-3 / step)
@@ -70,7 +71,7 @@ def _belt(stiffness: float, zeta: float = 0.076) -> tuple[nf.Drive, float]:
 def test_the_rigid_limit():
     rigid = metrics(nf.paper_scenario().with_changes(drive=nf.Drive(stiffness=math.inf)))
     differences = []
-    for stiffness in (1e4, 1e5, 1e6, 1e7):
+    for stiffness in (1e3, 1e4, 1e5, 1e6):
         drive, step = _belt(stiffness)
         with warnings.catch_warnings():
             warnings.simplefilter("error", StiffDriveWarning)  # the step suits the belts
@@ -83,7 +84,7 @@ def test_the_rigid_limit():
             assert after[key] <= before[key] / 2, (key, before[key], after[key])
     # The plant warns when its step is too long for the belts.
     with pytest.warns(StiffDriveWarning, match="plant_dt"):
-        nf.paper_scenario().with_changes(drive=_belt(1e7)[0])
+        nf.paper_scenario().with_changes(drive=_belt(1e8)[0])
 
 
 def test_a_compensator_that_knows_the_friction_cancels_it():
@@ -240,3 +241,17 @@ def test_a_rigid_drive_file_takes_infinity(tmp_path):
     assert scenario.drive is not None
     assert scenario.drive.rigid
     assert nf.simulate(scenario).status == "ok"
+
+
+def test_a_scenario_beyond_the_stability_check_warns():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", nf.ForceLoopWarning)
+        nf.paper_scenario(real_robot=True)  # the default is within it
+    light = nf.Drive(motor_inertia=1e-3)  # the motor mode with 2 ms of delay and no friction
+    with pytest.warns(nf.ForceLoopWarning, match="UNSTABLE"):
+        scenario = nf.paper_scenario(real_robot=True).with_changes(
+            drive=light, friction=None, compensator=None
+        )
+    # ... and the run says so: the motor torques oscillate at their limit.
+    result = nf.simulate(scenario)
+    assert np.max(np.abs(result.motor_torque)) >= nf.Drive().torque_limit

@@ -47,8 +47,11 @@ _IDEAL_LABEL = "ideal (Figs. 2-4)"
 
 
 def _titled(ax: Axes, name: str) -> Axes:
+    """The figure's title and one legend entry a label (both runs draw ``F_d``)."""
     ax.set_title(REAL_ROBOT_TITLES[name])
-    ax.legend(loc="best", fontsize="small")
+    handles, labels = ax.get_legend_handles_labels()
+    unique = dict(zip(labels, handles, strict=True))
+    ax.legend(list(unique.values()), list(unique), loc="best", fontsize="small")
     return ax
 
 

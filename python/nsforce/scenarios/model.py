@@ -24,6 +24,7 @@ from nsforce._tables import html_table, summary_repr
 from nsforce._validation import FloatArray, as_float, validated
 from nsforce.control import Controller, ControllerGains, SecondaryTask, controller_options
 from nsforce.environment import Environment, Obstacle, Wall
+from nsforce.force_loop_stability import warn_if_unstable
 from nsforce.initial_pose import InitialPoseError, InitialPoseSettings, find_initial_pose
 from nsforce.path import PathLike, SampledTrajectory, TaskPath, Waypoints
 from nsforce.plant import Plant
@@ -200,6 +201,8 @@ class Scenario:
         dq0.setflags(write=False)
         object.__setattr__(self, "_plant", plant)
         object.__setattr__(self, "_effects", effects)
+        if effects is not None and self.wall is not None:
+            warn_if_unstable(self)  # docs/real_robot.md#the-force-loops-stability-check
         object.__setattr__(
             self, "_job", (controller, plant._core, self.path._core, q0, dq0, settings)
         )
