@@ -34,8 +34,11 @@
 #include "bench_spatial.hpp"
 #include "nsforce/controller.hpp"
 #include "nsforce/decomposition.hpp"
+#include "nsforce/drive.hpp"
 #include "nsforce/environment.hpp"
+#include "nsforce/friction.hpp"
 #include "nsforce/initial_pose.hpp"
+#include "nsforce/low_pass_filter.hpp"
 #include "nsforce/metrics.hpp"
 #include "nsforce/objectives.hpp"
 #include "nsforce/planar_robot.hpp"
@@ -320,6 +323,12 @@ struct NsforceBench {
   nsforce::Decomposition<kJoints> decomposition{};
   nsforce::SecondaryTaskTerms<kJoints> terms{};
   std::unique_ptr<nsforce::Controller<kJoints>> controller;
+  /// The real robot's controller side: its model with the drive's reflected motor inertia, the
+  /// force filter (500 Hz), the friction compensator and the drive's motor map.
+  std::unique_ptr<nsforce::Controller<kJoints>> real_controller;
+  std::unique_ptr<nsforce::LowPassFilter<2>> force_filter;
+  nsforce::FrictionCompensator<kJoints> compensator{};
+  nsforce::DriveParameters<kJoints> drive{};
   std::unique_ptr<nsforce::Plant<kJoints>> free_plant;
   std::unique_ptr<nsforce::Plant<kJoints>> contact_plant;
   std::vector<nsforce::TaskReference> references;
@@ -407,6 +416,24 @@ void register_nsforce(Runner& runner, const std::shared_ptr<NsforceBench>& b,
                    b->controller->step(s.q, s.dq, b->references[i & mask], s.input.measured_force);
                do_not_optimize(command);
              });
+  runner.add(
+      "controller", "real_robot_step", "nsforce",
+      "the real robot's control step: LowPassFilter<2>::update of the force reading, "
+      "Controller<4>::step (model with the reflected motor inertia), "
+      "FrictionCompensator<4>::torque, the drive's motor map T^-T tau / r and its limit",
+      [b, mask](std::size_t i) {
+        const State& s = b->states[i & mask];
+        b->force_filter->update(s.input.measured_force);
+        const auto& command =
+            b->real_controller->step(s.q, s.dq, b->references[i & mask], b->force_filter->output());
+        Vec4 motor;
+        b->drive.from_joint_torques(command.torque, motor);
+        motor = motor.cwiseQuotient(b->drive.gear_ratio);
+        Vec4 friction;
+        b->compensator.torque(b->drive.gear_ratio.cwiseProduct(s.dq), friction);
+        motor = (motor + friction).cwiseMax(-b->drive.torque_limit).cwiseMin(b->drive.torque_limit);
+        do_not_optimize(motor);
+      });
   runner.add(
       "controller", "basic_osc_step", "nsforce",
       "compute + basic OSC law (reference_law.hpp basic_osc_step)", [b, state](std::size_t i) {
@@ -989,6 +1016,19 @@ int run(int argc, char** argv) {
   }
   bench->controller = std::make_unique<nsforce::Controller<kJoints>>(
       bench->paper.robot, bench->paper.gains, bench->paper.secondary, bench->paper.options);
+  {
+    // T^T diag(r^2 B) T of the default (absolute) drive.
+    Eigen::Matrix4d t = Eigen::Matrix4d::Ones().triangularView<Eigen::Lower>();
+    const Eigen::Vector4d reflected = bench->drive.gear_ratio.cwiseProduct(bench->drive.gear_ratio)
+                                          .cwiseProduct(bench->drive.motor_inertia);
+    const Eigen::Matrix4d inertia = t.transpose() * reflected.asDiagonal() * t;
+    bench->real_controller = std::make_unique<nsforce::Controller<kJoints>>(
+        bench->paper.robot.with_rotor_inertia(inertia), bench->paper.gains, bench->paper.secondary,
+        bench->paper.options);
+    bench->force_filter =
+        std::make_unique<nsforce::LowPassFilter<2>>(nsforce::LowPassFilterSettings{}, 2e-3);
+    bench->force_filter->reset(Vec2(0.0, 10.0));
+  }
   bench->free_plant = std::make_unique<nsforce::Plant<kJoints>>(
       bench->paper.robot, nsforce::Environment(), bench->paper.plant_dt);
   bench->contact_plant = std::make_unique<nsforce::Plant<kJoints>>(

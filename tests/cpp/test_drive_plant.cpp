@@ -24,9 +24,9 @@
 
 #include "check.hpp"
 #include "new_counter.hpp"
-#include "nsforce/task_path.hpp"
 #include "nsforce/drive_plant.hpp"
 #include "nsforce/real_robot_simulation.hpp"
+#include "nsforce/task_path.hpp"
 
 template class nsforce::DrivePlant<4>;
 template class nsforce::DrivePlant<nsforce::kRuntimeJoints>;

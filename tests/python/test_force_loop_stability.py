@@ -34,6 +34,9 @@ from nsforce.force_loop_stability import (
 )
 from nsforce.status import Status
 
+# Scenarios beyond the check are built on purpose: their warning is what the check says.
+pytestmark = pytest.mark.filterwarnings("ignore::nsforce.ForceLoopWarning")
+
 # A stroke of 0.1 mm, held: the loop stays at the start pose, where the model is linearised (along
 # the paper's 0.6 m the normal mass, and with it the boundary, changes).
 SHORT_PATH = nf.TaskPath(x_end=-0.3499, speed=1e-3, ramp_time=0.05, wait=0.05, hold=0.4)

@@ -48,6 +48,9 @@ ALLOW: dict[tuple[str, float | int], str] = {
     ("sweeps/backends.py", 0.5): "the run time a sweep chunk is sized for (Ctrl-C latency, s)",
     ("bench/timing.py", 10): "the timing harness: batch sizes 1, 2, 5 times powers of 10",
     ("bench/report.py", 1000.0): "the target of the binding's own cost per step (1 us, in ns)",
+    ("scenarios/real_robot_ablation.py", 0.5): "the ablation's factors on each default (0.5x)",
+    ("scenarios/real_robot_ablation.py", 2.0): "the ablation's factors on each default (2x)",
+    ("force_loop_stability.py", 2.0): "the wall-stiffness margin's search bound, 2**20",
 }
 
 

@@ -101,7 +101,9 @@ def test_controller_and_scenario_defaults_are_the_cpp_defaults() -> None:
     assert scenario["null_space_law"].default == options.null_space_law.name
     paper = inspect.signature(nf.paper_scenario).parameters
     assert paper["kn"].default == _core.ControllerGains().kn
-    assert paper["control_rate"].default == 1.0 / settings.control_period
+    # None: the experiment's own rate, the C++ default for the ideal run (500 Hz: the real robot).
+    assert paper["control_rate"].default is None
+    assert nf.paper_scenario().control_rate == 1.0 / settings.control_period
     reference = nf.TaskReference([0.0, 0.0])
     core_reference = _core.TaskReference()
     for name in ("velocity", "acceleration", "force"):

@@ -119,7 +119,7 @@ def plot_ablation(
     rows: Sequence[Mapping[str, Any]],
     *,
     ideal: Mapping[str, Any],
-    factors: Sequence[float] = (0.5, 1.0, 2.0),
+    factors: Sequence[float] | None = None,
 ) -> Figure:
     """The ablation: path, force and bar-force metrics of each effect at each factor (bars).
 
@@ -130,10 +130,12 @@ def plot_ablation(
         ``force_error_max_n``, ``obstacle_force_peak_n``).
     ideal : mapping
         The ideal run's metrics, drawn as a dashed line on each axes.
-    factors : sequence of float
-        The factors, one bar each per effect, in this order.
+    factors : sequence of float, optional
+        The factors, one bar each per effect, in this order; default: the rows', as they come.
     """
     effects = list(dict.fromkeys(str(row["effect"]) for row in rows))
+    if factors is None:
+        factors = list(dict.fromkeys(float(row["factor"]) for row in rows))
     figure = new_figure((8.0, 8.6), layout="constrained")
     axes = figure.subplots(3, 1, sharex=True)
     metrics = (
