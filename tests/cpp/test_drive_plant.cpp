@@ -26,15 +26,19 @@
 #include "new_counter.hpp"
 #include "nsforce/drive_plant.hpp"
 #include "nsforce/real_robot_simulation.hpp"
+#include "nsforce/spatial_plant.hpp"
 #include "nsforce/task_path.hpp"
 
-template class nsforce::DrivePlant<4>;
-template class nsforce::DrivePlant<nsforce::kRuntimeJoints>;
+template class nsforce::DrivePlant<nsforce::Plant<4>>;
+template class nsforce::DrivePlant<nsforce::Plant<nsforce::kRuntimeJoints>>;
+template class nsforce::DrivePlant<nsforce::SpatialPlant<7>>;
 
 namespace {
 
 using nsforce::DriveParameters;
-using nsforce::DrivePlant;
+template <typename RigidPlant>
+using DrivePlantOf = nsforce::DrivePlant<RigidPlant>;
+using DrivePlant4 = nsforce::DrivePlant<nsforce::Plant<4>>;
 using nsforce::DriveState;
 using nsforce::FrictionCompensator;
 using nsforce::FrictionParameters;
@@ -68,27 +72,51 @@ DriveParameters<4> test_drive(Transmission transmission) {
   return drive;
 }
 
-/// The total energy of the drive's state: links' and motors' kinetic, belts' potential (J).
-double total_energy(const DrivePlant<4>& plant, const DriveState<4>& state) {
-  return plant.plant().robot().kinetic_energy(state.q, state.dq) +
-         plant.motor_kinetic_energy(state) + plant.belt_energy(state);
+/// The arm's mechanical energy (J): kinetic (the paper's arm has no gravity) or the spatial
+/// plant's kinetic + potential.
+double arm_energy(const Plant<4>& plant, const Vector4& q, const Vector4& dq) {
+  return plant.robot().kinetic_energy(q, dq);
+}
+double arm_energy(const nsforce::SpatialPlant<7>& plant, const nsforce::VectorN<7>& q,
+                  const nsforce::VectorN<7>& dq) {
+  return plant.mechanical_energy(q, dq);
+}
+
+/// The total energy of the drive's state: the arm's, the motors' kinetic, the belts' (J).
+template <typename P>
+double total_energy(const DrivePlantOf<P>& plant, const DriveState<DrivePlantOf<P>::N>& state) {
+  return arm_energy(plant.plant(), state.q, state.dq) + plant.motor_kinetic_energy(state) +
+         plant.belt_energy(state);
+}
+
+/// T as a matrix, n x n.
+Eigen::MatrixXd transmission_of(Transmission transmission, int n) {
+  Eigen::MatrixXd t = Eigen::MatrixXd::Identity(n, n);
+  if (transmission == Transmission::absolute) {
+    t = Eigen::MatrixXd::Ones(n, n).triangularView<Eigen::Lower>();
+  }
+  return t;
 }
 
 /// Runs `steps` steps at a constant motor torque and returns (work in - stored energy change -
 /// dissipated) relative to the work in, the dissipation integrated by the trapezoid rule.
-double energy_residual(DrivePlant<4>& plant, DriveState<4> state, const Vector4& torque,
-                       int steps) {
+template <typename P>
+double energy_residual(DrivePlantOf<P>& plant, DriveState<DrivePlantOf<P>::N> state,
+                       const typename DrivePlantOf<P>::Vector& torque, int steps) {
+  using Vector = typename DrivePlantOf<P>::Vector;
   const double dt = plant.dt();
-  const double start_energy = total_energy(plant, state);
-  const Vector4 start_angle = state.motor_angle;
-  const auto dissipation = [&](const DriveState<4>& s) {
-    Vector4 belt;
-    Vector4 friction;
+  const double start_energy = total_energy<P>(plant, state);
+  const Vector start_angle = state.motor_angle;
+  const Eigen::MatrixXd t = transmission_of(plant.drive().transmission, plant.joint_count());
+  const auto dissipation = [&](const DriveState<DrivePlantOf<P>::N>& s) {
+    Vector belt;
+    Vector friction;
     plant.belt_torque(s, belt);
     plant.friction_torque(s, friction);
-    const Matrix4 t = transmission_matrix(plant.drive().transmission);
-    const Vector4 slip = s.motor_velocity.cwiseQuotient(plant.drive().gear_ratio) - t * s.dq;
-    return slip.dot(plant.drive().damping.cwiseProduct(slip)) + friction.dot(s.motor_velocity);
+    const Eigen::VectorXd slip =
+        s.motor_velocity.cwiseQuotient(plant.drive().gear_ratio) - t * s.dq;
+    return slip.dot(Eigen::VectorXd(plant.drive().damping.cwiseProduct(slip))) +
+           friction.dot(s.motor_velocity);
   };
   double dissipated = 0.0;
   double before = dissipation(state);
@@ -99,7 +127,7 @@ double energy_residual(DrivePlant<4>& plant, DriveState<4> state, const Vector4&
     before = after;
   }
   const double work = torque.dot(state.motor_angle - start_angle);
-  const double stored = total_energy(plant, state) - start_energy;
+  const double stored = total_energy<P>(plant, state) - start_energy;
   CHECK(std::abs(work) > 1e-3);  // the check means something
   return (work - stored - dissipated) / std::abs(work);
 }
@@ -128,15 +156,50 @@ TEST(Drive, EnergyBalanceWithoutAndWithDissipation) {
   const Vector4 torque(0.05, -0.04, 0.03, 0.02);
   for (const Transmission transmission : {Transmission::joint, Transmission::absolute}) {
     DriveParameters<4> drive = test_drive(transmission);
-    DrivePlant<4> lossless(free_plant(1e-5), drive, std::nullopt);
+    DrivePlant4 lossless(free_plant(1e-5), drive, std::nullopt);
     DriveState<4> start = lossless.rest_state(Vector4(0.4, 0.6, -0.5, -0.8));
     // Without damping and friction the balance is the RK4 error alone.
-    CHECK_NEAR(energy_residual(lossless, start, torque, 20000), 0.0, 1e-9);
+    CHECK_NEAR(energy_residual<Plant<4>>(lossless, start, torque, 20000), 0.0, 1e-9);
     drive.damping << 0.2, 0.15, 0.1, 0.05;
     FrictionParameters<4> friction;
-    DrivePlant<4> lossy(free_plant(1e-5), drive, friction);
+    DrivePlant4 lossy(free_plant(1e-5), drive, friction);
     // With them, the trapezoid rule's error on the dissipation (O(dt^2)) as well.
-    CHECK_NEAR(energy_residual(lossy, start, torque, 20000), 0.0, 1e-6);
+    CHECK_NEAR(energy_residual<Plant<4>>(lossy, start, torque, 20000), 0.0, 1e-6);
+  }
+}
+
+TEST(Drive, TheSameLayerDrivesThePandaUnderGravity) {
+  // The drive over the spatial plant, unchanged: the energy balance of a Panda hanging in gravity
+  // behind belts (both transmissions, with and without damping and friction).
+  using SpatialPlant7 = nsforce::SpatialPlant<7>;
+  using Vector7 = nsforce::VectorN<7>;
+  const SpatialPlant7 panda(nsforce::SpatialRobot<7>::panda(), nsforce::SpatialEnvironment{}, 1e-5);
+  Vector7 q;
+  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
+  Vector7 torque;
+  torque << 0.5, -0.4, 0.3, 0.2, -0.1, 0.1, 0.05;
+  for (const Transmission transmission : {Transmission::joint, Transmission::absolute}) {
+    DriveParameters<7> drive;
+    drive.transmission = transmission;
+    drive.stiffness.setConstant(2000.0);
+    drive.damping.setZero();
+    drive.torque_limit.setConstant(kInf);
+    DrivePlantOf<SpatialPlant7> lossless(panda, drive, std::nullopt);
+    // From rest with the belts holding gravity: the arm stays (the holding torque), and moves
+    // under an extra torque with the energy balanced.
+    const DriveState<7> start = lossless.rest_state(q);
+    Vector7 hold;
+    lossless.holding_motor_torque(q, hold);
+    CHECK(hold.norm() > 1.0);  // gravity: the check means something
+    DriveState<7> held = start;
+    for (int i = 0; i < 200; ++i) REQUIRE(lossless.step(held, hold) == Status::ok);
+    EXPECT_EIGEN_NEAR(held.q, q, 1e-10);
+    CHECK_NEAR(energy_residual<SpatialPlant7>(lossless, start, Vector7(hold + torque), 10000), 0.0,
+               1e-8);
+    drive.damping.setConstant(0.5);
+    DrivePlantOf<SpatialPlant7> lossy(panda, drive, FrictionParameters<7>());
+    CHECK_NEAR(energy_residual<SpatialPlant7>(lossy, start, Vector7(hold + torque), 10000), 0.0,
+               1e-6);
   }
 }
 
@@ -145,7 +208,7 @@ TEST(Drive, RigidDriveIsTheReflectedInertia) {
     DriveParameters<4> drive = test_drive(transmission);
     drive.stiffness.setConstant(kInf);
     REQUIRE(drive.rigid());
-    DrivePlant<4> plant(free_plant(1e-6), drive, std::nullopt);
+    DrivePlant4 plant(free_plant(1e-6), drive, std::nullopt);
     DriveState<4> state = plant.rest_state(Vector4(0.4, 0.6, -0.5, -0.8));
     const Vector4 torque(0.05, -0.04, 0.03, 0.02);
     const DriveState<4> start = state;
@@ -171,8 +234,8 @@ TEST(Drive, RestStateHoldsTheArmOnAWall) {
   nsforce::Wall wall;
   wall.y = robot.tcp_position(q)(1) - 1e-3;  // 1 mm deep: 10 N
   nsforce::Environment environment(true, wall, {});
-  DrivePlant<4> plant(Plant<4>(robot, environment, 1e-4), test_drive(Transmission::absolute),
-                      std::nullopt);
+  DrivePlant4 plant(Plant<4>(robot, environment, 1e-4), test_drive(Transmission::absolute),
+                    std::nullopt);
   DriveState<4> state = plant.rest_state(q);
   Vector4 hold;
   plant.holding_motor_torque(q, hold);
@@ -187,7 +250,7 @@ TEST(Drive, RestStateHoldsTheArmOnAWall) {
   CHECK((measured_q - q).norm() > 1e-4);
   DriveParameters<4> link_side = test_drive(Transmission::absolute);
   link_side.measure = nsforce::EncoderSide::link;
-  DrivePlant<4> link_plant(Plant<4>(robot, environment, 1e-4), link_side, std::nullopt);
+  DrivePlant4 link_plant(Plant<4>(robot, environment, 1e-4), link_side, std::nullopt);
   link_plant.measure(link_plant.rest_state(q), measured_q, measured_dq);
   EXPECT_EIGEN_NEAR(measured_q, q, 0.0);
 }
@@ -253,12 +316,12 @@ TEST(Drive, RefusesBadParametersByName) {
 }
 
 TEST(Drive, StepDoesNotAllocate) {
-  static_assert(noexcept(std::declval<DrivePlant<4>&>().step(std::declval<DriveState<4>&>(),
-                                                             std::declval<const Vector4&>())));
+  static_assert(noexcept(std::declval<DrivePlant4&>().step(std::declval<DriveState<4>&>(),
+                                                           std::declval<const Vector4&>())));
   for (const bool rigid : {false, true}) {
     DriveParameters<4> drive = test_drive(Transmission::absolute);
     if (rigid) drive.stiffness.setConstant(kInf);
-    DrivePlant<4> plant(free_plant(1e-4), drive, FrictionParameters<4>());
+    DrivePlant4 plant(free_plant(1e-4), drive, FrictionParameters<4>());
     DriveState<4> state = plant.rest_state(Vector4(0.4, 0.6, -0.5, -0.8));
     const Vector4 torque(0.05, -0.04, 0.03, 0.02);
     const std::uint64_t before = nsforce_check::g_news.load();
@@ -340,8 +403,8 @@ TEST(RealRobotLoop, DelayShiftsTheAppliedTorque) {
     nsforce::RealRobotLog<4> log;
     setup.run(log);
     Vector4 hold;
-    DrivePlant<4> plant(Plant<4>(setup.robot, setup.environment, 1e-4), *setup.effects.drive,
-                        setup.effects.friction);
+    DrivePlant4 plant(Plant<4>(setup.robot, setup.environment, 1e-4), *setup.effects.drive,
+                      setup.effects.friction);
     plant.holding_motor_torque(setup.q0, hold);
     for (int k = 0; k < delay; ++k) {
       EXPECT_EIGEN_NEAR(Vector4(log.motor_torque.row(k).transpose()), hold, 1e-12);

@@ -31,21 +31,36 @@ struct DriveState {
   VectorN<N> motor_velocity;  ///< thetadot_m, motor side (rad/s)
 };
 
-/// The rigid plant (Plant<N>: the arm and its environment) driven through DriveParameters and,
-/// optionally, FrictionParameters: step() takes the motor torques tau_m (N m, motor side, held
-/// over the step). An elastic drive integrates (q, qd, theta_m, thetadot_m); a rigid one (every
-/// stiffness infinite) integrates (q, qd) with the reflected inertia `T^T r^2 B T` and friction.
-/// step() is noexcept and allocation-free.
+namespace detail {
+/// Whether a plant's robot carries a rotor inertia of its own (PlanarRobot can; others cannot).
 template <int N>
+bool has_rotor_inertia(const PlanarRobot<N>& robot) noexcept {
+  return robot.has_rotor_inertia();
+}
+template <typename Robot>
+bool has_rotor_inertia(const Robot& /*robot*/) noexcept {
+  return false;
+}
+}  // namespace detail
+
+/// A rigid plant (the arm and its environment: Plant<N>, SpatialPlant<N>, any type with their
+/// `acceleration(q, dq, tau, added_inertia, qdd)`, `holding_torque(q)`, `contacts(q, dq)`,
+/// `robot()` and `dt()`) driven through DriveParameters and, optionally, FrictionParameters:
+/// step() takes the motor torques tau_m (N m, motor side, held over the step). An elastic drive
+/// integrates (q, qd, theta_m, thetadot_m); a rigid one (every stiffness infinite) integrates
+/// (q, qd) with the reflected inertia `T^T r^2 B T` and friction. step() is noexcept and
+/// allocation-free.
+template <typename RigidPlant>
 class DrivePlant {
  public:
-  using Vector = VectorN<N>;
+  using Vector = typename RigidPlant::Vector;
+  static constexpr int N = Vector::RowsAtCompileTime;
 
   /// Throws std::invalid_argument naming the field (`drive.stiffness[0]`, `friction.coulomb[1]`).
-  DrivePlant(const Plant<N>& plant, const DriveParameters<N>& drive,
+  DrivePlant(const RigidPlant& plant, const DriveParameters<N>& drive,
              const std::optional<FrictionParameters<N>>& friction);
 
-  const Plant<N>& plant() const noexcept { return plant_; }
+  const RigidPlant& plant() const noexcept { return plant_; }
   const DriveParameters<N>& drive() const noexcept { return drive_; }
   bool has_friction() const noexcept { return friction_.has_value(); }
   double dt() const noexcept { return plant_.dt(); }
@@ -85,8 +100,8 @@ class DrivePlant {
   /// wrong size; Status::factorization_failed (state non-finite) when a stage fails.
   Status step(DriveState<N>& state, const Vector& motor_torque) noexcept;
 
-  /// The contact forces at the state (Plant::contacts).
-  const ContactForces<N>& contacts(const DriveState<N>& state) noexcept {
+  /// The contact forces at the state (the rigid plant's contacts()).
+  decltype(auto) contacts(const DriveState<N>& state) noexcept {
     return plant_.contacts(state.q, state.dq);
   }
 
@@ -95,7 +110,7 @@ class DrivePlant {
   bool derivative(const DriveState<N>& state, const Vector& motor_torque,
                   DriveState<N>& rate) noexcept;
 
-  Plant<N> plant_;
+  RigidPlant plant_;
   DriveParameters<N> drive_;
   std::optional<FrictionParameters<N>> friction_;
   MatrixNN<N> reflected_inertia_;  ///< T^T r^2 B T (kg m^2), used when rigid
@@ -104,9 +119,9 @@ class DrivePlant {
   DriveState<N> k1_, k2_, k3_, k4_, work_;
 };
 
-template <int N>
-DrivePlant<N>::DrivePlant(const Plant<N>& plant, const DriveParameters<N>& drive,
-                          const std::optional<FrictionParameters<N>>& friction)
+template <typename RigidPlant>
+DrivePlant<RigidPlant>::DrivePlant(const RigidPlant& plant, const DriveParameters<N>& drive,
+                                   const std::optional<FrictionParameters<N>>& friction)
     : plant_(plant),
       drive_(drive),
       friction_(friction),
@@ -120,7 +135,7 @@ DrivePlant<N>::DrivePlant(const Plant<N>& plant, const DriveParameters<N>& drive
       k4_(plant.robot().joint_count()),
       work_(plant.robot().joint_count()) {
   const int n = plant.robot().joint_count();
-  if (plant.robot().has_rotor_inertia()) {
+  if (detail::has_rotor_inertia(plant.robot())) {
     throw std::invalid_argument(
         "plant: its robot has a rotor_inertia, but the drive models the motors itself (give the "
         "plant the links alone; the controller's model may have it)");
@@ -143,8 +158,8 @@ DrivePlant<N>::DrivePlant(const Plant<N>& plant, const DriveParameters<N>& drive
   }
 }
 
-template <int N>
-DriveState<N> DrivePlant<N>::rest_state(const Vector& q) noexcept {
+template <typename RigidPlant>
+auto DrivePlant<RigidPlant>::rest_state(const Vector& q) noexcept -> DriveState<N> {
   DriveState<N> state(joint_count());
   state.q = q;
   drive_.to_motor_axes(q, scratch_);  // T q
@@ -156,8 +171,9 @@ DriveState<N> DrivePlant<N>::rest_state(const Vector& q) noexcept {
   return state;
 }
 
-template <int N>
-void DrivePlant<N>::measure(const DriveState<N>& state, Vector& q, Vector& dq) const noexcept {
+template <typename RigidPlant>
+void DrivePlant<RigidPlant>::measure(const DriveState<N>& state, Vector& q,
+                                     Vector& dq) const noexcept {
   if (drive_.measure == EncoderSide::link) {
     q = state.q;
     dq = state.dq;
@@ -169,8 +185,9 @@ void DrivePlant<N>::measure(const DriveState<N>& state, Vector& q, Vector& dq) c
   drive_.from_motor_axes(scratch_, dq);
 }
 
-template <int N>
-void DrivePlant<N>::belt_torque(const DriveState<N>& state, Vector& torque) const noexcept {
+template <typename RigidPlant>
+void DrivePlant<RigidPlant>::belt_torque(const DriveState<N>& state,
+                                         Vector& torque) const noexcept {
   if (drive_.rigid()) {
     torque.setZero(joint_count());
     return;
@@ -183,8 +200,9 @@ void DrivePlant<N>::belt_torque(const DriveState<N>& state, Vector& torque) cons
                                   scratch2_);
 }
 
-template <int N>
-void DrivePlant<N>::friction_torque(const DriveState<N>& state, Vector& torque) const noexcept {
+template <typename RigidPlant>
+void DrivePlant<RigidPlant>::friction_torque(const DriveState<N>& state,
+                                             Vector& torque) const noexcept {
   if (friction_) {
     friction_->torque(state.motor_velocity, torque);
   } else {
@@ -192,17 +210,17 @@ void DrivePlant<N>::friction_torque(const DriveState<N>& state, Vector& torque) 
   }
 }
 
-template <int N>
-double DrivePlant<N>::belt_energy(const DriveState<N>& state) const noexcept {
+template <typename RigidPlant>
+double DrivePlant<RigidPlant>::belt_energy(const DriveState<N>& state) const noexcept {
   if (drive_.rigid()) return 0.0;
   drive_.to_motor_axes(state.q, scratch_);
   scratch_ = state.motor_angle.cwiseQuotient(drive_.gear_ratio) - scratch_;
   return 0.5 * scratch_.dot(drive_.stiffness.cwiseProduct(scratch_));
 }
 
-template <int N>
-bool DrivePlant<N>::derivative(const DriveState<N>& state, const Vector& motor_torque,
-                               DriveState<N>& rate) noexcept {
+template <typename RigidPlant>
+bool DrivePlant<RigidPlant>::derivative(const DriveState<N>& state, const Vector& motor_torque,
+                                        DriveState<N>& rate) noexcept {
   rate.q = state.dq;
   if (drive_.rigid()) {
     // theta_m = r T q: joint torque T^T r (tau_m - f(r T qd)), inertia H + T^T r^2 B T.
@@ -224,8 +242,8 @@ bool DrivePlant<N>::derivative(const DriveState<N>& state, const Vector& motor_t
   return plant_.acceleration(state.q, state.dq, scratch2_, rate.dq);
 }
 
-template <int N>
-Status DrivePlant<N>::step(DriveState<N>& state, const Vector& motor_torque) noexcept {
+template <typename RigidPlant>
+Status DrivePlant<RigidPlant>::step(DriveState<N>& state, const Vector& motor_torque) noexcept {
   const int n = joint_count();
   if (state.q.size() != n || state.dq.size() != n || state.motor_angle.size() != n ||
       state.motor_velocity.size() != n || motor_torque.size() != n) {

@@ -124,7 +124,7 @@ struct RigidLoopPlant {
 template <int N>
 struct DriveLoopPlant {
   using Vector = VectorN<N>;
-  DrivePlant<N>& plant;
+  DrivePlant<Plant<N>>& plant;
   const std::optional<FrictionCompensator<N>>& compensator;
   DriveState<N> state;
   Vector scratch;
@@ -276,7 +276,7 @@ void simulate_real_robot(Controller<N>& controller, const Plant<N>& plant,
     detail::real_robot_loop(controller, loop, effects, path, settings, steps, decimation, log);
     return;
   }
-  DrivePlant<N> drive(rigid, *effects.drive, effects.friction);
+  DrivePlant<Plant<N>> drive(rigid, *effects.drive, effects.friction);
   detail::DriveLoopPlant<N> loop{drive, effects.compensator, drive.rest_state(q0),
                                  VectorN<N>::Zero(joints)};
   detail::real_robot_loop(controller, loop, effects, path, settings, steps, decimation, log);

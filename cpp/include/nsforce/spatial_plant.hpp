@@ -54,6 +54,27 @@ class SpatialPlant {
     return acceleration_from(tau, qdd);
   }
 
+  /// qdd of the arm with `added_inertia` (a drive's reflected motor inertia) added to H(q):
+  /// `(H + added_inertia) qdd = tau - C dq - g + tau_E` (the drive layer, drive_plant.hpp).
+  bool acceleration(const Vector& q, const Vector& dq, const Vector& tau,
+                    const MatrixNN<N>& added_inertia, Vector& qdd) noexcept {
+    if (!fits(q) || !fits(dq) || !fits(tau)) {
+      qdd.setConstant(robot_.joint_count(), std::numeric_limits<double>::quiet_NaN());
+      return false;
+    }
+    robot_.compute_forward_terms(q, dq, data_);
+    data_.mass_matrix += added_inertia;
+    return acceleration_from(tau, qdd);
+  }
+
+  /// `g(q) - tau_E(q, 0)`: the joint torque that holds the arm at rest at q (N m).
+  const Vector& holding_torque(const Vector& q) noexcept {
+    robot_.compute_forward_terms(q, Vector::Zero(robot_.joint_count()), data_);
+    environment_.evaluate(robot_, data_, forces_);
+    holding_ = data_.gravity_torque - forces_.joint_torque;
+    return holding_;
+  }
+
   /// One RK4 step in place. Returns Status::ok; Status::invalid_input (nothing done) when a
   /// kRuntimeJoints vector does not have the robot's joint count or an entry of q, dq or tau is
   /// not finite; or Status::factorization_failed (state left as the non-finite result, for the
@@ -126,6 +147,7 @@ class SpatialPlant {
   double dt_;
   SpatialRobotData<N> data_;
   Forces forces_;
+  Vector holding_ = Vector::Zero(default_joints<N>);
   Cholesky<N> factor_{};
 };
 
