@@ -52,7 +52,14 @@ def _job_inputs(scenario: Scenario) -> tuple[Any, ...]:
     """The arguments of ``BatchJobs.add`` for one scenario (:meth:`Scenario._core_job`).
 
     Built and validated once, with the scenario; the job list copies the controller and plant.
+    A scenario with the real robot's effects is refused: the batch runs the ideal loop only.
     """
+    if getattr(scenario, "_effects", None) is not None:
+        raise ValueError(
+            "simulate_batch runs the ideal loop: this scenario has the real robot's effects "
+            f"({scenario.real_robot.summary()}); run it with nf.simulate, or sweep it "
+            "(nsforce sweep runs such points one call each)"
+        )
     return scenario._core_job()
 
 

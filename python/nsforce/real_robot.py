@@ -285,6 +285,17 @@ class RealRobot:
         parts = (self.drive, self.friction, self.compensator, self.sensor)
         return any(p is not None for p in parts) or self.control_delay != 0
 
+    def summary(self) -> str:
+        """The effects that are on, in a few words (the scenario's repr)."""
+        parts = [
+            name for name in ("drive", "friction", "compensator", "sensor") if getattr(self, name)
+        ]
+        if self.drive is not None and self.drive.rigid:
+            parts[0] = "rigid drive"
+        if self.control_delay:
+            parts.append(f"delay {self.control_delay}")
+        return ", ".join(parts)
+
     def effects(self, joints: int, control_rate: float) -> Any:
         """The C++ effects, validated (``ValueError`` naming the key)."""
         out = _core.RealRobotEffects()

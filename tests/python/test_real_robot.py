@@ -255,3 +255,23 @@ def test_a_scenario_beyond_the_stability_check_warns():
     # ... and the run says so: the motor torques oscillate at their limit.
     result = nf.simulate(scenario)
     assert np.max(np.abs(result.motor_torque)) >= nf.Drive().torque_limit
+
+
+def test_a_sweep_of_the_real_robot_runs_its_effects():
+    """Each row of a real-robot sweep is nf.simulate of its point (the effects on), not the ideal
+    loop the compiled batch runs; the batch refuses such a scenario by name."""
+    base = nf.paper_scenario(real_robot=True, obstacle=False)
+    sweep = nf.Sweep(base, [{"name": "drive.stiffness", "values": [300.0, 3000.0]}])
+    table = nf.run_sweep(sweep, threads=2)
+    assert list(table["status"]) == ["ok", "ok"]
+    for index in range(len(sweep)):
+        scenario = sweep.scenario(index)
+        assert scenario.drive.stiffness == (300.0, 3000.0)[index]
+        expected = nf.simulate(scenario).metrics()
+        assert table.loc[index, "tangential_error_max_mm"] == pytest.approx(
+            expected["tangential_error_max_mm"], rel=1e-12
+        )
+    ideal = nf.simulate(nf.paper_scenario(obstacle=False)).metrics()["tangential_error_max_mm"]
+    assert table.loc[0, "tangential_error_max_mm"] > 10 * ideal
+    with pytest.raises(ValueError, match="real robot's effects"):
+        nf.simulate_batch([base])

@@ -342,6 +342,7 @@ class Scenario:
             ("null_space_law", repr(self.null_space_law)),
             ("kn", f"{self.gains.kn:.4g}"),
             ("control_rate", f"{self.control_rate:.4g} Hz"),
+            *([("real robot", self.real_robot.summary())] if self.real_robot.any else []),
         ]
 
     def _path_summary(self) -> str:

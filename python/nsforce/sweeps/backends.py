@@ -33,7 +33,7 @@ from nsforce.scenarios.spatial_schema import spatial_scenario_from_dict
 from nsforce.simulation import METRIC_NAMES, presses_wall, run_status, status_note
 from nsforce.sweeps._paths import apply_point
 from nsforce.sweeps.checkpoint import Checkpoint, SweepInterrupted
-from nsforce.sweeps.kinds import execute_spatial, is_spatial
+from nsforce.sweeps.kinds import execute_scenarios, is_spatial, metric_names, runs_one_by_one
 from nsforce.sweeps.results import results_frame
 from nsforce.sweeps.spec import Sweep, load_sweep
 
@@ -47,8 +47,9 @@ BACKENDS: tuple[str, ...] = ("threads", "dask")
 class _Prepared:
     """A chunk whose scenarios are built: compiled job lists and the rows that did not build.
 
-    For a spatial sweep each group holds the built :class:`SpatialScenario` list instead of
-    compiled jobs (``spatial``), run on a Python thread pool (the C++ loop releases the GIL).
+    For a spatial sweep, or one with the real robot's effects, each group holds the built
+    scenarios instead of compiled jobs (``one_by_one``: their metric names), run one call each on
+    a Python thread pool (the C++ loops release the GIL).
     """
 
     size: int
@@ -56,7 +57,7 @@ class _Prepared:
     message: list[str]
     groups: list[tuple[list[int], Any]]
     presses_wall: list[bool]  # per row: the status rule's question (simulation.run_status)
-    spatial: bool = False
+    one_by_one: tuple[str, ...] = ()
 
 
 def _build(data: Mapping[str, Any]) -> tuple[Any, str, str]:
@@ -90,13 +91,11 @@ def _prepare(
         scenario, status[row], message[row] = _build(apply_point(base, paths, values))
         if scenario is not None:
             built.append((row, scenario))
-    if is_spatial(base):
+    if runs_one_by_one(base, [scenario for _, scenario in built]):
         rows = [row for row, _ in built]
-        pressing = [False] * size
-        for row, scenario in built:
-            pressing[row] = scenario.presses_table
         groups = [(rows, [scenario for _, scenario in built])] if built else []
-        return _Prepared(size, status, message, groups, pressing, spatial=True)
+        names = metric_names(base)
+        return _Prepared(size, status, message, groups, [False] * size, one_by_one=names)
     groups: list[tuple[list[int], Any]] = []
     scenarios = [scenario for _, scenario in built]
     for indices in by_dof(scenarios).values():
@@ -110,9 +109,14 @@ def _prepare(
 
 def _execute(prepared: _Prepared, threads: int) -> dict[str, Any]:
     """Run a prepared chunk (metrics only) and return its columns."""
-    if prepared.spatial:
-        return execute_spatial(
-            prepared.size, prepared.status, prepared.message, prepared.groups, threads
+    if prepared.one_by_one:
+        return execute_scenarios(
+            prepared.size,
+            prepared.status,
+            prepared.message,
+            prepared.groups,
+            threads,
+            prepared.one_by_one,
         )
     metrics = np.full((prepared.size, len(METRIC_NAMES)), np.nan)
     t_end = np.full(prepared.size, np.nan)
