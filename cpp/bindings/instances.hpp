@@ -111,7 +111,7 @@
       const SimulationSettings&, SpatialSimulationLog<kRuntimeJoints>&)
 
 #define NSFORCE_REAL_ROBOT_INSTANCES(KEYWORD)                                                      \
-  KEYWORD template class nsforce::DrivePlant<nsforce::Plant<nsforce::kRuntimeJoints>>;                             \
+  KEYWORD template class nsforce::DrivePlant<nsforce::Plant<nsforce::kRuntimeJoints>>;             \
   KEYWORD template struct nsforce::RealRobotLog<nsforce::kRuntimeJoints>;                          \
   KEYWORD template void nsforce::simulate_real_robot(                                              \
       Controller<kRuntimeJoints>&, const Plant<kRuntimeJoints>&,                                   \

@@ -68,10 +68,17 @@ class _JointTable:
     _fields: tuple[str, ...] = ()
 
     def _coerce(self) -> None:
+        """Each field as a float or a tuple, then the C++ check.
+
+        The check runs for as many joints as the longest per-joint field, so that a refused value
+        is named where it is given (the scenario checks the joint count).
+        """
         for name in self._fields:
             object.__setattr__(
                 self, name, _joint_value(f"{self._table}.{name}", getattr(self, name))
             )
+        lengths = {len(v) for n in self._fields if isinstance(v := getattr(self, n), tuple)}
+        self.core(max(lengths, default=1))
 
     def core(self, joints: int) -> Any:
         """The C++ struct for an arm of ``joints`` joints, validated under the table's name."""
@@ -130,13 +137,13 @@ class Drive(_JointTable):
     _fields = ("gear_ratio", "motor_inertia", "stiffness", "damping", "torque_limit")
 
     def __post_init__(self) -> None:
-        self._coerce()
         for name, allowed in (("transmission", TRANSMISSIONS), ("measure", MEASURES)):
             value = getattr(self, name)
             if value not in allowed:
                 raise ValueError(
                     f"drive.{name} must be one of {', '.join(map(repr, allowed))}, got {value!r}"
                 )
+        self._coerce()
 
     def _set_extra(self, out: Any) -> None:
         out.transmission = _core.Transmission.__members__[self.transmission]
@@ -244,6 +251,12 @@ class ForceSensor:
                 raise TypeError(f"sensor.{name} must be an integer, got {value!r}")
         if self.seed < 0:
             raise ValueError(f"sensor.seed must be a non-negative integer, got {self.seed}")
+        sensor = _core.ForceSensorSettings()
+        sensor.noise_std, sensor.resolution = self.noise_std, self.resolution
+        try:
+            sensor.validate("sensor")  # the filter's cutoff and order: with the control rate
+        except ValueError as error:
+            raise ValueError(str(error)) from None
 
     def core(self, control_rate: float) -> tuple[Any, Any]:
         """The C++ sensor and filter settings, validated as ``sensor``."""

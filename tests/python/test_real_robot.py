@@ -177,27 +177,35 @@ def test_the_controller_models_the_reflected_motor_inertia():
 @pytest.mark.parametrize(
     ("changes", "key"),
     [
-        ({"drive": nf.Drive(stiffness=-300.0)}, "drive.stiffness[0]"),
-        ({"drive": nf.Drive(motor_inertia=(3e-3, -1e-3, 3e-3, 3e-3))}, "drive.motor_inertia[1]"),
-        ({"drive": nf.Drive(gear_ratio=0.0)}, "drive.gear_ratio[0]"),
-        ({"drive": nf.Drive(damping=(0.5, 0.5))}, "drive.damping"),
-        ({"sensor": nf.ForceSensor(cutoff_hz=500.0)}, "sensor.cutoff_hz"),
-        ({"control_rate": 500.0, "sensor": nf.ForceSensor(cutoff_hz=250.0)}, "sensor.cutoff_hz"),
-        ({"control_delay": 1.5}, "rates.control_delay"),
-        ({"control_delay": -1}, "rates.control_delay"),
-        ({"sensor": nf.ForceSensor(noise_std=-0.1)}, "sensor.noise_std"),
-        ({"sensor": nf.ForceSensor(order=3)}, "sensor.order"),
-        ({"friction": nf.Friction()}, "[friction]"),
-        ({"compensator": nf.FrictionCompensator()}, "[compensator]"),
+        (lambda: {"drive": nf.Drive(stiffness=-300.0)}, "drive.stiffness[0]"),
         (
-            {"drive": nf.Drive(), "friction": nf.Friction(smoothing_velocity=0.0)},
+            lambda: {"drive": nf.Drive(motor_inertia=(3e-3, -1e-3, 3e-3, 3e-3))},
+            "drive.motor_inertia[1]",
+        ),
+        (lambda: {"drive": nf.Drive(gear_ratio=0.0)}, "drive.gear_ratio[0]"),
+        (lambda: {"drive": nf.Drive(damping=(0.5, 0.5))}, "drive.damping"),
+        (lambda: {"sensor": nf.ForceSensor(cutoff_hz=500.0)}, "sensor.cutoff_hz"),
+        (
+            lambda: {"control_rate": 500.0, "sensor": nf.ForceSensor(cutoff_hz=250.0)},
+            "sensor.cutoff_hz",
+        ),
+        (lambda: {"control_delay": 1.5}, "rates.control_delay"),
+        (lambda: {"control_delay": -1}, "rates.control_delay"),
+        (lambda: {"sensor": nf.ForceSensor(noise_std=-0.1)}, "sensor.noise_std"),
+        (lambda: {"sensor": nf.ForceSensor(order=3)}, "sensor.order"),
+        (lambda: {"friction": nf.Friction()}, "[friction]"),
+        (lambda: {"compensator": nf.FrictionCompensator()}, "[compensator]"),
+        (
+            lambda: {"drive": nf.Drive(), "friction": nf.Friction(smoothing_velocity=0.0)},
             "friction.smoothing_velocity[0]",
         ),
     ],
 )
 def test_bad_input_names_the_key(changes, key):
+    """Refused where it is given: the table (a value of its own) or the scenario (with the rate,
+    the joint count or another table)."""
     with pytest.raises(ValueError, match=key.replace("[", r"\[").replace("]", r"\]")):
-        nf.paper_scenario().with_changes(**changes)
+        nf.paper_scenario().with_changes(**changes())
 
 
 @pytest.mark.parametrize(

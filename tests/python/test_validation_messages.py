@@ -72,9 +72,34 @@ PYTHON_CASES: list[tuple[type, str, Any, str, str]] = [
     (nf.InitialPoseSettings, "gain", 0.0, "initial.gain", "0"),
     (nf.InitialPoseSettings, "tolerance", -1e-7, "initial.tolerance", "-1e-07"),
     (nf.InitialPoseSettings, "max_iterations", 0, "initial.max_iterations", "0"),
+    (nf.Drive, "gear_ratio", 0.0, "drive.gear_ratio[0]", "0"),
+    (nf.Drive, "motor_inertia", (3e-3, -1e-3), "drive.motor_inertia[1]", "-0.001"),
+    (nf.Drive, "stiffness", -300.0, "drive.stiffness[0]", "-300"),
+    (nf.Drive, "damping", NAN, "drive.damping[0]", "nan"),
+    (nf.Drive, "torque_limit", 0.0, "drive.torque_limit[0]", "0"),
+    (nf.Friction, "coulomb", -0.02, "friction.coulomb[0]", "-0.02"),
+    (nf.Friction, "viscous", NAN, "friction.viscous[0]", "nan"),
+    (nf.Friction, "stribeck", -INF, "friction.stribeck[0]", "-inf"),
+    (nf.Friction, "stribeck_velocity", 0.0, "friction.stribeck_velocity[0]", "0"),
+    (nf.Friction, "smoothing_velocity", -0.05, "friction.smoothing_velocity[0]", "-0.05"),
+    (nf.FrictionCompensator, "coulomb", -1.0, "compensator.coulomb[0]", "-1"),
+    (nf.FrictionCompensator, "viscous", INF, "compensator.viscous[0]", "inf"),
+    (nf.FrictionCompensator, "smoothing_velocity", 0.0, "compensator.smoothing_velocity[0]", "0"),
+    (nf.ForceSensor, "noise_std", -0.1, "sensor.noise_std", "-0.1"),
+    (nf.ForceSensor, "resolution", NAN, "sensor.resolution", "nan"),
 ]
-# Fields that are not C++ values: the start and the explicit pose are checked for shape here.
-PYTHON_ONLY_FIELDS = {(nf.InitialPoseSettings, "seed"), (nf.InitialPoseSettings, "q")}
+# Fields that are not C++ values, checked here (the start and the explicit pose for shape; the
+# drive's names; the sensor's seed), or checked where the control rate is known (the filter's
+# cutoff and order: tests/python/test_real_robot.py).
+PYTHON_ONLY_FIELDS = {
+    (nf.InitialPoseSettings, "seed"),
+    (nf.InitialPoseSettings, "q"),
+    (nf.Drive, "transmission"),
+    (nf.Drive, "measure"),
+    (nf.ForceSensor, "seed"),
+    (nf.ForceSensor, "cutoff_hz"),
+    (nf.ForceSensor, "order"),
+}
 
 
 @pytest.mark.parametrize(
