@@ -57,17 +57,18 @@ struct DriveParameters {
 
   /// Throws std::invalid_argument naming the field (`<name>.stiffness[1]`) and the value.
   void validate(int joints, const std::string& name = "drive") const {
-    const auto each = [&](const Vector& values, const char* field, auto accepted,
-                          const char* what) {
-      detail::require_joint_entries(values, joints, detail::field_name(name, field));
-      detail::require_each(values, accepted, detail::field_name(name, field), what);
-    };
     const auto positive_or_infinite = [](double v) { return v > 0.0 && !std::isnan(v); };
-    each(gear_ratio, "gear_ratio", detail::is_positive_finite, "positive and finite");
-    each(motor_inertia, "motor_inertia", detail::is_positive_finite, "positive and finite");
-    each(stiffness, "stiffness", positive_or_infinite, "positive (inf: a rigid belt)");
-    each(damping, "damping", detail::is_non_negative_finite, "finite and non-negative");
-    each(torque_limit, "torque_limit", positive_or_infinite, "positive (inf: none)");
+    using detail::require_joint_field;
+    require_joint_field(gear_ratio, joints, name, "gear_ratio", detail::is_positive_finite,
+                        "positive and finite");
+    require_joint_field(motor_inertia, joints, name, "motor_inertia", detail::is_positive_finite,
+                        "positive and finite");
+    require_joint_field(stiffness, joints, name, "stiffness", positive_or_infinite,
+                        "positive (inf: a rigid belt)");
+    require_joint_field(damping, joints, name, "damping", detail::is_non_negative_finite,
+                        "finite and non-negative");
+    require_joint_field(torque_limit, joints, name, "torque_limit", positive_or_infinite,
+                        "positive (inf: none)");
     const bool all_infinite = stiffness.array().isInf().all();
     const bool none_infinite = !stiffness.array().isInf().any();
     detail::require(all_infinite || none_infinite, detail::field_name(name, "stiffness"), -1,

@@ -11,6 +11,20 @@
 
 namespace nsforce {
 
+namespace detail {
+/// The checks of the terms friction and compensator share: `coulomb` and `viscous` finite and
+/// non-negative, `smoothing_velocity` positive and finite, one entry per motor.
+template <typename Terms>
+void require_friction_terms(const Terms& terms, int joints, const std::string& name) {
+  require_joint_field(terms.coulomb, joints, name, "coulomb", is_non_negative_finite,
+                      "finite and non-negative");
+  require_joint_field(terms.viscous, joints, name, "viscous", is_non_negative_finite,
+                      "finite and non-negative");
+  require_joint_field(terms.smoothing_velocity, joints, name, "smoothing_velocity",
+                      is_positive_finite, "positive and finite");
+}
+}  // namespace detail
+
 /// Gear friction per motor, opposing the motor's velocity w (rad/s, motor side):
 /// `f(w) = (coulomb + stribeck exp(-(w / stribeck_velocity)^2)) tanh(w / smoothing_velocity)
 ///  + viscous w` (N m, motor side). The tanh is the smoothed sign, so that RK4 can carry it; the
@@ -39,18 +53,11 @@ struct FrictionParameters {
   /// Throws std::invalid_argument naming the field (`<name>.coulomb[2]`) and the value: every
   /// entry finite and non-negative, the velocities positive, one entry per motor.
   void validate(int joints, const std::string& name = "friction") const {
-    const auto each = [&](const Vector& values, const char* field, bool positive) {
-      detail::require_joint_entries(values, joints, detail::field_name(name, field));
-      detail::require_each(values,
-                           positive ? detail::is_positive_finite : detail::is_non_negative_finite,
-                           detail::field_name(name, field),
-                           positive ? "positive and finite" : "finite and non-negative");
-    };
-    each(coulomb, "coulomb", false);
-    each(viscous, "viscous", false);
-    each(stribeck, "stribeck", false);
-    each(stribeck_velocity, "stribeck_velocity", true);
-    each(smoothing_velocity, "smoothing_velocity", true);
+    detail::require_friction_terms(*this, joints, name);
+    detail::require_joint_field(stribeck, joints, name, "stribeck", detail::is_non_negative_finite,
+                                "finite and non-negative");
+    detail::require_joint_field(stribeck_velocity, joints, name, "stribeck_velocity",
+                                detail::is_positive_finite, "positive and finite");
   }
 
   /// f(w) for every motor (N m), `out` sized like `velocity`.
@@ -89,16 +96,7 @@ struct FrictionCompensator {
 
   /// Throws std::invalid_argument naming the field (`<name>.viscous[0]`) and the value.
   void validate(int joints, const std::string& name = "compensator") const {
-    const auto each = [&](const Vector& values, const char* field, bool positive) {
-      detail::require_joint_entries(values, joints, detail::field_name(name, field));
-      detail::require_each(values,
-                           positive ? detail::is_positive_finite : detail::is_non_negative_finite,
-                           detail::field_name(name, field),
-                           positive ? "positive and finite" : "finite and non-negative");
-    };
-    each(coulomb, "coulomb", false);
-    each(viscous, "viscous", false);
-    each(smoothing_velocity, "smoothing_velocity", true);
+    detail::require_friction_terms(*this, joints, name);
   }
 
   /// fhat(w) for every motor (N m); a non-finite velocity gives no compensation on that motor.

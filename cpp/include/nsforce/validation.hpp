@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <utility>
 
 namespace nsforce::detail {
 
@@ -118,6 +119,16 @@ void require_each(const Vector& values, Predicate&& accepted, const std::string&
   for (Eigen::Index i = 0; i < values.size(); ++i) {
     require(accepted(values(i)), field, static_cast<int>(i), what, values(i));
   }
+}
+
+/// require_joint_entries() and require_each() of the per-joint field `<name>.<field>` of a
+/// `joints`-joint arm: one entry per joint, each `accepted` (`what` says how).
+template <typename Vector, typename Predicate>
+void require_joint_field(const Vector& values, Eigen::Index joints, const std::string& name,
+                         const char* field, Predicate&& accepted, const std::string& what) {
+  const std::string full = field_name(name, field);
+  require_joint_entries(values, joints, full);
+  require_each(values, std::forward<Predicate>(accepted), full, what);
 }
 
 /// A constant joint-space inertia (`joints` x `joints`, kg m^2): finite, symmetric, with a
