@@ -8,9 +8,8 @@ Compiled core of nsforce (C++17, Eigen). Use the public names of the nsforce pac
 """
 from __future__ import annotations
 import numpy
-import pybind11_stubgen.typing_ext
 import typing
-__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'ControlCommand3', 'ControlCommand6', 'Controller', 'ControllerGains', 'ControllerGains3', 'ControllerGains6', 'ControllerOptions', 'DEFAULT_CHARACTERISTIC_LENGTH', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Decomposition3', 'Decomposition6', 'DriveParameters', 'EncoderSide', 'Environment', 'ForceSensor', 'ForceSensorSettings', 'FrictionCompensator', 'FrictionParameters', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'LowPassFilter', 'LowPassFilterSettings', 'MAX_CONTROL_DELAY', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'POSE_REGULARIZATION_ONSET', 'POSE_SINGULARITY_WARNING', 'PlanarPoseController', 'PlanarRobot', 'Plant', 'Pole', 'PoseTrajectory', 'PoseWaypoints', 'RealRobotEffects', 'RealRobotLog', 'STATUS_FLAGS', 'SafeMode', 'SampledPoseTrajectory', 'SampledTrajectory', 'SecondaryTask', 'SecondaryTask3', 'SecondaryTask6', 'SimulationLog', 'SimulationSettings', 'SpatialContactForces', 'SpatialEnvironment', 'SpatialPlant', 'SpatialPoseController', 'SpatialPositionController', 'SpatialRobot', 'SpatialSimulationLog', 'Table', 'TaskPath', 'TaskReference', 'TaskReference3', 'TaskReference6', 'Trajectory', 'Transmission', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'decompose_task3', 'decompose_task6', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'orientation_error', 'plant_step_count', 'rotation_exp', 'simulate', 'simulate_real_robot', 'simulate_spatial', 'torque_cost', 'torque_cost_gradient']
+__all__: list[str] = ['BatchJobs', 'BatchResults', 'BatchStatus', 'ContactForces', 'ControlCommand', 'ControlCommand3', 'ControlCommand6', 'Controller', 'ControllerGains', 'ControllerGains3', 'ControllerGains6', 'ControllerOptions', 'DEFAULT_CHARACTERISTIC_LENGTH', 'DEFAULT_PLANT_STEP', 'Decomposition', 'Decomposition3', 'Decomposition6', 'DriveParameters', 'EncoderSide', 'Environment', 'ForceSensorSettings', 'FrictionCompensator', 'FrictionParameters', 'InitialPose', 'InitialPoseError', 'InitialPoseSettings', 'InputLimits', 'InverseType', 'LowPassFilterSettings', 'MAX_CONTROL_DELAY', 'MAX_JOINTS', 'METRIC_NAMES', 'MIN_JOINTS', 'Metrics', 'NullSpaceLaw', 'Obstacle', 'POSE_REGULARIZATION_ONSET', 'POSE_SINGULARITY_WARNING', 'PlanarPoseController', 'PlanarRobot', 'Plant', 'Pole', 'PoseTrajectory', 'PoseWaypoints', 'RealRobotEffects', 'RealRobotLog', 'STATUS_FLAGS', 'SafeMode', 'SampledPoseTrajectory', 'SampledTrajectory', 'SecondaryTask', 'SecondaryTask3', 'SecondaryTask6', 'SimulationLog', 'SimulationSettings', 'SpatialContactForces', 'SpatialEnvironment', 'SpatialPlant', 'SpatialPoseController', 'SpatialPositionController', 'SpatialRobot', 'SpatialSimulationLog', 'Table', 'TaskPath', 'TaskReference', 'TaskReference3', 'TaskReference6', 'Trajectory', 'Transmission', 'Wall', 'Waypoints', 'as_array', 'batch_thread_count', 'compute_metrics', 'control_decimation', 'decompose', 'decompose_task3', 'decompose_task6', 'find_initial_pose', 'gains_problem', 'initial_pose', 'manipulability', 'manipulability_gradient', 'orientation_error', 'plant_step_count', 'rotation_exp', 'simulate', 'simulate_real_robot', 'simulate_spatial', 'torque_cost', 'torque_cost_gradient']
 M = typing.TypeVar("M", bound=int)
 N = typing.TypeVar("N", bound=int)
 class InverseType:
@@ -1619,62 +1618,6 @@ class ForceSensorSettings:
         """
         Raises ValueError naming the field (`<name>.noise_std`, `<name>.resolution`: finite and non-negative) and the value.
         """
-class LowPassFilter:
-    """
-    Butterworth low-pass filter of a 2-vector (compiled): bilinear transform pre-warped at the cutoff, direct form II transposed.
-    """
-    def __init__(self, settings: LowPassFilterSettings, sample_period: float) -> None:
-        """
-        Validates the settings as 'sensor' at the rate 1 / sample_period and sample_period (s). The output starts at zero.
-        """
-    def reset(self, value: typing.Any) -> None:
-        """
-        The state as if `value` had always been the input.
-        """
-    def response(self, frequency_hz: float) -> complex:
-        """
-        H(exp(j 2 pi f T)): the complex gain at frequency_hz (Hz).
-        """
-    def update(self, value: typing.Any) -> int:
-        """
-        One sample: returns the status bits (invalid_input, nothing changed, for a non-finite value).
-        """
-    @property
-    def denominator(self) -> typing.Annotated[list[float], pybind11_stubgen.typing_ext.FixedSize(3)]:
-        """
-        [1, a1, a2].
-        """
-    @property
-    def numerator(self) -> typing.Annotated[list[float], pybind11_stubgen.typing_ext.FixedSize(3)]:
-        """
-        [b0, b1, b2].
-        """
-    @property
-    def output(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
-        """
-        The filtered value.
-        """
-    @property
-    def sample_period(self) -> float:
-        ...
-    @property
-    def settings(self) -> LowPassFilterSettings:
-        ...
-class ForceSensor:
-    """
-    Simulated sensor of a 2-vector force (compiled): the true force plus white Gaussian noise, quantised.
-    """
-    def __init__(self, settings: ForceSensorSettings, stream: int = 0) -> None:
-        """
-        Validates the settings as 'sensor'. `stream` tells apart sensors of one settings (the TCP's 0, the obstacle's 1).
-        """
-    def measure(self, force: typing.Any) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
-        """
-        The reading (N) of the true force (N).
-        """
-    @property
-    def settings(self) -> ForceSensorSettings:
-        ...
 class Transmission:
     """
     How the motors reach the joints.
