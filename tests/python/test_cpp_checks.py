@@ -350,8 +350,8 @@ REALTIME_ASSERT_HEADER = "realtime_eigen_assert.hpp"
 def test_check_build_modes(check_build: Callable[[str], CheckBuild], configuration: str):
     """Debug is NaN-initialised and Release is not, in every translation unit of the checks;
     test_realtime_alloc (and its runtime-joint-count twin), test_spatial_robot_alloc,
-    test_spatial_environment, test_spatial_plant, test_spatial_simulation, test_pose_trajectory
-    and test_task_decomposition force-include the aborting eigen_assert (with
+    test_spatial_environment, test_spatial_plant, test_spatial_simulation, test_pose_trajectory,
+    test_task_decomposition and test_drive_plant force-include the aborting eigen_assert (with
     EIGEN_RUNTIME_NO_MALLOC) in each of their translation units, the harness main included, in
     both configurations, and no other target does (Eigen's inline functions must see the same
     macros in a whole executable)."""
@@ -374,6 +374,7 @@ def test_check_build_modes(check_build: Callable[[str], CheckBuild], configurati
         "test_spatial_simulation",
         "test_task_decomposition",
         "test_pose_trajectory",
+        "test_drive_plant",
     ):
         units = [entry for entry in commands if f"/{target}.dir/" in entry["command"]]
         assert sorted(Path(entry["file"]).name for entry in units) == [
