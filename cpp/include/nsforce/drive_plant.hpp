@@ -116,7 +116,8 @@ class DrivePlant {
   MatrixNN<N> reflected_inertia_;  ///< T^T r^2 B T (kg m^2), used when rigid
   mutable Vector scratch_;
   mutable Vector scratch2_;
-  DriveState<N> k1_, k2_, k3_, k4_, work_;
+  bool rigid_;  ///< drive_.rigid(), fixed at construction (every stage asks)
+  DriveState<N> k1_, k2_, k3_, k4_, stage_, work_;
 };
 
 template <typename RigidPlant>
@@ -129,10 +130,12 @@ DrivePlant<RigidPlant>::DrivePlant(const RigidPlant& plant, const DriveParameter
           MatrixNN<N>::Zero(plant.robot().joint_count(), plant.robot().joint_count())),
       scratch_(Vector::Zero(plant.robot().joint_count())),
       scratch2_(Vector::Zero(plant.robot().joint_count())),
+      rigid_(drive.rigid()),
       k1_(plant.robot().joint_count()),
       k2_(plant.robot().joint_count()),
       k3_(plant.robot().joint_count()),
       k4_(plant.robot().joint_count()),
+      stage_(plant.robot().joint_count()),
       work_(plant.robot().joint_count()) {
   const int n = plant.robot().joint_count();
   if (detail::has_rotor_inertia(plant.robot())) {
@@ -163,7 +166,7 @@ auto DrivePlant<RigidPlant>::rest_state(const Vector& q) noexcept -> DriveState<
   DriveState<N> state(joint_count());
   state.q = q;
   drive_.to_motor_axes(q, scratch_);  // T q
-  if (!drive_.rigid()) {
+  if (!rigid_) {
     drive_.from_joint_torques(plant_.holding_torque(q), scratch2_);  // s = T^-T tau_hold
     scratch_ += scratch2_.cwiseQuotient(drive_.stiffness);
   }
@@ -188,7 +191,7 @@ void DrivePlant<RigidPlant>::measure(const DriveState<N>& state, Vector& q,
 template <typename RigidPlant>
 void DrivePlant<RigidPlant>::belt_torque(const DriveState<N>& state,
                                          Vector& torque) const noexcept {
-  if (drive_.rigid()) {
+  if (rigid_) {
     torque.setZero(joint_count());
     return;
   }
@@ -212,7 +215,7 @@ void DrivePlant<RigidPlant>::friction_torque(const DriveState<N>& state,
 
 template <typename RigidPlant>
 double DrivePlant<RigidPlant>::belt_energy(const DriveState<N>& state) const noexcept {
-  if (drive_.rigid()) return 0.0;
+  if (rigid_) return 0.0;
   drive_.to_motor_axes(state.q, scratch_);
   scratch_ = state.motor_angle.cwiseQuotient(drive_.gear_ratio) - scratch_;
   return 0.5 * scratch_.dot(drive_.stiffness.cwiseProduct(scratch_));
@@ -222,7 +225,7 @@ template <typename RigidPlant>
 bool DrivePlant<RigidPlant>::derivative(const DriveState<N>& state, const Vector& motor_torque,
                                         DriveState<N>& rate) noexcept {
   rate.q = state.dq;
-  if (drive_.rigid()) {
+  if (rigid_) {
     // theta_m = r T q: joint torque T^T r (tau_m - f(r T qd)), inertia H + T^T r^2 B T.
     drive_.to_motor_axes(state.dq, scratch_);
     work_.motor_velocity = scratch_.cwiseProduct(drive_.gear_ratio);
@@ -250,7 +253,7 @@ Status DrivePlant<RigidPlant>::step(DriveState<N>& state, const Vector& motor_to
     return Status::invalid_input;
   }
   const double h = dt();
-  const bool rigid = drive_.rigid();
+  const bool rigid = rigid_;
   // The stages: y + c k, with the motor half skipped when rigid (theta_m follows q).
   const auto advance = [&](const DriveState<N>& k, double c, DriveState<N>& out) {
     out.q = state.q + c * k.q;
@@ -260,7 +263,7 @@ Status DrivePlant<RigidPlant>::step(DriveState<N>& state, const Vector& motor_to
       out.motor_velocity = state.motor_velocity + c * k.motor_velocity;
     }
   };
-  DriveState<N> stage(n);
+  DriveState<N>& stage = stage_;
   bool ok = derivative(state, motor_torque, k1_);
   advance(k1_, 0.5 * h, stage);
   ok = derivative(stage, motor_torque, k2_) && ok;
